@@ -6,6 +6,9 @@ use crate::error::InputError;
 use crate::io::{push_num, read_numeric_csv, write_atomic};
 use crate::model::compile::{embedded_default_model, load_model};
 use crate::model::Model;
+use crate::io::par::{read_par, values_from_par};
+use crate::rollout::{self, RolloutSummary};
+use crate::scenario::{self, Scenario};
 use crate::simulate::{self, Excitation, SimOptions};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -80,6 +83,26 @@ pub enum Command {
         #[arg(long, default_value_t = 5)]
         repeats: usize,
     },
+    /// Validate a scenario and the model it names; list its free parameters.
+    Check {
+        scenario: String,
+    },
+    /// One closed-loop rollout of a scenario (parameter means, or a .par file's best values).
+    Evaluate {
+        scenario: String,
+        /// SCONE-format parameter file (name best mean std).
+        #[arg(long)]
+        par: Option<String>,
+        /// Output folder for trajectory.csv and summary.yaml.
+        #[arg(long, default_value = "evaluate")]
+        out: PathBuf,
+        /// Trajectory row interval in seconds (rounded to whole integration steps).
+        #[arg(long, default_value_t = 0.01)]
+        output_interval: f64,
+        /// Replace existing output files.
+        #[arg(long)]
+        force: bool,
+    },
 }
 
 fn model_arg(m: &Option<String>) -> Result<Model, InputError> {
@@ -115,8 +138,96 @@ fn check_overwrite(path: &PathBuf, force: bool) -> Result<(), InputError> {
     Ok(())
 }
 
+/// Parameter vector of a scenario: declared means, or a .par file's best values.
+pub fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec<f64>, InputError> {
+    match par {
+        None => Ok(sc.params.means()),
+        Some(p) => {
+            let entries = read_par(p)?;
+            let (x, missing) = values_from_par(p, &entries, &sc.params)?;
+            eprintln!("{p}: {} of {} parameters set", sc.params.len() - missing.len(), sc.params.len());
+            if !missing.is_empty() {
+                eprintln!("note: not in {p}, declared mean used: {}", missing.join(", "));
+            }
+            Ok(x)
+        }
+    }
+}
+
+/// summary.yaml of a rollout.
+pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> String {
+    let mut y = String::new();
+    y.push_str(&format!("scenario: {}\n", sc.name));
+    y.push_str(&format!("scenario_file: {}\n", sc.file.display()));
+    y.push_str(&format!("model: {}\n", sc.model.name));
+    if let Some(p) = par {
+        y.push_str(&format!("parameters: {p}\n"));
+    }
+    y.push_str(&format!("duration_s: {}\n", s.duration));
+    y.push_str(&format!("fell: {}\n", s.fell));
+    match s.fall_time {
+        Some(t) => y.push_str(&format!("fall_time_s: {t}\n")),
+        None => y.push_str("fall_time_s: null\n"),
+    }
+    y.push_str(&format!("diverged: {}\n", s.diverged));
+    y.push_str(&format!("distance_m: {}\n", s.distance));
+    y.push_str(&format!("speed_m_s: {}\n", s.speed));
+    y.push_str(&format!("steps: {}\n", s.steps));
+    y.push_str(&format!("initial_com_height_m: {}\n", s.initial_com_height));
+    y.push_str(&format!("integration_step_s: {}\n", sc.simulation.step));
+    y.push_str(&format!("integration_steps: {}\n", s.integration_steps));
+    y
+}
+
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
+        Command::Check { scenario } => {
+            let sc = scenario::load(&scenario)?;
+            let m = &sc.model;
+            println!("scenario: {} ({})", sc.name, sc.file.display());
+            println!("model: {} ({} dof, {} muscles, {} contact spheres)", m.name, m.ndof(), m.muscles.len(), m.spheres.len());
+            println!("controller: {} laws on {} sensor channels, {}, max delay {} s", sc.controller.laws.len(),
+                sc.controller.channels.len(), if sc.controller.symmetric { "symmetric" } else { "per-leg parameters" }, sc.controller.max_delay);
+            println!("simulation: {} s, step {} s, control every {} step(s)", sc.simulation.duration, sc.simulation.step, sc.simulation.control_every);
+            let w = sc.params.params.iter().map(|p| p.name.len()).max().unwrap_or(4).max(4);
+            println!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
+            for p in &sc.params.params {
+                println!("{:<w$}  {:>12.6} {:>12.6} {:>12} {:>12}", p.name, p.mean, p.std, p.min, p.max);
+            }
+            println!("parameters: {}", sc.params.len());
+            Ok(())
+        }
+        Command::Evaluate { scenario, par, out, output_interval, force } => {
+            let sc = scenario::load(&scenario)?;
+            let output_interval = positive_arg(output_interval, "--output-interval")?;
+            let x = scenario_values(&sc, &par)?;
+            let traj = out.join("trajectory.csv");
+            let summ = out.join("summary.yaml");
+            for f in [&traj, &summ] {
+                if f.exists() && !force {
+                    return Err(InputError::new("command line", None, "--out", format!("{} exists; pass --force to replace it", f.display())).into());
+                }
+            }
+            let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
+            let mut table = rollout::header(&sc.model);
+            table.push('\n');
+            let t0 = Instant::now();
+            let s = rollout::rollout(&sc, &x, Some((&mut table, every)));
+            let wall = t0.elapsed().as_secs_f64();
+            if traj.exists() || summ.exists() {
+                eprintln!("replacing existing results in {}", out.display());
+            }
+            write_atomic(&traj, table.as_bytes())?;
+            write_atomic(&summ, summary_yaml(&sc, &s, par.as_deref()).as_bytes())?;
+            match s.fall_time {
+                Some(t) => println!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
+                None => println!("walked the full {:.3} s", s.duration),
+            }
+            println!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
+                wall, s.duration / wall.max(1e-9));
+            println!("wrote {} and {}", traj.display(), summ.display());
+            Ok(())
+        }
         Command::Simulate { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } => {
             let model = model_arg(&model)?;
             let duration = positive_arg(duration, "--duration")?;

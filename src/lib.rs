@@ -2,10 +2,13 @@
 //! and CMA-ES. See docs/architecture.md for where things live and how data flows.
 
 pub mod contact;
+pub mod control;
 pub mod dynamics;
 pub mod error;
 pub mod io;
 pub mod model;
 pub mod muscle;
+pub mod rollout;
+pub mod scenario;
 pub mod simulate;
 pub mod cli;

@@ -171,6 +171,12 @@ pub fn header(model: &Model) -> String {
 }
 
 fn row(model: &Model, st: &State, out: &mut String) {
+    row_fields(model, st, out);
+    out.push('\n');
+}
+
+/// The fields of one output row (no line end), in `header` order.
+pub fn row_fields(model: &Model, st: &State, out: &mut String) {
     push_num(out, st.time);
     let n = model.ndof();
     for i in 0..n {
@@ -198,7 +204,6 @@ fn row(model: &Model, st: &State, out: &mut String) {
     push_num(out, c.x);
     out.push(',');
     push_num(out, c.y);
-    out.push('\n');
 }
 
 /// Run open loop for `opts.duration`. Rows are appended to `table` (if given) every

@@ -248,6 +248,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
             placed[ji] = true;
             progressed = true;
             let child_i = body_index[&j.child.value];
+            let parent_body = if j.parent.value == "ground" { None } else { Some(body_index[&j.parent.value]) };
             let (po, pz) = vec23(file, line(&j.name), "joints.parent_offset", &j.parent_offset)?;
             let (co, cz) = vec23(file, line(&j.name), "joints.child_offset", &j.child_offset)?;
             let parent_z = parent_frame.as_ref().map(|f| f.z).unwrap_or(0.0);
@@ -280,7 +281,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
                         dependencies: vec![rotation, tx, ty],
                     });
                     frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: segments.len() - 1,
-                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: 0.0 });
+                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: 0.0, com: Vector2::zeros(), parent: None });
                 }
                 "revolute" => {
                     let c = j.coordinate.as_ref().ok_or_else(|| InputError::new(file, line(&j.kind), "joints.coordinate",
@@ -306,7 +307,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
                         mass: 0.0, com: Vector2::zeros(), inertia: 0.0, dependencies: deps,
                     });
                     frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: segments.len() - 1,
-                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: child_z });
+                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
                 }
                 "weld" => {
                     need_no_coords("weld")?;
@@ -315,7 +316,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
                     // child frame = parent frame * (offset, angle) * (-child_offset)
                     let a = f.angle + j.angle;
                     let origin = f.origin + rot(f.angle) * po - rot(a) * co;
-                    frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, mass: 0.0, z: child_z });
+                    frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
                 }
                 other => {
                     return Err(InputError::new(file, line(&j.kind), "joints.type",
@@ -342,6 +343,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
     for (bi, b) in mf.bodies.iter().enumerate() {
         let mut f = frames[bi].clone().expect("every body placed");
         f.mass = b.mass.value;
+        f.com = Vector2::new(b.com[0], b.com[1]);
         let c = f.origin + rot(f.angle) * Vector2::new(b.com[0], b.com[1]);
         sums[f.segment].0 += b.mass.value;
         sums[f.segment].1 += b.mass.value * c;

@@ -79,6 +79,10 @@ pub struct BodyFrame {
     pub mass: f64,
     /// Out-of-plane position of the body origin (planar motion keeps it constant).
     pub z: f64,
+    /// Centre of mass in the body's own frame.
+    pub com: Vector2<f64>,
+    /// Parent body in the model file's joint tree (None for the root).
+    pub parent: Option<usize>,
 }
 
 #[derive(Debug, Clone)]

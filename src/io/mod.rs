@@ -66,3 +66,5 @@ pub fn push_num(out: &mut String, x: f64) {
     use std::fmt::Write as _;
     let _ = write!(out, "{}", x);
 }
+
+pub mod par;

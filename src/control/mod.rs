@@ -1,0 +1,550 @@
+//! Reflex gait controller (SCONE's GaitStateController family): a five-state machine per
+//! leg selects which reflex laws act; the laws read delayed sensors (fiber length,
+//! velocity, force; coordinate position and velocity) and their outputs are summed per
+//! muscle and clamped.
+//!
+//! Three layers, as everywhere in gaitsim:
+//! - `GaitController`: compiled from the scenario once, immutable, shared; numbers are
+//!   `ParamRef`s into the free-parameter vector.
+//! - `ControllerParams`: the laws with numbers resolved for one parameter vector.
+//! - `ControllerState`: per-rollout sensor histories (ring buffers) and leg states,
+//!   preallocated; `update` does not allocate.
+
+pub mod format;
+
+use crate::dynamics::{body_point, State};
+use crate::error::InputError;
+use crate::model::Model;
+use crate::scenario::param::{parse_decl, ParamRef, ParamSet, ParamValue};
+use format::{ClipSpec, GaitStateSpec, ReflexSpec, Value};
+use nalgebra::Vector2;
+use std::collections::HashMap;
+
+/// Gait states in SCONE's bit order (the `S01011` masks of parameter names).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GaitState {
+    EarlyStance = 0,
+    MidStance = 1,
+    PreSwing = 2,
+    Swing = 3,
+    LandingPreparation = 4,
+}
+
+impl GaitState {
+    pub const ALL: [GaitState; 5] =
+        [GaitState::EarlyStance, GaitState::MidStance, GaitState::PreSwing, GaitState::Swing, GaitState::LandingPreparation];
+
+    /// Accepts SCONE's names, Ong et al.'s abbreviations and gaitsim's names.
+    pub fn parse(s: &str) -> Option<GaitState> {
+        Some(match s {
+            "EarlyStance" | "ES" | "early_stance" => GaitState::EarlyStance,
+            "LateStance" | "MS" | "mid_stance" => GaitState::MidStance,
+            "Liftoff" | "LiftOff" | "PS" | "pre_swing" => GaitState::PreSwing,
+            "Swing" | "S" | "swing" => GaitState::Swing,
+            "Landing" | "LP" | "landing_preparation" => GaitState::LandingPreparation,
+            _ => return None,
+        })
+    }
+    pub fn abbreviation(self) -> &'static str {
+        ["ES", "MS", "PS", "S", "LP"][self as usize]
+    }
+}
+
+/// What a sensor channel measures. Muscle quantities are normalised as in SCONE: fiber
+/// length by l_opt, fiber velocity by l_opt (1/s), tendon force by F_max.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Channel {
+    FiberLength(usize),
+    FiberVelocity(usize),
+    Force(usize),
+    CoordinatePosition(usize),
+    CoordinateVelocity(usize),
+    LegLoad(usize),
+}
+
+impl Channel {
+    #[inline]
+    fn read(&self, model: &Model, st: &State) -> f64 {
+        match *self {
+            Channel::FiberLength(m) => st.fiber_length[m] / model.muscles[m].optimal_fiber_length,
+            Channel::FiberVelocity(m) => st.fiber[m].fiber_velocity / model.muscles[m].optimal_fiber_length,
+            Channel::Force(m) => st.fiber[m].tendon_force / model.muscles[m].max_isometric_force,
+            Channel::CoordinatePosition(c) => st.q[c],
+            Channel::CoordinateVelocity(c) => st.u[c],
+            Channel::LegLoad(leg) => st.grf[leg].norm() / (model.total_mass * model.gravity.norm()),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Thresholds<T> {
+    pub stance_load: T,
+    pub swing_load: T,
+    pub late_stance: T,
+    pub liftoff: T,
+    pub landing: T,
+}
+
+#[derive(Debug, Clone)]
+pub struct Leg {
+    /// Index into `State::grf` (0 right, 1 left).
+    pub side: usize,
+    pub foot_body: usize,
+    pub base_body: usize,
+    /// SCONE's leg length: summed distances between body origins from foot to upper leg,
+    /// at the model's default pose; position thresholds are in units of it.
+    pub length: f64,
+    pub thresholds: Thresholds<ParamRef>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TermKind {
+    /// gain * [sensor - offset]
+    Muscle,
+    /// [gain * (offset - sensor)]
+    Dof,
+}
+
+#[derive(Debug, Clone)]
+pub struct Term<T> {
+    pub channel: usize,
+    pub gain: T,
+    pub offset: T,
+    pub allow_negative: bool,
+    pub kind: TermKind,
+}
+
+#[derive(Debug, Clone)]
+pub struct Law<T> {
+    pub leg: usize,
+    /// Bit `s` set: active in GaitState `s`.
+    pub mask: u8,
+    pub target: usize,
+    pub delay: T,
+    pub constant: T,
+    pub terms: Vec<Term<T>>,
+}
+
+/// The compiled controller, shared by all rollouts of a scenario.
+#[derive(Debug, Clone)]
+pub struct GaitController {
+    pub legs: Vec<Leg>,
+    pub laws: Vec<Law<ParamRef>>,
+    pub channels: Vec<Channel>,
+    pub minimum_excitation: f64,
+    pub leg_load_delay: f64,
+    /// Upper bound of every delay (s), sizing the sensor histories.
+    pub max_delay: f64,
+    pub symmetric: bool,
+}
+
+struct Ctx<'a> {
+    model: &'a Model,
+    file: &'a str,
+    set: &'a mut ParamSet,
+    auto_std: f64,
+    shared: HashMap<String, ParamRef>,
+}
+
+impl Ctx<'_> {
+    fn value(&mut self, name: &str, field: &str, v: &Value) -> Result<ParamRef, InputError> {
+        let line = Some(v.referenced.line());
+        match &v.value {
+            ParamValue::Number(x) => {
+                if !x.is_finite() {
+                    return Err(InputError::new(self.file, line, field, "must be finite"));
+                }
+                Ok(ParamRef::Fixed(*x))
+            }
+            ParamValue::Text(t) if t.starts_with('$') => self.shared.get(&t[1..]).copied().ok_or_else(|| {
+                InputError::new(self.file, line, field, format!("`{t}` is not declared under `parameters:`"))
+            }),
+            ParamValue::Text(t) => {
+                let d = parse_decl(t, self.auto_std).map_err(|e| InputError::new(self.file, line, field, e))?;
+                Ok(self.set.declare(name, d))
+            }
+        }
+    }
+}
+
+fn side_suffix(side: usize) -> &'static str {
+    if side == 0 { "_r" } else { "_l" }
+}
+
+/// Leg length after SCONE's Leg::MeasureLength, at the default pose.
+fn leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
+    let mut st = State::new(model);
+    crate::dynamics::kinematics(model, &mut st);
+    let origin = |b: usize| body_point(model, &st, b, Vector2::zeros());
+    let mut d = 0.0;
+    let mut b = foot;
+    while b != upper {
+        match model.bodies[b].parent {
+            Some(p) => {
+                d += (origin(b) - origin(p)).norm();
+                b = p;
+            }
+            None => break,
+        }
+    }
+    d
+}
+
+impl GaitController {
+    /// Compile a controller block; free parameters are appended to `set` in file order.
+    pub fn compile(model: &Model, file: &str, spec: &GaitStateSpec, set: &mut ParamSet) -> Result<GaitController, InputError> {
+        let symmetric = spec.symmetric.unwrap_or(true);
+        let mut ctx = Ctx { model, file, set, auto_std: spec.auto_std_factor.unwrap_or(0.1), shared: HashMap::new() };
+        if !(ctx.auto_std > 0.0) {
+            return Err(InputError::new(file, None, "auto_std_factor", "must be positive"));
+        }
+        let minimum_excitation = spec.minimum_excitation.unwrap_or(0.01);
+        if !(0.0..1.0).contains(&minimum_excitation) {
+            return Err(InputError::new(file, None, "minimum_excitation", "must be within [0, 1)"));
+        }
+        let leg_load_delay = spec.leg_load_sensor_delay.unwrap_or(0.0);
+        if !(leg_load_delay >= 0.0) {
+            return Err(InputError::new(file, None, "leg_load_sensor_delay", "must be >= 0"));
+        }
+        for (k, v) in &spec.parameters.0 {
+            let r = ctx.value(&k.value, &format!("parameters.{}", k.value), v)?;
+            ctx.shared.insert(k.value.clone(), r);
+        }
+        let body = |name: &str, field: &str, line: Option<u64>| {
+            model.body_index(name).ok_or_else(|| InputError::new(file, line, field, format!("model {} has no body `{name}`", model.name)))
+        };
+        let foot = spec.foot_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("calcn".into(), None));
+        let upper = spec.upper_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("femur".into(), None));
+        let mut legs = Vec::new();
+        for side in 0..2 {
+            let sfx = side_suffix(side);
+            let foot_body = body(&format!("{}{sfx}", foot.0), "foot_body", foot.1)?;
+            let upper_body = body(&format!("{}{sfx}", upper.0), "upper_body", upper.1)?;
+            let base_body = model.bodies[upper_body].parent.ok_or_else(|| {
+                InputError::new(file, upper.1, "upper_body", format!("`{}{sfx}` has no parent body", upper.0))
+            })?;
+            let prefix = if symmetric { String::new() } else { format!("leg{side}{sfx}.") };
+            let mut th = |name: &str, v: &Option<Value>, default: ParamRef| -> Result<ParamRef, InputError> {
+                match v {
+                    Some(v) => ctx.value(&format!("{prefix}{name}"), name, v),
+                    None => Ok(default),
+                }
+            };
+            let stance_load = th("stance_load_threshold", &spec.stance_load_threshold, ParamRef::Fixed(0.1))?;
+            let thresholds = Thresholds {
+                stance_load,
+                swing_load: th("swing_load_threshold", &spec.swing_load_threshold, stance_load)?,
+                late_stance: th("late_stance_threshold", &spec.late_stance_threshold, ParamRef::Fixed(0.0))?,
+                liftoff: th("liftoff_threshold", &spec.liftoff_threshold, ParamRef::Fixed(-1.0))?,
+                landing: th("landing_threshold", &spec.landing_threshold, ParamRef::Fixed(0.0))?,
+            };
+            legs.push(Leg { side, foot_body, base_body, length: leg_length(model, foot_body, upper_body), thresholds });
+        }
+
+        let clip = spec.reflex_defaults.unwrap_or_default();
+        let mut channels: Vec<Channel> = (0..2).map(Channel::LegLoad).collect();
+        let mut laws = Vec::new();
+        let mut max_delay = leg_load_delay;
+        for (ci, cc) in spec.conditional.iter().enumerate() {
+            let line = Some(cc.states.referenced.line());
+            let mut mask = 0u8;
+            for tok in cc.states.value.split([' ', ',', ';']).filter(|t| !t.is_empty()) {
+                let s = GaitState::parse(tok).ok_or_else(|| InputError::new(file, line, format!("conditional[{ci}].states"),
+                    format!("unknown state `{tok}` (EarlyStance/ES, LateStance/MS, Liftoff/PS, Swing/S, Landing/LP)")))?;
+                mask |= 1 << s as u8;
+            }
+            if mask == 0 {
+                return Err(InputError::new(file, line, format!("conditional[{ci}].states"), "no states given"));
+            }
+            let mask_name: String = (0..5).rev().map(|b| if mask & (1 << b) != 0 { '1' } else { '0' }).collect();
+            for (ri, r) in cc.reflexes.iter().enumerate() {
+                for leg in 0..2 {
+                    let law = compile_law(&mut ctx, &mut channels, r, &clip, leg, symmetric, &mask_name, mask,
+                        &format!("conditional[{ci}].reflexes[{ri}]"))?;
+                    max_delay = max_delay.max(law.delay.upper(ctx.set));
+                    laws.push(law);
+                }
+            }
+        }
+        Ok(GaitController { legs, laws, channels, minimum_excitation, leg_load_delay, max_delay, symmetric })
+    }
+
+    /// Resolve every number for one parameter vector.
+    pub fn params(&self, x: &[f64]) -> ControllerParams {
+        let r = |p: &ParamRef| p.get(x);
+        ControllerParams {
+            thresholds: self.legs.iter().map(|l| {
+                let t = &l.thresholds;
+                Thresholds { stance_load: r(&t.stance_load), swing_load: r(&t.swing_load), late_stance: r(&t.late_stance),
+                    liftoff: r(&t.liftoff), landing: r(&t.landing) }
+            }).collect(),
+            laws: self.laws.iter().map(|l| Law {
+                leg: l.leg, mask: l.mask, target: l.target, delay: r(&l.delay).max(0.0), constant: r(&l.constant),
+                terms: l.terms.iter().map(|t| Term { channel: t.channel, gain: r(&t.gain), offset: r(&t.offset),
+                    allow_negative: t.allow_negative, kind: t.kind }).collect(),
+            }).collect(),
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, clip: &ClipSpec, leg: usize, symmetric: bool,
+    mask_name: &str, mask: u8, field: &str) -> Result<Law<ParamRef>, InputError> {
+    let model = ctx.model;
+    let file = ctx.file;
+    let sfx = side_suffix(leg);
+    let osfx = side_suffix(1 - leg);
+    let tline = Some(r.target.referenced.line());
+    let target_name = format!("{}{sfx}", r.target.value);
+    let target = model.muscle_index(&target_name).ok_or_else(|| InputError::new(file, tline, format!("{field}.target"),
+        format!("model {} has no muscle `{target_name}` (give the name without _r/_l)", model.name)))?;
+    // SCONE: a source ending in `_o` is on the opposite leg.
+    let (src_base, src_sfx) = match &r.source {
+        Some(s) => match s.value.strip_suffix("_o") {
+            Some(b) => (b.to_string(), osfx),
+            None => (s.value.clone(), sfx),
+        },
+        None => (r.target.value.clone(), sfx),
+    };
+    let sline = r.source.as_ref().map(|s| s.referenced.line()).or(tline);
+    let src_muscle = model.muscle_index(&format!("{src_base}{src_sfx}"));
+    let src_coord = model.coordinate_index(&format!("{src_base}{src_sfx}")).or_else(|| model.coordinate_index(&src_base));
+    let side_tag = |n: &str| if symmetric { n.to_string() } else { format!("{n}{sfx}") };
+    let src_tag = match &r.source {
+        Some(s) if s.value != r.target.value => format!("-{}", if symmetric { s.value.clone() } else { format!("{src_base}{src_sfx}") }),
+        _ => String::new(),
+    };
+    let base = format!("S{mask_name}.{}{src_tag}", side_tag(&r.target.value));
+    let value = |ctx: &mut Ctx, key: &str, v: &Option<Value>, default: f64| -> Result<ParamRef, InputError> {
+        match v {
+            Some(v) => ctx.value(&format!("{base}.{key}"), &format!("{field}.{key}"), v),
+            None => Ok(ParamRef::Fixed(default)),
+        }
+    };
+    let mut channel = |c: Channel| -> usize {
+        match channels.iter().position(|x| *x == c) {
+            Some(i) => i,
+            None => {
+                channels.push(c);
+                channels.len() - 1
+            }
+        }
+    };
+    let delay = value(ctx, "delay", &r.delay, 0.0)?;
+    let constant = value(ctx, "C0", &r.c0, 0.0)?;
+    let mut terms = Vec::new();
+    let is_zero = |p: &ParamRef| *p == ParamRef::Fixed(0.0);
+    if let Some(mi) = src_muscle {
+        for (key, what) in [("KP", &r.kp), ("P0", &r.p0)] {
+            if let Some(v) = what {
+                return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
+                    format!("`{key}` belongs to coordinate reflexes; source `{src_base}` is a muscle")));
+            }
+        }
+        let specs = [
+            ("KL", &r.kl, "L0", &r.l0, 1.0, Channel::FiberLength(mi), r.allow_neg_L.or(clip.allow_neg_L).unwrap_or(true)),
+            ("KV", &r.kv, "V0", &r.v0, 0.0, Channel::FiberVelocity(mi), r.allow_neg_V.or(clip.allow_neg_V).unwrap_or(false)),
+            ("KF", &r.kf, "F0", &r.f0, 0.0, Channel::Force(mi), r.allow_neg_F.or(clip.allow_neg_F).unwrap_or(true)),
+        ];
+        for (gk, g, ok, o, odef, ch, neg) in specs {
+            let gain = value(ctx, gk, g, 0.0)?;
+            if is_zero(&gain) {
+                if let Some(v) = o {
+                    return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{ok}"), format!("`{ok}` without `{gk}`")));
+                }
+                continue;
+            }
+            let offset = value(ctx, ok, o, odef)?;
+            terms.push(Term { channel: channel(ch), gain, offset, allow_negative: neg, kind: TermKind::Muscle });
+        }
+    } else if let Some(ci) = src_coord {
+        for (key, what) in [("KL", &r.kl), ("L0", &r.l0), ("KF", &r.kf), ("F0", &r.f0)] {
+            if let Some(v) = what {
+                return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
+                    format!("`{key}` belongs to muscle reflexes; source `{src_base}` is a coordinate")));
+            }
+        }
+        let specs = [
+            ("KP", &r.kp, "P0", &r.p0, Channel::CoordinatePosition(ci), r.allow_neg_P.or(clip.allow_neg_P).unwrap_or(true)),
+            ("KV", &r.kv, "V0", &r.v0, Channel::CoordinateVelocity(ci), r.allow_neg_V.unwrap_or(true)),
+        ];
+        for (gk, g, ok, o, ch, neg) in specs {
+            let gain = value(ctx, gk, g, 0.0)?;
+            let offset = value(ctx, ok, o, 0.0)?;
+            if !is_zero(&gain) {
+                terms.push(Term { channel: channel(ch), gain, offset, allow_negative: neg, kind: TermKind::Dof });
+            }
+        }
+    } else {
+        return Err(InputError::new(file, sline, format!("{field}.source"),
+            format!("`{src_base}` is neither a muscle nor a coordinate of model {}", model.name)));
+    }
+    if let ParamRef::Fixed(d) = delay {
+        if d < 0.0 {
+            return Err(InputError::new(file, r.delay.as_ref().map(|v| v.referenced.line()), format!("{field}.delay"), "must be >= 0"));
+        }
+    }
+    Ok(Law { leg, mask, target, delay, constant, terms })
+}
+
+/// Numbers of one controller instance (one candidate of the optimizer).
+#[derive(Debug, Clone)]
+pub struct ControllerParams {
+    pub thresholds: Vec<Thresholds<f64>>,
+    pub laws: Vec<Law<f64>>,
+}
+
+/// Per-rollout controller memory: sensor histories and leg states.
+#[derive(Debug, Clone)]
+pub struct ControllerState {
+    /// Current state per leg; None until the first update.
+    pub leg_state: [Option<GaitState>; 2],
+    pub leg_load: [f64; 2],
+    /// Foot centre of mass minus reference body centre of mass, x (m).
+    pub sagittal_pos: [f64; 2],
+    /// Number of entries into EarlyStance after the initial state (foot strikes) per leg.
+    pub strikes: [u32; 2],
+    /// Time of the last foot strike per leg.
+    pub last_strike: [f64; 2],
+    history: Vec<f64>,
+    capacity: usize,
+    samples: u64,
+    sample_dt: f64,
+    sum: Vec<f64>,
+}
+
+impl ControllerState {
+    /// `sample_dt` is the control interval: sensors are sampled once per update.
+    pub fn new(model: &Model, c: &GaitController, sample_dt: f64) -> ControllerState {
+        let capacity = (c.max_delay / sample_dt).ceil() as usize + 2;
+        ControllerState {
+            leg_state: [None; 2],
+            leg_load: [0.0; 2],
+            sagittal_pos: [0.0; 2],
+            strikes: [0; 2],
+            last_strike: [f64::NAN; 2],
+            history: vec![0.0; capacity * c.channels.len()],
+            capacity,
+            samples: 0,
+            sample_dt,
+            sum: vec![0.0; model.muscles.len()],
+        }
+    }
+
+    /// Channel value `delay` seconds before the latest sample, linearly interpolated
+    /// between samples; before the first sample, the first sample.
+    #[inline]
+    pub fn delayed(&self, channel: usize, delay: f64) -> f64 {
+        let latest = self.samples - 1;
+        let oldest = self.samples.saturating_sub(self.capacity as u64);
+        let back = (delay / self.sample_dt).max(0.0);
+        let x = latest as f64 - back;
+        let at = |j: u64| self.history[channel * self.capacity + (j % self.capacity as u64) as usize];
+        if x <= oldest as f64 {
+            return at(oldest);
+        }
+        let j0 = x.floor() as u64;
+        let w = x - j0 as f64;
+        if j0 >= latest { at(latest) } else { at(j0) * (1.0 - w) + at(j0 + 1) * w }
+    }
+}
+
+/// One controller update at the current state (forces of `st` already evaluated):
+/// sample sensors, advance the leg state machines, set `st.excitation`.
+pub fn update(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
+    let slot = (cs.samples % cs.capacity as u64) as usize;
+    for (i, ch) in c.channels.iter().enumerate() {
+        cs.history[i * cs.capacity + slot] = ch.read(model, st);
+    }
+    cs.samples += 1;
+    update_leg_states(model, c, p, cs, st);
+    cs.sum.iter_mut().for_each(|s| *s = 0.0);
+    for law in &p.laws {
+        let Some(state) = cs.leg_state[law.leg] else { continue };
+        if law.mask & (1 << state as u8) == 0 {
+            continue;
+        }
+        let mut u = law.constant;
+        for t in &law.terms {
+            let x = cs.delayed(t.channel, law.delay);
+            u += match t.kind {
+                TermKind::Muscle => {
+                    let d = x - t.offset;
+                    t.gain * if t.allow_negative { d } else { d.max(0.0) }
+                }
+                TermKind::Dof => {
+                    let v = t.gain * (t.offset - x);
+                    if t.allow_negative { v } else { v.max(0.0) }
+                }
+            };
+        }
+        cs.sum[law.target] += u;
+    }
+    for (i, s) in cs.sum.iter().enumerate() {
+        // NaN sensors (a diverging rollout) become the minimum, never a NaN excitation.
+        st.excitation[i] = if s.is_nan() { c.minimum_excitation } else { s.clamp(c.minimum_excitation, 1.0) };
+    }
+}
+
+/// SCONE's GaitStateController::UpdateLegStates. In Ong et al.'s terms:
+/// ES -> MS when the foot passes `late_stance` x leg length behind the pelvis;
+/// MS (or ES) -> PS when the other leg takes load in front of this one (it enters ES);
+/// PS -> S when the load drops to `swing_load`; S -> LP when the foot passes `landing`
+/// x leg length in front; LP (or S, in front of the other foot) -> ES when the load
+/// exceeds `stance_load`.
+pub fn update_leg_states(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &State) {
+    let mut stance = [false; 2];
+    let mut swing = [false; 2];
+    let mut late = [false; 2];
+    let mut liftoff = [false; 2];
+    let mut landing = [false; 2];
+    for (i, leg) in c.legs.iter().enumerate() {
+        let th = &p.thresholds[i];
+        let load = cs.delayed(leg.side, c.leg_load_delay);
+        cs.leg_load[i] = load;
+        let foot = body_point(model, st, leg.foot_body, model.bodies[leg.foot_body].com);
+        let base = body_point(model, st, leg.base_body, model.bodies[leg.base_body].com);
+        let pos = foot.x - base.x;
+        cs.sagittal_pos[i] = pos;
+        stance[i] = load > th.stance_load;
+        swing[i] = load <= th.swing_load;
+        late[i] = pos < leg.length * th.late_stance;
+        liftoff[i] = pos < leg.length * th.liftoff;
+        landing[i] = pos > leg.length * th.landing;
+    }
+    use GaitState::*;
+    for i in 0..c.legs.len() {
+        let o = i ^ 1;
+        let pos = cs.sagittal_pos[i];
+        let other_ahead_loaded = stance[o] && pos < cs.sagittal_pos[o];
+        let old = cs.leg_state[i];
+        let new = match old {
+            None => Some(if stance[i] {
+                if other_ahead_loaded { PreSwing } else if late[i] { MidStance } else { EarlyStance }
+            } else if landing[i] {
+                LandingPreparation
+            } else {
+                Swing
+            }),
+            Some(EarlyStance) => Some(if other_ahead_loaded { PreSwing } else if late[i] { MidStance } else { EarlyStance }),
+            Some(MidStance) => Some(if other_ahead_loaded || liftoff[i] { PreSwing } else { MidStance }),
+            Some(PreSwing) => Some(if swing[i] { Swing } else { PreSwing }),
+            Some(Swing) => {
+                let mut s = Swing;
+                if stance[i] && pos > cs.sagittal_pos[o] {
+                    s = EarlyStance;
+                }
+                if !stance[i] && landing[i] {
+                    s = LandingPreparation;
+                }
+                Some(s)
+            }
+            Some(LandingPreparation) => Some(if stance[i] { EarlyStance } else { LandingPreparation }),
+        };
+        if old.is_some() && new == Some(EarlyStance) && old != new {
+            cs.strikes[i] += 1;
+            cs.last_strike[i] = st.time;
+        }
+        cs.leg_state[i] = new;
+    }
+}

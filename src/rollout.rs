@@ -1,0 +1,158 @@
+//! One closed-loop rollout of a scenario for one parameter vector: initial state from the
+//! scenario and its offsets, then the step loop with the reflex controller in the loop.
+//! A fall (centre of mass below `fall_height` of its start) or a diverged state ends it.
+
+use crate::contact::hunt_crossley;
+use crate::control::{self, ControllerState};
+use crate::dynamics::{self, center_of_mass, State};
+use crate::io::push_num;
+use crate::model::{Integrator, Model};
+use crate::scenario::{Scenario, StateVar};
+use crate::simulate;
+
+/// Vertical ground force of a static pose (penetration only, no velocity terms).
+pub fn static_ground_force(model: &Model, st: &mut State) -> f64 {
+    dynamics::kinematics(model, st);
+    model.spheres.iter().map(|s| {
+        let c = st.seg[s.segment].point(&s.pos);
+        let depth = s.radius - (c.y - model.ground_height);
+        hunt_crossley(s.stiffness, s.material.dissipation, depth, 0.0).0
+    }).sum()
+}
+
+/// Set pelvis_ty so the ground carries `load` x body weight (bisection; the force grows
+/// monotonically as the model is lowered).
+pub fn set_ground_load(model: &Model, st: &mut State, load: f64) {
+    let Some(ty) = model.coordinate_index("pelvis_ty") else { return };
+    simulate::place_on_ground(model, st);
+    let target = load * model.total_mass * model.gravity.norm();
+    if target <= 0.0 {
+        return;
+    }
+    let top = st.q[ty];
+    let (mut hi, mut lo) = (top, top - 0.05);
+    st.q[ty] = lo;
+    while static_ground_force(model, st) < target && lo > top - 0.5 {
+        lo -= 0.05;
+        st.q[ty] = lo;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        st.q[ty] = mid;
+        if static_ground_force(model, st) > target { lo = mid } else { hi = mid }
+    }
+    st.q[ty] = 0.5 * (lo + hi);
+}
+
+/// The initial state for parameter vector `x`: file values plus offsets, placed at the
+/// scenario's ground load, fibers in zero-velocity equilibrium.
+pub fn initial_state(sc: &Scenario, x: &[f64]) -> State {
+    let model = &sc.model;
+    let mut st = State::new(model);
+    let init = &sc.initial;
+    for i in 0..model.ndof() {
+        st.q[i] = init.q[i];
+        st.u[i] = init.u[i];
+    }
+    st.activation.copy_from_slice(&init.activation);
+    st.excitation.copy_from_slice(&init.activation);
+    for (v, r) in &init.offsets {
+        match *v {
+            StateVar::Position(i) => st.q[i] += r.get(x),
+            StateVar::Speed(i) => st.u[i] += r.get(x),
+        }
+    }
+    if let Some(load) = init.ground_load {
+        set_ground_load(model, &mut st, load);
+    }
+    dynamics::equilibrate_fibers(model, &mut st);
+    st
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct RolloutSummary {
+    /// Simulated time until the end or the fall (s).
+    pub duration: f64,
+    pub fell: bool,
+    pub fall_time: Option<f64>,
+    /// The state became non-finite or unbounded (counted as a fall).
+    pub diverged: bool,
+    /// Forward displacement of the centre of mass (m).
+    pub distance: f64,
+    pub speed: f64,
+    /// Foot strikes (entries into early stance) over both legs.
+    pub steps: u32,
+    pub initial_com_height: f64,
+    pub integration_steps: u64,
+}
+
+/// Trajectory header: the `simulate` columns, then leg states and excitations.
+pub fn header(model: &Model) -> String {
+    let mut h = simulate::header(model);
+    h.push_str(",state_r,state_l");
+    for m in &model.muscles {
+        h.push_str(&format!(",{}.excitation", m.name));
+    }
+    h
+}
+
+fn row(model: &Model, st: &State, cs: &ControllerState, out: &mut String) {
+    simulate::row_fields(model, st, out);
+    for s in cs.leg_state {
+        out.push(',');
+        push_num(out, s.map(|s| s as i32 as f64).unwrap_or(-1.0));
+    }
+    for e in &st.excitation {
+        out.push(',');
+        push_num(out, *e);
+    }
+    out.push('\n');
+}
+
+/// Run the scenario with parameters `x`. With `table`, a trajectory row is appended every
+/// `every` integration steps (rows are states at their time, forces included).
+pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) -> RolloutSummary {
+    let model: &Model = &sc.model;
+    let sim = &sc.simulation;
+    let cp = sc.controller.params(x);
+    let mut st = initial_state(sc, x);
+    let mut cs = ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64);
+    let com0 = center_of_mass(model, &st);
+    let fall_y = sim.fall_height * com0.y;
+    let nsteps = (sim.duration / sim.step).round() as u64;
+    let mut out = RolloutSummary { initial_com_height: com0.y, ..Default::default() };
+    let semi = model.integrator == Integrator::SemiImplicitEuler;
+    for k in 0..=nsteps {
+        // One evaluation serves the sensors, the output row and (semi-implicit) the step.
+        dynamics::evaluate(model, &mut st, if semi { sim.step } else { 0.0 }, semi);
+        if k % sim.control_every == 0 {
+            control::update(model, &sc.controller, &cp, &mut cs, &mut st);
+        }
+        if let Some((t, every)) = table.as_mut() {
+            if k % *every == 0 || k == nsteps {
+                row(model, &st, &cs, t);
+            }
+        }
+        let com = center_of_mass(model, &st);
+        if st.diverged || !com.y.is_finite() || com.y < fall_y {
+            out.fell = true;
+            out.diverged = st.diverged || !com.y.is_finite();
+            out.fall_time = Some(st.time);
+            break;
+        }
+        out.distance = com.x - com0.x;
+        if k == nsteps {
+            break;
+        }
+        if semi {
+            dynamics::advance_semi_implicit(model, &mut st, sim.step);
+        } else {
+            dynamics::step(model, &mut st, sim.step);
+        }
+        out.integration_steps += 1;
+    }
+    out.duration = st.time;
+    out.speed = if st.time > 0.0 { out.distance / st.time } else { 0.0 };
+    out.steps = cs.strikes[0] + cs.strikes[1];
+    out
+}

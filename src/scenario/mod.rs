@@ -1,0 +1,329 @@
+//! Scenario files: one YAML file names the model, its deficits, the initial state, the
+//! controller and the simulation settings (SCONE's single-file setup). `load` compiles it
+//! into an immutable `Scenario` whose free parameters form one ordered vector.
+
+pub mod ordered;
+pub mod param;
+
+use crate::control::format::GaitStateSpec;
+use crate::control::GaitController;
+use crate::error::{yaml_error, InputError};
+use crate::model::compile::load_model;
+use crate::model::{Integrator, Model};
+use param::{parse_decl, ParamRef, ParamSet, ParamValue};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    pub name: Option<String>,
+    /// Model file, relative to the scenario file.
+    pub model: Spanned<String>,
+    #[serde(default)]
+    pub deficits: Vec<DeficitSpec>,
+    pub initial_state: Option<InitialStateSpec>,
+    pub simulation: SimulationSpec,
+    pub controller: GaitStateSpec,
+}
+
+/// Scale factors on one muscle's parameters (1 = unchanged).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DeficitSpec {
+    /// Muscle name without side (with `side`), or a full name such as `soleus_r`.
+    pub muscle: Spanned<String>,
+    /// `both` (default), `r` or `l`.
+    pub side: Option<Spanned<String>>,
+    pub max_isometric_force: Option<Spanned<f64>>,
+    pub optimal_fiber_length: Option<Spanned<f64>>,
+    pub tendon_slack_length: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialStateSpec {
+    /// STATE.yaml (coordinates, speeds, activations), relative to the scenario file.
+    pub file: Option<Spanned<String>>,
+    /// Free offset added to every state variable not excluded (SCONE's
+    /// initial_state_offset); parameter `<coordinate>.offset` or `<coordinate>_u.offset`.
+    pub offset: Option<Spanned<ParamValue>>,
+    /// Offset for speeds, if different from `offset`.
+    pub speed_offset: Option<Spanned<ParamValue>>,
+    /// `;`-separated patterns with `*` (SCONE's initial_state_offset_exclude); speeds are
+    /// named `<coordinate>_u`.
+    pub offset_exclude: Option<String>,
+    /// Set pelvis_ty so the ground carries this fraction of body weight (SCONE's
+    /// initial_load); absent: keep the file's height.
+    pub ground_load: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    pub duration: Spanned<f64>,
+    pub integrator: Option<Spanned<String>>,
+    pub step: Option<Spanned<f64>>,
+    /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
+    pub control_step: Option<Spanned<f64>>,
+    /// The model has fallen when its centre of mass is below this fraction of its initial height.
+    pub fall_height: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub duration: f64,
+    pub step: f64,
+    pub control_every: u64,
+    pub fall_height: f64,
+}
+
+/// An initial state variable: coordinate value or speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StateVar {
+    Position(usize),
+    Speed(usize),
+}
+
+#[derive(Debug, Clone)]
+pub struct InitialState {
+    pub q: Vec<f64>,
+    pub u: Vec<f64>,
+    pub activation: Vec<f64>,
+    pub offsets: Vec<(StateVar, ParamRef)>,
+    pub ground_load: Option<f64>,
+}
+
+/// A compiled scenario: immutable, shared by all rollouts.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub name: String,
+    pub file: PathBuf,
+    pub model: Arc<Model>,
+    pub params: ParamSet,
+    pub controller: GaitController,
+    pub initial: InitialState,
+    pub simulation: Simulation,
+    /// Every file the scenario was built from (scenario, includes, model, init), for copying
+    /// into result folders.
+    pub sources: Vec<PathBuf>,
+}
+
+fn rel(base: &Path, p: &str) -> PathBuf {
+    let p = Path::new(p);
+    if p.is_absolute() { p.to_path_buf() } else { base.parent().unwrap_or(Path::new(".")).join(p) }
+}
+
+/// `*` matches any run of characters.
+pub fn glob_match(pattern: &str, s: &str) -> bool {
+    match pattern.split_once('*') {
+        None => pattern == s,
+        Some((head, tail)) => {
+            let Some(rest) = s.strip_prefix(head) else { return false };
+            (0..=rest.len()).any(|i| rest.is_char_boundary(i) && glob_match(tail, &rest[i..]))
+        }
+    }
+}
+
+fn read(path: &Path) -> Result<String, InputError> {
+    std::fs::read_to_string(path).map_err(|e| InputError::new(&path.display().to_string(), None, "-", format!("cannot read: {e}")))
+}
+
+/// Apply deficits to a model: factors on F_max, l_opt and l_slack.
+pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -> Result<(), InputError> {
+    for (i, d) in deficits.iter().enumerate() {
+        let line = Some(d.muscle.referenced.line());
+        let side = d.side.as_ref().map(|s| s.value.as_str()).unwrap_or("both");
+        let names: Vec<String> = if model.muscle_index(&d.muscle.value).is_some() {
+            if d.side.is_some() {
+                return Err(InputError::new(file, line, format!("deficits[{i}].side"), "give `side` only with a muscle name without _r/_l"));
+            }
+            vec![d.muscle.value.clone()]
+        } else {
+            match side {
+                "both" => vec![format!("{}_r", d.muscle.value), format!("{}_l", d.muscle.value)],
+                "r" | "l" => vec![format!("{}_{side}", d.muscle.value)],
+                other => return Err(InputError::new(file, d.side.as_ref().map(|s| s.referenced.line()), format!("deficits[{i}].side"),
+                    format!("`{other}`: expected both, r or l"))),
+            }
+        };
+        let factors = [("max_isometric_force", &d.max_isometric_force), ("optimal_fiber_length", &d.optimal_fiber_length),
+            ("tendon_slack_length", &d.tendon_slack_length)];
+        if factors.iter().all(|(_, f)| f.is_none()) {
+            return Err(InputError::new(file, line, format!("deficits[{i}]"), "no factor given (max_isometric_force, optimal_fiber_length, tendon_slack_length)"));
+        }
+        for (k, f) in factors {
+            if let Some(f) = f {
+                if !(f.value > 0.0 && f.value.is_finite()) {
+                    return Err(InputError::new(file, Some(f.referenced.line()), format!("deficits[{i}].{k}"), "factor must be positive"));
+                }
+            }
+        }
+        for n in names {
+            let mi = model.muscle_index(&n).ok_or_else(|| InputError::new(file, line, format!("deficits[{i}].muscle"),
+                format!("model {} has no muscle `{n}`", model.name)))?;
+            let m = &mut model.muscles[mi];
+            if let Some(f) = &d.max_isometric_force { m.max_isometric_force *= f.value; }
+            if let Some(f) = &d.optimal_fiber_length { m.optimal_fiber_length *= f.value; }
+            if let Some(f) = &d.tendon_slack_length { m.tendon_slack_length *= f.value; }
+        }
+    }
+    Ok(())
+}
+
+/// Load and compile a scenario file.
+pub fn load(path: &str) -> Result<Scenario, InputError> {
+    let file = PathBuf::from(path);
+    let text = read(&file)?;
+    let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &e))?;
+    let mut sources = vec![file.clone()];
+
+    let model_path = rel(&file, &sf.model.value);
+    if !model_path.exists() {
+        return Err(InputError::new(path, Some(sf.model.referenced.line()), "model", format!("model file {} not found", model_path.display())));
+    }
+    let mut model = load_model(&model_path.display().to_string())?;
+    sources.push(model_path);
+    apply_deficits(&mut model, path, &sf.deficits)?;
+
+    let sim = &sf.simulation;
+    let duration = sim.duration.value;
+    if !(duration > 0.0 && duration.is_finite()) {
+        return Err(InputError::new(path, Some(sim.duration.referenced.line()), "simulation.duration", "must be positive"));
+    }
+    if let Some(i) = &sim.integrator {
+        model.integrator = match i.value.as_str() {
+            "semi_implicit_euler" => Integrator::SemiImplicitEuler,
+            "rk4" => Integrator::Rk4,
+            o => return Err(InputError::new(path, Some(i.referenced.line()), "simulation.integrator",
+                format!("`{o}`: expected semi_implicit_euler or rk4"))),
+        };
+    }
+    if let Some(s) = &sim.step {
+        if !(s.value > 0.0 && s.value <= 0.02) {
+            return Err(InputError::new(path, Some(s.referenced.line()), "simulation.step", "must be in (0, 0.02] s"));
+        }
+        model.step = s.value;
+    }
+    let control_every = match &sim.control_step {
+        None => 1,
+        Some(c) => {
+            let r = c.value / model.step;
+            if !(r >= 0.999) || (r - r.round()).abs() > 1e-6 {
+                return Err(InputError::new(path, Some(c.referenced.line()), "simulation.control_step",
+                    format!("must be a whole multiple of the integration step {} s", model.step)));
+            }
+            r.round() as u64
+        }
+    };
+    let fall_height = match &sim.fall_height {
+        None => 0.8,
+        Some(f) if f.value > 0.0 && f.value < 1.0 => f.value,
+        Some(f) => return Err(InputError::new(path, Some(f.referenced.line()), "simulation.fall_height", "must be within (0, 1)")),
+    };
+
+    let mut params = ParamSet::default();
+    let n = model.ndof();
+    let mut initial = InitialState {
+        q: model.default_q().iter().take(n).copied().collect(),
+        u: vec![0.0; n],
+        activation: model.muscles.iter().map(|m| m.params.minimum_activation).collect(),
+        offsets: Vec::new(),
+        ground_load: None,
+    };
+    if let Some(is) = &sf.initial_state {
+        if let Some(f) = &is.file {
+            let ip = rel(&file, &f.value);
+            let ips = ip.display().to_string();
+            let st = crate::simulate::load_init(&model, &ips)
+                .map_err(|e| if e.line.is_none() && !ip.exists() {
+                    InputError::new(path, Some(f.referenced.line()), "initial_state.file", format!("{} not found", ips))
+                } else { e })?;
+            initial.q = st.q.iter().take(n).copied().collect();
+            initial.u = st.u.iter().take(n).copied().collect();
+            initial.activation = st.activation.clone();
+            sources.push(ip);
+        }
+        let exclude: Vec<&str> = is.offset_exclude.as_deref().unwrap_or("").split(';').map(str::trim).filter(|s| !s.is_empty()).collect();
+        let decl = |v: &Spanned<ParamValue>, field: &str| -> Result<param::Decl, InputError> {
+            match &v.value {
+                ParamValue::Number(x) => Ok(param::Decl::Fixed(*x)),
+                ParamValue::Text(t) => parse_decl(t, 0.1).map_err(|e| InputError::new(path, Some(v.referenced.line()), field, e)),
+            }
+        };
+        let qd = is.offset.as_ref().map(|v| decl(v, "initial_state.offset")).transpose()?;
+        let ud = match &is.speed_offset {
+            Some(v) => Some(decl(v, "initial_state.speed_offset")?),
+            None => qd,
+        };
+        for (speed, d) in [(false, qd), (true, ud)] {
+            let Some(d) = d else { continue };
+            for (ci, c) in model.coordinates.iter().enumerate() {
+                let name = if speed { format!("{}_u", c.name) } else { c.name.clone() };
+                if exclude.iter().any(|p| glob_match(p, &name)) {
+                    continue;
+                }
+                let r = params.declare(&format!("{name}.offset"), d);
+                if r != ParamRef::Fixed(0.0) {
+                    initial.offsets.push((if speed { StateVar::Speed(ci) } else { StateVar::Position(ci) }, r));
+                }
+            }
+        }
+        if let Some(g) = is.ground_load {
+            if !(0.0..=3.0).contains(&g) || model.coordinate_index("pelvis_ty").is_none() {
+                return Err(InputError::new(path, None, "initial_state.ground_load", "must be within [0, 3] and needs a pelvis_ty coordinate"));
+            }
+            initial.ground_load = Some(g);
+        }
+    }
+
+    // The controller may live in another file (`include:`), relative to this one.
+    let (ctrl_spec, ctrl_file): (GaitStateSpec, PathBuf) = match sf.controller.include.clone() {
+        Some(inc) => {
+            let c = &sf.controller;
+            if c.symmetric.is_some() || !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.0.is_empty() {
+                return Err(InputError::new(path, Some(inc.referenced.line()), "controller.include", "an included controller takes no other keys here"));
+            }
+            let ip = rel(&file, &inc.value);
+            let it = read(&ip).map_err(|_| InputError::new(path, Some(inc.referenced.line()), "controller.include", format!("{} not found", ip.display())))?;
+            let ips = ip.display().to_string();
+            let spec: GaitStateSpec = serde_saphyr::from_str(&it).map_err(|e| yaml_error(&ips, &e))?;
+            if spec.include.is_some() {
+                return Err(InputError::new(&ips, spec.include.as_ref().map(|s| s.referenced.line()), "include", "nested includes are not supported"));
+            }
+            sources.push(ip.clone());
+            (spec, ip)
+        }
+        None => (sf.controller, file.clone()),
+    };
+    let controller = GaitController::compile(&model, &ctrl_file.display().to_string(), &ctrl_spec, &mut params)?;
+
+    let name = sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
+    let step = model.step;
+    Ok(Scenario {
+        name,
+        file,
+        model: Arc::new(model),
+        params,
+        controller,
+        initial,
+        simulation: Simulation { duration, step, control_every, fall_height },
+        sources,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::glob_match;
+    #[test]
+    fn globs() {
+        assert!(glob_match("*_tx", "pelvis_tx"));
+        assert!(glob_match("*_u", "knee_angle_r_u"));
+        assert!(!glob_match("*_u", "knee_angle_r"));
+        assert!(glob_match("pelvis_*", "pelvis_ty"));
+        assert!(glob_match("*", ""));
+        assert!(!glob_match("a*b", "ac"));
+    }
+}
