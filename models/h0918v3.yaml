@@ -254,7 +254,7 @@ muscles:  # H0918v3.hfd point_path_muscle: max_isometric_force, optimal_fiber_le
 contact:  # H0918v3.hfd material default_material and geometry (spheres r = 0.03 m)
   ground_height: 0.0
   material:
-    modulus: 1154696.7359190653  # H0918v3.hfd stiffness = 11006.4 read as E^(2/3) (Simbody's stored form): E = stiffness^1.5; k = 4/3 sqrt(R) E
+    stiffness: 408246.9460911716  # H0918v3.hfd stiffness 11006.4, ground and sphere combined as k1 k2/(k1+k2) = 5503.2, force coefficient (Hyfydy manual) k^1.5
     dissipation: 1.0  # H0918v3.hfd damping
     static_friction: 0.9  # H0918v3.hfd
     dynamic_friction: 0.6  # H0918v3.hfd
@@ -267,11 +267,11 @@ contact:  # H0918v3.hfd material default_material and geometry (spheres r = 0.03
     - {name: toe_l, body: calcn_l, pos: [0.085, -0.015], radius: 0.03}
 
 ligaments:  # H0918v3.hfd joint limits; stiffness model_options.joint_limit_stiffness (N m/rad) unless the joint sets its own
-  - {coordinate: hip_flexion_r, range: [-0.5235987756, 2.0943951024], stiffness: 500.0, damping: 0.0}  # limits z = -30..120 deg; choice: no damping given
-  - {coordinate: knee_angle_r, range: [-2.0943951024, -0.0872664626], stiffness: 114.592, damping: 2.86479}  # limits z = -120..-5 deg
-  - {coordinate: ankle_angle_r, range: [-1.0471975512, 0.436332313], stiffness: 500.0, damping: 0.0}  # limits z = -60..25 deg; choice: no damping given
-  - {coordinate: hip_flexion_l, range: [-0.5235987756, 2.0943951024], stiffness: 500.0, damping: 0.0}  # limits z = -30..120 deg; choice: no damping given
-  - {coordinate: knee_angle_l, range: [-2.0943951024, -0.0872664626], stiffness: 114.592, damping: 2.86479}  # limits z = -120..-5 deg
-  - {coordinate: ankle_angle_l, range: [-1.0471975512, 0.436332313], stiffness: 500.0, damping: 0.0}  # limits z = -60..25 deg; choice: no damping given
+  - {coordinate: hip_flexion_r, range: [-0.5235987756, 2.0943951024], stiffness: 500.0, damping: 0.0, damping_model: proportional}  # limits z = -30..120 deg; choice: no damping given
+  - {coordinate: knee_angle_r, range: [-2.0943951024, -0.0872664626], stiffness: 114.592, damping: 2.86479, damping_model: proportional}  # limits z = -120..-5 deg; Hyfydy joint_force_pnld: -k x (1 + c x_dot)
+  - {coordinate: ankle_angle_r, range: [-1.0471975512, 0.436332313], stiffness: 500.0, damping: 0.0, damping_model: proportional}  # limits z = -60..25 deg; choice: no damping given
+  - {coordinate: hip_flexion_l, range: [-0.5235987756, 2.0943951024], stiffness: 500.0, damping: 0.0, damping_model: proportional}  # limits z = -30..120 deg; choice: no damping given
+  - {coordinate: knee_angle_l, range: [-2.0943951024, -0.0872664626], stiffness: 114.592, damping: 2.86479, damping_model: proportional}  # limits z = -120..-5 deg; Hyfydy joint_force_pnld: -k x (1 + c x_dot)
+  - {coordinate: ankle_angle_l, range: [-1.0471975512, 0.436332313], stiffness: 500.0, damping: 0.0, damping_model: proportional}  # limits z = -60..25 deg; choice: no damping given
 
 head_point: {body: torso, pos: [0.0, 0.3]}  # choice: near the head centre (torso centre-of-mass frame)

@@ -375,9 +375,17 @@ fn ligament_forces(model: &Model, st: &mut State, a: &mut MatN, h: f64) {
         let i = l.coordinate;
         let q = st.q[i];
         let excess = if q > l.range[1] { q - l.range[1] } else if q < l.range[0] { q - l.range[0] } else { continue };
-        let t = -l.stiffness * excess - l.damping * st.u[i];
+        // Effective linear damping: constant, or (Hyfydy) k c |x| so damping grows with the
+        // elastic torque and never pulls the joint into its limit.
+        let (t, c) = if l.proportional_damping {
+            let rate = st.u[i] * excess.signum();
+            let f = (1.0 + l.damping * rate).max(0.0);
+            (-l.stiffness * excess * f, if f > 0.0 { l.stiffness * l.damping * excess.abs() } else { 0.0 })
+        } else {
+            (-l.stiffness * excess - l.damping * st.u[i], l.damping)
+        };
         st.ligament_torque[i] += t;
-        a[(i, i)] += h * l.damping + h * h * l.stiffness;
+        a[(i, i)] += h * c + h * h * l.stiffness;
         st.rhs[i] -= h * l.stiffness * st.u[i];
     }
 }

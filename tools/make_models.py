@@ -431,7 +431,12 @@ def write_h0918(w):
     w("contact:  # %s material default_material and geometry (spheres r = 0.03 m)" % src)
     w("  ground_height: 0.0")
     w("  material:")
-    w("    modulus: %s  # %s stiffness = %s read as E^(2/3) (Simbody's stored form): E = stiffness^1.5; k = 4/3 sqrt(R) E" % (fmt(k ** 1.5), src, fmt(k)))
+    # Hyfydy user manual (hyfydy-doc, "Contact Stiffness Conversion", "Combining Material
+    # Properties"): F = k^1.5 d^1.5 with the sphere radius already inside k, and the two
+    # contacting materials (ground plane and sphere, both default_material) combine as
+    # k1 k2 / (k1 + k2).
+    kc = k * k / (k + k)
+    w("    stiffness: %s  # %s stiffness %s, ground and sphere combined as k1 k2/(k1+k2) = %s, force coefficient (Hyfydy manual) k^1.5" % (fmt(kc ** 1.5), src, fmt(k), fmt(kc)))
     w("    dissipation: %s  # %s damping" % (fmt(num(get(mat, "damping"))), src))
     w("    static_friction: %s  # %s" % (fmt(num(get(mat, "static_friction"))), src))
     w("    dynamic_friction: %s  # %s" % (fmt(num(get(mat, "dynamic_friction"))), src))
@@ -448,7 +453,7 @@ def write_h0918(w):
     for cn, lim, txt, ks, kd in limits:
         stiff = num(ks) if ks else kl
         damp = num(kd) if kd else 0.0
-        w("  - {coordinate: %s, range: %s, stiffness: %s, damping: %s}  # limits z = %s deg%s" % (cn, fmt(lim), fmt(stiff), fmt(damp), txt, "" if kd else "; choice: no damping given"))
+        w("  - {coordinate: %s, range: %s, stiffness: %s, damping: %s, damping_model: proportional}  # limits z = %s deg%s" % (cn, fmt(lim), fmt(stiff), fmt(damp), txt, "; Hyfydy joint_force_pnld: -k x (1 + c x_dot)" if kd else "; choice: no damping given"))
     w()
     w("head_point: {body: torso, pos: [0.0, 0.3]}  # choice: near the head centre (torso centre-of-mass frame)")
     return w

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Cross-check gaitsim's path geometry against OpenSim on gait10dof18musc.
+"""Cross-check gaitsim's path geometry against OpenSim on gait10dof18musc (default) or on
+SCONE's H0918v3 (argument `h0918v3`: models/h0918v3.yaml against scone/H0918v3.osim).
 
 Needs OpenSim's Python package (python3 -m venv venv && venv/bin/pip install opensim) and a
 release build of gaitsim. Not part of CI.
 
-Usage: venv/bin/python tools/opensim_check.py [REFERENCE_DIR]
+Usage: venv/bin/python tools/opensim_check.py [h0918v3] [REFERENCE_DIR]
 Compares muscle-tendon lengths and moment arms at a set of poses and prints the worst
 differences per muscle.
 """
@@ -17,8 +18,13 @@ import tempfile
 import opensim as osim
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-REF = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "..", "shared", "reference")
-OSIM = os.path.join(REF, "opensim", "gait10dof18musc.osim")
+ARGS = sys.argv[1:]
+H0918 = bool(ARGS) and ARGS[0] == "h0918v3"
+if H0918:
+    ARGS = ARGS[1:]
+REF = ARGS[0] if ARGS else os.path.join(ROOT, "..", "shared", "reference")
+OSIM = os.path.join(REF, "scone", "H0918v3.osim") if H0918 else os.path.join(REF, "opensim", "gait10dof18musc.osim")
+MODEL = os.path.join(ROOT, "models", "h0918v3.yaml" if H0918 else "gait10dof18musc.yaml")
 GAITSIM = os.path.join(ROOT, "target", "release", "gaitsim")
 
 POSES = []
@@ -86,7 +92,7 @@ def main():
         f.write(",".join(names) + "\n")
         for p in POSES:
             f.write(",".join(str(p[n]) for n in names) + "\n")
-    subprocess.run([GAITSIM, "geometry", "--model", os.path.join(ROOT, "models", "gait10dof18musc.yaml"),
+    subprocess.run([GAITSIM, "geometry", "--model", MODEL,
                     "--poses", poses_csv, "--out", out_csv, "--force"], check=True)
     ours = list(csv.DictReader(open(out_csv)))
     worst = {}
@@ -110,7 +116,8 @@ def main():
     for name, (dl, dr) in worst.items():
         print("%-14s %14.4f %18.4f" % (name, dl * 1e6, dr * 1e6))
     print("poses: %d" % len(POSES))
-    forward_dynamics_check(tmp)
+    if not H0918:
+        forward_dynamics_check(tmp)
 
 
 if __name__ == "__main__":

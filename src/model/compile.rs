@@ -501,8 +501,16 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         if !(r[0] <= r[1]) {
             return Err(InputError::new(file, line(&l.range), "ligaments.range", "must be [min, max] with min <= max"));
         }
+        let proportional_damping = match &l.damping_model {
+            None => false,
+            Some(m) => match m.value.as_str() {
+                "linear" => false,
+                "proportional" => true,
+                o => return Err(InputError::new(file, line(m), "ligaments.damping_model", format!("`{o}`: expected linear or proportional"))),
+            },
+        };
         ligaments.push(Ligament { coordinate: ci, range: r,
-            stiffness: non_negative(file, &l.stiffness, "ligaments.stiffness")?, damping: l.damping.max(0.0) });
+            stiffness: non_negative(file, &l.stiffness, "ligaments.stiffness")?, damping: l.damping.max(0.0), proportional_damping });
     }
 
     let head_point = match &mf.head_point {

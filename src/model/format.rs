@@ -190,6 +190,9 @@ pub struct LigamentFile {
     pub stiffness: S<f64>,
     #[serde(default)]
     pub damping: f64,
+    /// `linear` (default): -k x - c u beyond the limit (OpenSim CoordinateLimitForce-like);
+    /// `proportional`: -k x (1 + c x_dot), damping scaled by the limit torque (Hyfydy joint limits).
+    pub damping_model: Option<S<String>>,
 }
 
 #[derive(Debug, Deserialize)]

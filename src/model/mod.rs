@@ -167,6 +167,8 @@ pub struct Ligament {
     pub range: [f64; 2],
     pub stiffness: f64,
     pub damping: f64,
+    /// Damping proportional to the elastic torque (Hyfydy) instead of linear.
+    pub proportional_damping: bool,
 }
 
 #[derive(Debug, Clone)]
