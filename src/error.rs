@@ -30,11 +30,25 @@ impl std::error::Error for InputError {}
 
 /// Turn a serde-saphyr error into an InputError. The library's own message already names
 /// the offending key (unknown field, missing field, wrong type); we add file and line.
-pub fn yaml_error(file: &str, err: &serde_saphyr::Error) -> InputError {
-    let line = err.location().map(|l| l.line());
+/// `text` is the file's content: when the message names no field (a bad value), the key
+/// written before the error's column on that line is the field.
+pub fn yaml_error(file: &str, text: &str, err: &serde_saphyr::Error) -> InputError {
+    let loc = err.location();
+    let line = loc.as_ref().map(|l| l.line());
     let msg = err.to_string();
-    let field = extract_field(&msg).unwrap_or_else(|| "-".to_string());
+    let field = extract_field(&msg)
+        .or_else(|| loc.as_ref().and_then(|l| key_before(text, l.line(), l.column())))
+        .unwrap_or_else(|| "-".to_string());
     InputError::new(file, line, field, msg.lines().next().unwrap_or("").to_string())
+}
+
+/// The mapping key that precedes column `col` (1-based) on line `line` (1-based).
+fn key_before(text: &str, line: u64, col: u64) -> Option<String> {
+    let l = text.lines().nth(line.checked_sub(1)? as usize)?;
+    let upto: String = l.chars().take(col.saturating_sub(1) as usize).collect();
+    let colon = upto.rfind(':')?;
+    let key: String = upto[..colon].chars().rev().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '.').collect();
+    if key.is_empty() { None } else { Some(key.chars().rev().collect()) }
 }
 
 fn extract_field(msg: &str) -> Option<String> {

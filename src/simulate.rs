@@ -101,7 +101,7 @@ pub struct InitFile {
 pub fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| InputError::new(path, None, "-", format!("cannot read state file: {e}")))?;
-    let f: InitFile = serde_saphyr::from_str(&text).map_err(|e| crate::error::yaml_error(path, &e))?;
+    let f: InitFile = serde_saphyr::from_str(&text).map_err(|e| crate::error::yaml_error(path, &text, &e))?;
     let mut st = State::new(model);
     for (section, map) in [("coordinates", &f.coordinates), ("speeds", &f.speeds)] {
         for (k, v) in map.iter() {

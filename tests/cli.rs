@@ -41,3 +41,50 @@ fn simulate_writes_columns_and_refuses_to_overwrite() {
     let (ok, _) = gaitsim(&["simulate", "--duration", "0.05", "--lock", "no_such_coordinate", "--out", o, "--force"]);
     assert!(!ok);
 }
+
+fn gaitsim_out(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().expect("binary runs");
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
+}
+
+#[test]
+fn check_lists_the_free_parameters() {
+    let (ok, out, err) = gaitsim_out(&["check", "scenarios/ong2019/healthy_self_selected.yaml"]);
+    assert!(ok, "{err}");
+    assert_eq!(out.lines().last().unwrap(), "parameters: 90");
+    assert!(out.lines().any(|l| l.starts_with("S00011.hamstrings-pelvis_tilt.KP")), "{out}");
+    let (ok, _, err) = gaitsim_out(&["check", "scenarios/no_such.yaml"]);
+    assert!(!ok && err.contains("no_such.yaml") && !err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn evaluate_writes_trajectory_and_summary() {
+    let dir = std::env::temp_dir().join(format!("gaitsim-eval-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let d = dir.to_str().unwrap();
+    let par = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference/scone/H0918GaitRS2Hfd4.par");
+    let mut args = vec!["evaluate", "scenarios/scone/h0918_rs2.yaml", "--out", d];
+    if std::path::Path::new(par).exists() {
+        args.extend(["--par", par]);
+    }
+    let (ok, out, err) = gaitsim_out(&args);
+    assert!(ok, "{err}");
+    assert!(out.contains("speed"), "{out}");
+    let traj = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let header: Vec<&str> = traj.lines().next().unwrap().split(',').collect();
+    for col in ["time", "pelvis_tilt", "state_r", "state_l", "soleus_r.excitation", "tib_ant_l.excitation", "grf_l.y"] {
+        assert!(header.contains(&col), "missing {col}");
+    }
+    let summary = std::fs::read_to_string(dir.join("summary.yaml")).unwrap();
+    for key in ["duration_s:", "fell:", "fall_time_s:", "distance_m:", "speed_m_s:", "steps:"] {
+        assert!(summary.lines().any(|l| l.starts_with(key)), "summary lacks {key}:\n{summary}");
+    }
+    // leg states are the documented codes
+    let si = header.iter().position(|c| *c == "state_r").unwrap();
+    for row in traj.lines().skip(1) {
+        let v: f64 = row.split(',').nth(si).unwrap().parse().unwrap();
+        assert!([0.0, 1.0, 2.0, 3.0, 4.0].contains(&v), "state {v}");
+    }
+    let (ok, _, err) = gaitsim_out(&args);
+    assert!(!ok && err.contains("--force"), "re-running must not overwrite silently: {err}");
+}

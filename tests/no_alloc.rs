@@ -3,14 +3,28 @@
 use gaitsim::dynamics::{step, State};
 use gaitsim::model::compile::load_model;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::Ordering;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Per thread: tests run in parallel threads of one process.
+    static THREAD_ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Allocations made so far by the calling thread.
+struct Allocations;
+impl Allocations {
+    fn load(&self, _: Ordering) -> usize {
+        THREAD_ALLOCATIONS.with(|c| c.get())
+    }
+}
+static ALLOCATIONS: Allocations = Allocations;
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = THREAD_ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -42,4 +56,28 @@ fn stepping_does_not_allocate() {
         assert_eq!(after - before, 0, "{name}: {} allocations in 500 steps", after - before);
         assert!(st.time > 0.4);
     }
+}
+
+#[test]
+fn closed_loop_steps_do_not_allocate() {
+    let sc = gaitsim::scenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    let m = &sc.model;
+    let x = sc.params.means();
+    let p = sc.controller.params(&x);
+    let mut cs = gaitsim::control::ControllerState::new(m, &sc.controller, sc.simulation.step);
+    let mut st = gaitsim::rollout::initial_state(&sc, &x);
+    let h = sc.simulation.step;
+    let mut run = |n: usize, st: &mut State, cs: &mut gaitsim::control::ControllerState| {
+        for _ in 0..n {
+            gaitsim::dynamics::evaluate(m, st, h, true);
+            gaitsim::control::update(m, &sc.controller, &p, cs, st);
+            gaitsim::dynamics::advance_semi_implicit(m, st, h);
+        }
+    };
+    run(10, &mut st, &mut cs);
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    run(300, &mut st, &mut cs);
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert_eq!(after - before, 0, "{} allocations in 300 closed-loop steps", after - before);
+    assert!(cs.leg_state.iter().all(|s| s.is_some()));
 }

@@ -191,6 +191,15 @@ fn leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
 }
 
 impl GaitController {
+    /// Compile a controller block given as YAML text (`file` names it in errors).
+    pub fn from_yaml(model: &Model, file: &str, text: &str, set: &mut ParamSet) -> Result<GaitController, InputError> {
+        let spec: GaitStateSpec = serde_saphyr::from_str(text).map_err(|e| crate::error::yaml_error(file, text, &e))?;
+        if spec.include.is_some() {
+            return Err(InputError::new(file, spec.include.as_ref().map(|s| s.referenced.line()), "include", "include is resolved by scenario files only"));
+        }
+        GaitController::compile(model, file, &spec, set)
+    }
+
     /// Compile a controller block; free parameters are appended to `set` in file order.
     pub fn compile(model: &Model, file: &str, spec: &GaitStateSpec, set: &mut ParamSet) -> Result<GaitController, InputError> {
         let symmetric = spec.symmetric.unwrap_or(true);
@@ -486,65 +495,69 @@ pub fn update(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut 
     }
 }
 
-/// SCONE's GaitStateController::UpdateLegStates. In Ong et al.'s terms:
-/// ES -> MS when the foot passes `late_stance` x leg length behind the pelvis;
-/// MS (or ES) -> PS when the other leg takes load in front of this one (it enters ES);
-/// PS -> S when the load drops to `swing_load`; S -> LP when the foot passes `landing`
-/// x leg length in front; LP (or S, in front of the other foot) -> ES when the load
-/// exceeds `stance_load`.
+/// Sample the state machine's inputs (leg load, foot position) and advance it.
 pub fn update_leg_states(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &State) {
-    let mut stance = [false; 2];
-    let mut swing = [false; 2];
-    let mut late = [false; 2];
-    let mut liftoff = [false; 2];
-    let mut landing = [false; 2];
     for (i, leg) in c.legs.iter().enumerate() {
-        let th = &p.thresholds[i];
-        let load = cs.delayed(leg.side, c.leg_load_delay);
-        cs.leg_load[i] = load;
+        cs.leg_load[i] = cs.delayed(leg.side, c.leg_load_delay);
         let foot = body_point(model, st, leg.foot_body, model.bodies[leg.foot_body].com);
         let base = body_point(model, st, leg.base_body, model.bodies[leg.base_body].com);
-        let pos = foot.x - base.x;
-        cs.sagittal_pos[i] = pos;
-        stance[i] = load > th.stance_load;
-        swing[i] = load <= th.swing_load;
-        late[i] = pos < leg.length * th.late_stance;
-        liftoff[i] = pos < leg.length * th.liftoff;
-        landing[i] = pos > leg.length * th.landing;
+        cs.sagittal_pos[i] = foot.x - base.x;
     }
-    use GaitState::*;
-    for i in 0..c.legs.len() {
-        let o = i ^ 1;
-        let pos = cs.sagittal_pos[i];
-        let other_ahead_loaded = stance[o] && pos < cs.sagittal_pos[o];
-        let old = cs.leg_state[i];
-        let new = match old {
-            None => Some(if stance[i] {
-                if other_ahead_loaded { PreSwing } else if late[i] { MidStance } else { EarlyStance }
-            } else if landing[i] {
-                LandingPreparation
-            } else {
-                Swing
-            }),
-            Some(EarlyStance) => Some(if other_ahead_loaded { PreSwing } else if late[i] { MidStance } else { EarlyStance }),
-            Some(MidStance) => Some(if other_ahead_loaded || liftoff[i] { PreSwing } else { MidStance }),
-            Some(PreSwing) => Some(if swing[i] { Swing } else { PreSwing }),
-            Some(Swing) => {
-                let mut s = Swing;
-                if stance[i] && pos > cs.sagittal_pos[o] {
-                    s = EarlyStance;
-                }
-                if !stance[i] && landing[i] {
-                    s = LandingPreparation;
-                }
-                Some(s)
-            }
-            Some(LandingPreparation) => Some(if stance[i] { EarlyStance } else { LandingPreparation }),
-        };
-        if old.is_some() && new == Some(EarlyStance) && old != new {
+    let lengths = [c.legs[0].length, c.legs[1].length];
+    let new = next_states(cs.leg_state, cs.leg_load, cs.sagittal_pos, &p.thresholds, lengths);
+    for i in 0..2 {
+        if cs.leg_state[i].is_some() && new[i] == Some(GaitState::EarlyStance) && cs.leg_state[i] != new[i] {
             cs.strikes[i] += 1;
             cs.last_strike[i] = st.time;
         }
-        cs.leg_state[i] = new;
     }
+    cs.leg_state = new;
+}
+
+/// SCONE's GaitStateController::UpdateLegStates as a pure function of the two legs'
+/// loads (body weights) and foot positions (foot minus pelvis x, m). In Ong et al.'s terms:
+/// ES -> MS when the foot passes `late_stance` x leg length behind the pelvis;
+/// ES or MS -> PS when the other leg takes load in front of this one (it enters ES);
+/// MS -> PS also when the foot passes `liftoff` x leg length (off by default);
+/// PS -> S when the load drops to `swing_load`; S -> LP when the foot passes `landing`
+/// x leg length in front; LP -> ES (or S -> ES, in front of the other foot) when the load
+/// exceeds `stance_load`. `None` (start-up) resolves from load and position alone.
+pub fn next_states(prev: [Option<GaitState>; 2], load: [f64; 2], pos: [f64; 2], th: &[Thresholds<f64>], leg_length: [f64; 2]) -> [Option<GaitState>; 2] {
+    use GaitState::*;
+    let stance = [load[0] > th[0].stance_load, load[1] > th[1].stance_load];
+    let mut out = prev;
+    for i in 0..2 {
+        let o = i ^ 1;
+        let t = &th[i];
+        let late = pos[i] < leg_length[i] * t.late_stance;
+        let liftoff = pos[i] < leg_length[i] * t.liftoff;
+        let landing = pos[i] > leg_length[i] * t.landing;
+        let swing = load[i] <= t.swing_load;
+        let other_ahead_loaded = stance[o] && pos[i] < pos[o];
+        out[i] = Some(match prev[i] {
+            None => {
+                if stance[i] {
+                    if other_ahead_loaded { PreSwing } else if late { MidStance } else { EarlyStance }
+                } else if landing {
+                    LandingPreparation
+                } else {
+                    Swing
+                }
+            }
+            Some(EarlyStance) => if other_ahead_loaded { PreSwing } else if late { MidStance } else { EarlyStance },
+            Some(MidStance) => if other_ahead_loaded || liftoff { PreSwing } else { MidStance },
+            Some(PreSwing) => if swing { Swing } else { PreSwing },
+            Some(Swing) => {
+                if stance[i] && pos[i] > pos[o] {
+                    EarlyStance
+                } else if !stance[i] && landing {
+                    LandingPreparation
+                } else {
+                    Swing
+                }
+            }
+            Some(LandingPreparation) => if stance[i] { EarlyStance } else { LandingPreparation },
+        });
+    }
+    out
 }

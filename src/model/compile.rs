@@ -28,7 +28,7 @@ pub fn embedded_default_model() -> Model {
 }
 
 pub fn compile_model_str(text: &str, file: &str) -> R<Model> {
-    let mf: ModelFile = serde_saphyr::from_str(text).map_err(|e| yaml_error(file, &e))?;
+    let mf: ModelFile = serde_saphyr::from_str(text).map_err(|e| yaml_error(file, text, &e))?;
     compile(&mf, file)
 }
 

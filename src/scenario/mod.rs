@@ -177,7 +177,7 @@ pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -
 pub fn load(path: &str) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
     let text = read(&file)?;
-    let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &e))?;
+    let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
     let mut sources = vec![file.clone()];
 
     let model_path = rel(&file, &sf.model.value);
@@ -289,7 +289,7 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
             let ip = rel(&file, &inc.value);
             let it = read(&ip).map_err(|_| InputError::new(path, Some(inc.referenced.line()), "controller.include", format!("{} not found", ip.display())))?;
             let ips = ip.display().to_string();
-            let spec: GaitStateSpec = serde_saphyr::from_str(&it).map_err(|e| yaml_error(&ips, &e))?;
+            let spec: GaitStateSpec = serde_saphyr::from_str(&it).map_err(|e| yaml_error(&ips, &it, &e))?;
             if spec.include.is_some() {
                 return Err(InputError::new(&ips, spec.include.as_ref().map(|s| s.referenced.line()), "include", "nested includes are not supported"));
             }

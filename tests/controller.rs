@@ -1,0 +1,195 @@
+//! Reflex controller: state-machine transitions, every law with its delay, clipping, and
+//! delays that do not depend on the sampling interval.
+
+mod common;
+
+use gaitsim::control::{self, next_states, ControllerState, GaitController, GaitState, Thresholds};
+use gaitsim::dynamics::State;
+use gaitsim::scenario::param::ParamSet;
+
+use GaitState::*;
+
+fn th(stance: f64, swing: f64, late: f64, landing: f64) -> Thresholds<f64> {
+    Thresholds { stance_load: stance, swing_load: swing, late_stance: late, liftoff: -1.0, landing }
+}
+
+#[test]
+fn state_machine_walks_through_a_cycle() {
+    let t = [th(0.2, 0.1, 0.0, 0.1), th(0.2, 0.1, 0.0, 0.1)];
+    let len = [0.9, 0.9];
+    // leg 0 lands in front and carries the body; leg 1 is behind, loaded.
+    let mut s = next_states([None, None], [1.0, 0.5], [0.2, -0.3], &t, len);
+    assert_eq!(s, [Some(EarlyStance), Some(PreSwing)], "start-up from load and position");
+    // leg 1 unloads (0.1 is not below swing threshold 0.1? it is equal: <= counts) -> swing
+    s = next_states(s, [1.0, 0.1], [0.15, -0.35], &t, len);
+    assert_eq!(s, [Some(EarlyStance), Some(Swing)]);
+    // foot of leg 0 still ahead of the pelvis: stays ES; passes it: MS
+    s = next_states(s, [1.0, 0.0], [0.01, -0.2], &t, len);
+    assert_eq!(s[0], Some(EarlyStance));
+    s = next_states(s, [1.0, 0.0], [-0.01, 0.0], &t, len);
+    assert_eq!(s[0], Some(MidStance), "ES -> MS when the foot passes behind the pelvis");
+    // swing foot passes landing threshold 0.1 x 0.9 = 0.09 m
+    s = next_states(s, [1.0, 0.0], [-0.1, 0.089], &t, len);
+    assert_eq!(s[1], Some(Swing));
+    s = next_states(s, [1.0, 0.0], [-0.15, 0.091], &t, len);
+    assert_eq!(s[1], Some(LandingPreparation), "S -> LP beyond the landing threshold");
+    // leg 1 touches down in front: it enters ES, and leg 0 in MS goes to PS in the same update
+    s = next_states(s, [0.8, 0.25], [-0.3, 0.3], &t, len);
+    assert_eq!(s, [Some(PreSwing), Some(EarlyStance)], "contralateral ES entry moves MS to PS");
+    // leg 0 stays in PS until its load drops to the swing threshold
+    s = next_states(s, [0.11, 0.9], [-0.3, 0.25], &t, len);
+    assert_eq!(s[0], Some(PreSwing));
+    s = next_states(s, [0.1, 0.9], [-0.3, 0.25], &t, len);
+    assert_eq!(s[0], Some(Swing), "PS -> S when the load drops to the threshold");
+    // a swing leg that is loaded behind the other foot (scuffing) does not enter stance
+    s = next_states(s, [0.3, 0.9], [-0.2, 0.2], &t, len);
+    assert_eq!(s[0], Some(Swing));
+    // LP -> ES needs load above the stance threshold
+    s = next_states([Some(LandingPreparation), Some(MidStance)], [0.2, 0.9], [0.3, -0.1], &t, len);
+    assert_eq!(s[0], Some(LandingPreparation));
+    s = next_states(s, [0.21, 0.9], [0.3, -0.1], &t, len);
+    assert_eq!(s[0], Some(EarlyStance));
+    // start-up without load: landing or swing by position
+    assert_eq!(next_states([None, None], [0.0, 0.0], [0.2, 0.0], &t, len), [Some(LandingPreparation), Some(Swing)]);
+}
+
+const LAWS: &str = r#"
+symmetric: true
+minimum_excitation: 0.01
+conditional:
+  - states: ES MS PS S LP
+    reflexes:
+      - {target: vasti, delay: 0.010, KL: 2.0, L0: 0.5}
+      - {target: soleus, delay: 0.020, KV: 1.5}
+      - {target: gastroc, delay: 0.010, KF: 0.7, C0: 0.05}
+      - {target: tib_ant, source: soleus, delay: 0.040, KF: -1.0, C0: 0.6}
+      - {target: hamstrings, source: pelvis_tilt, delay: 0.005, KP: 2.0, KV: 0.5, P0: -0.1}
+      - {target: iliopsoas, C0: 0.3}
+      - {target: rect_fem, delay: 0.010, KL: 1.0, L0: 1.5, allow_neg_L: true, C0: 0.8}
+"#;
+
+/// Drive the controller with linear ramps of every sensor, sampled every `dt`, and compare
+/// each muscle's excitation with its law evaluated at t - delay.
+fn check_laws(dt: f64) {
+    let model = common::model("ong2019");
+    let mut set = ParamSet::default();
+    let c = GaitController::from_yaml(&model, "laws.yaml", LAWS, &mut set).unwrap();
+    assert!(set.is_empty(), "only fixed values");
+    let p = c.params(&[]);
+    let mut cs = ControllerState::new(&model, &c, dt);
+    let mut st = State::new(&model);
+    let m = |n: &str| model.muscle_index(n).unwrap();
+    let (vas, sol, gas, ta, ham, ilp, rf) = (m("vasti_r"), m("soleus_r"), m("gastroc_r"), m("tib_ant_r"), m("hamstrings_r"), m("iliopsoas_r"), m("rect_fem_r"));
+    let tilt = model.coordinate_index("pelvis_tilt").unwrap();
+    let lopt = |i: usize| model.muscles[i].optimal_fiber_length;
+    let fmax = |i: usize| model.muscles[i].max_isometric_force;
+    // sensor signals (normalised units) as functions of time
+    let l_vas = |t: f64| 0.4 + 2.0 * t;
+    let v_sol = |t: f64| -0.2 + 3.0 * t;
+    let f_gas = |t: f64| 0.1 + 1.5 * t;
+    let f_sol = |t: f64| 0.05 + 2.5 * t;
+    let q_tilt = |t: f64| 0.1 - 1.0 * t;
+    let u_tilt = |t: f64| -0.3 + 0.5 * t;
+    let l_rf = |t: f64| 1.2 + 1.0 * t;
+    let n = (0.3 / dt).round() as usize;
+    for k in 0..=n {
+        let t = k as f64 * dt;
+        st.time = t;
+        st.fiber_length[vas] = l_vas(t) * lopt(vas);
+        st.fiber[sol].fiber_velocity = v_sol(t) * lopt(sol);
+        st.fiber[gas].tendon_force = f_gas(t) * fmax(gas);
+        st.fiber[sol].tendon_force = f_sol(t) * fmax(sol);
+        st.q[tilt] = q_tilt(t);
+        st.u[tilt] = u_tilt(t);
+        st.fiber_length[rf] = l_rf(t) * lopt(rf);
+        control::update(&model, &c, &p, &mut cs, &mut st);
+        if t < 0.05 {
+            continue; // histories not yet longer than the longest delay
+        }
+        let clamp = |u: f64| u.clamp(0.01, 1.0);
+        let expect = [
+            (vas, clamp(2.0 * (l_vas(t - 0.010) - 0.5)), "vasti length law"),
+            (sol, clamp(1.5 * v_sol(t - 0.020).max(0.0)), "soleus velocity law (clipped)"),
+            (gas, clamp(0.05 + 0.7 * f_gas(t - 0.010)), "gastroc force law"),
+            (ta, clamp(0.6 - 1.0 * f_sol(t - 0.040)), "soleus -> tib_ant force law"),
+            (ham, clamp(2.0 * (-0.1 - q_tilt(t - 0.005)) + 0.5 * (0.0 - u_tilt(t - 0.005))), "pelvis PD law"),
+            (ilp, 0.3, "constant"),
+            (rf, clamp(0.8 + 1.0 * (l_rf(t - 0.010) - 1.5)), "length law allowed negative"),
+        ];
+        for (i, e, what) in expect {
+            assert!((st.excitation[i] - e).abs() < 1e-9, "dt {dt}, t {t:.3}: {what}: {} vs {e}", st.excitation[i]);
+        }
+        // the left leg has its own laws reading left sensors, which stay at rest
+        assert_eq!(st.excitation[m("iliopsoas_l")], 0.3);
+    }
+}
+
+#[test]
+fn every_law_uses_its_own_delay() {
+    check_laws(0.001);
+}
+
+#[test]
+fn delays_do_not_depend_on_the_sampling_interval() {
+    // 3 ms and 7 ms do not divide the delays: interpolation between samples must still
+    // give the signal at exactly t - delay.
+    check_laws(0.003);
+    check_laws(0.007);
+}
+
+#[test]
+fn length_and_force_terms_clip_at_zero_when_asked() {
+    let model = common::model("ong2019");
+    let yaml = "reflex_defaults: {allow_neg_L: false}\nconditional:\n  - states: ES MS PS S LP\n    reflexes:\n      - {target: vasti, KL: 1.0, L0: 2.0, C0: 0.5}\n";
+    let mut set = ParamSet::default();
+    let c = GaitController::from_yaml(&model, "clip.yaml", yaml, &mut set).unwrap();
+    let p = c.params(&[]);
+    let mut cs = ControllerState::new(&model, &c, 0.001);
+    let mut st = State::new(&model);
+    control::update(&model, &c, &p, &mut cs, &mut st);
+    // fiber length ~1 l_opt is below L0 = 2: the clipped law adds nothing
+    assert_eq!(st.excitation[model.muscle_index("vasti_r").unwrap()], 0.5);
+    let yaml_neg = yaml.replace("reflex_defaults: {allow_neg_L: false}\n", "");
+    let c = GaitController::from_yaml(&model, "clip.yaml", &yaml_neg, &mut set).unwrap();
+    let mut cs = ControllerState::new(&model, &c, 0.001);
+    control::update(&model, &c, &c.params(&[]), &mut cs, &mut st);
+    assert!(st.excitation[model.muscle_index("vasti_r").unwrap()] < 0.5, "SCONE default: length term may be negative");
+}
+
+#[test]
+fn per_leg_parameters_double_the_controller() {
+    let model = common::model("ong2019");
+    let yaml = "symmetric: SYM\nstance_load_threshold: \"~0.2<0,1>\"\nconditional:\n  - states: ES MS\n    reflexes:\n      - {target: soleus, KF: \"~1.2<0,10>\"}\n      - {target: tib_ant, source: soleus, KF: \"~-0.3<-2,0>\"}\n";
+    let names = |sym: &str| {
+        let mut set = ParamSet::default();
+        GaitController::from_yaml(&model, "c.yaml", &yaml.replace("SYM", sym), &mut set).unwrap();
+        set.params.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
+    };
+    assert_eq!(names("true"), ["stance_load_threshold", "S00011.soleus.KF", "S00011.tib_ant-soleus.KF"]);
+    assert_eq!(names("false"), ["leg0_r.stance_load_threshold", "leg1_l.stance_load_threshold", "S00011.soleus_r.KF",
+        "S00011.soleus_l.KF", "S00011.tib_ant_r-soleus_r.KF", "S00011.tib_ant_l-soleus_l.KF"]);
+}
+
+#[test]
+fn leg_length_follows_scone() {
+    // SCONE sums body-origin distances from the foot up to the femur: for gait10dof18musc
+    // calcn -> talus -> tibia -> femur at the default pose.
+    let model = common::model("ong2019");
+    let mut set = ParamSet::default();
+    let c = GaitController::from_yaml(&model, "c.yaml", "conditional: []\n", &mut set).unwrap();
+    // expected from the model file: knee translation splines at 0 (x -0.0031..-0.005227,
+    // y -0.3966..-0.395264 around 0 rad), ankle 0.43 below the knee, talus -> calcn offset
+    // (-0.04877, -0.04195) in gait10dof18musc.osim
+    let st = State::new(&model);
+    let femur = model.body_index("femur_r").unwrap();
+    let calcn = model.body_index("calcn_r").unwrap();
+    let direct = (gaitsim::dynamics::body_point(&model, &st, calcn, nalgebra::Vector2::zeros())
+        - gaitsim::dynamics::body_point(&model, &st, femur, nalgebra::Vector2::zeros())).norm();
+    let knee = (0.0040f64.powi(2) + 0.3960f64.powi(2)).sqrt();
+    let expected = knee + 0.43 + (0.04877f64.powi(2) + 0.04195f64.powi(2)).sqrt();
+    for leg in &c.legs {
+        assert!((leg.length - expected).abs() < 2e-3, "leg length {} vs {expected}", leg.length);
+        assert!(leg.length >= direct, "a path along the chain is never shorter than the straight line");
+    }
+    assert!((c.legs[0].length - c.legs[1].length).abs() < 1e-12);
+}

@@ -1,0 +1,203 @@
+//! Scenario files and SCONE parameter files: what loads, what is refused (with file, line
+//! and field), and that a .par file survives a write/read round trip.
+
+mod common;
+
+use gaitsim::io::par::{format_par, parse_par, values_from_par};
+use gaitsim::rollout::{initial_state, rollout, static_ground_force};
+use gaitsim::scenario::{self, param::ParamSet};
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scenario_path(rel: &str) -> String {
+    root().join(rel).display().to_string()
+}
+
+/// Write `text` as a scenario next to the shipped ones (so relative paths resolve) and load it.
+fn load_text(name: &str, text: &str) -> Result<scenario::Scenario, gaitsim::error::InputError> {
+    let dir = std::env::temp_dir().join(format!("gaitsim-scen-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("s.yaml");
+    let text = text.replace("ROOT", &root().display().to_string());
+    std::fs::write(&p, text).unwrap();
+    scenario::load(p.to_str().unwrap())
+}
+
+const GOOD: &str = "model: ROOT/models/ong2019.yaml
+initial_state:
+  file: ROOT/scenarios/scone/init/InitStateH0918Gait10ActA.yaml
+  ground_load: 0.5
+simulation:
+  duration: 1
+controller:
+  stance_load_threshold: \"~0.2<0.01,1>\"
+  conditional:
+    - states: ES MS
+      reflexes:
+        - {target: soleus, KF: \"~1.2<0,10>\", delay: 0.02}
+";
+
+#[test]
+fn the_shipped_scenarios_have_the_documented_parameters() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    assert_eq!(sc.params.len(), 90, "Ong 2019: 90 design variables");
+    let init = sc.params.params.iter().filter(|p| p.name.ends_with(".offset")).count();
+    assert_eq!(init, 16, "7 angles, 7 angular velocities, pelvis forward and vertical velocity");
+
+    // SCONE's tutorial: the published .par names every parameter, in the same order.
+    let sc = scenario::load(&scenario_path("scenarios/scone/h0918_rs2.yaml")).unwrap();
+    let par = root().join("../shared/reference/scone/H0918GaitRS2Hfd4.par");
+    if let Ok(text) = std::fs::read_to_string(&par) {
+        let entries = parse_par("H0918GaitRS2Hfd4.par", &text).unwrap();
+        let names: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
+        let ours: Vec<&str> = sc.params.params.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ours);
+        let (x, missing) = values_from_par("p", &entries, &sc.params).unwrap();
+        assert!(missing.is_empty());
+        assert_eq!(x[sc.params.index_of("S00011.vasti.KF").unwrap()], 0.82139952);
+    } else {
+        assert_eq!(sc.params.len(), 53);
+    }
+}
+
+#[test]
+fn par_files_round_trip() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    let n = sc.params.len();
+    // awkward values: many digits, tiny, negative, integral
+    let best: Vec<f64> = (0..n).map(|i| {
+        let p = &sc.params.params[i];
+        (p.mean + p.std * ((i as f64 * 0.731).sin() / 3.0)).clamp(p.min, p.max)
+    }).collect();
+    let mean: Vec<f64> = (0..n).map(|i| 1.0 / (i as f64 + 3.0)).collect();
+    let std: Vec<f64> = (0..n).map(|i| 1e-7 * (i + 1) as f64).collect();
+    let text = format_par(&sc.params, &best, &mean, &std);
+    let entries = parse_par("rt.par", &text).unwrap();
+    assert_eq!(entries.len(), n);
+    for (i, e) in entries.iter().enumerate() {
+        assert_eq!(e.name, sc.params.params[i].name);
+        assert_eq!(e.best.to_bits(), best[i].to_bits(), "{}", e.name);
+        assert_eq!(e.mean.unwrap().to_bits(), mean[i].to_bits());
+        assert_eq!(e.std.unwrap().to_bits(), std[i].to_bits());
+    }
+    let (x, missing) = values_from_par("rt.par", &entries, &sc.params).unwrap();
+    assert!(missing.is_empty());
+    assert_eq!(x, best);
+    // atomic write and read back from disk
+    let dir = std::env::temp_dir().join(format!("gaitsim-par-{}", std::process::id()));
+    let p = dir.join("best.par");
+    gaitsim::io::par::write_par(&p, &sc.params, &best, &mean, &std).unwrap();
+    let back = gaitsim::io::par::read_par(p.to_str().unwrap()).unwrap();
+    assert_eq!(back, entries);
+}
+
+#[test]
+fn bad_par_files_name_line_and_parameter() {
+    let sc = load_text("par", GOOD).unwrap();
+    let e = parse_par("x.par", "stance_load_threshold 0.2 0.2 0.01\nS00011.soleus.KF abc\n").unwrap_err();
+    assert_eq!((e.line, e.field.as_str()), (Some(2), "S00011.soleus.KF"), "{e}");
+    let e = parse_par("x.par", "a 1\na 2\n").unwrap_err();
+    assert_eq!(e.line, Some(2), "{e}");
+    let entries = parse_par("x.par", "stance_load_threshold 0.2\nS00011.gastroc.KF 1\n").unwrap();
+    let e = values_from_par("x.par", &entries, &sc.params).unwrap_err();
+    assert_eq!((e.line, e.field.as_str()), (Some(2), "S00011.gastroc.KF"), "{e}");
+    let entries = parse_par("x.par", "S00011.soleus.KF 11\n").unwrap();
+    let e = values_from_par("x.par", &entries, &sc.params).unwrap_err();
+    assert!(e.message.contains("outside"), "{e}");
+    // a partial file keeps the declared means and reports which
+    let entries = parse_par("x.par", "S00011.soleus.KF 2.5\n").unwrap();
+    let (x, missing) = values_from_par("x.par", &entries, &sc.params).unwrap();
+    assert_eq!(missing, ["stance_load_threshold"]);
+    assert_eq!(x, [0.2, 2.5]);
+}
+
+/// Every bad file is refused with the file, the line and the field.
+#[test]
+fn bad_scenarios_are_refused_with_file_line_and_field() {
+    let cases: Vec<(&str, String, u64, &str)> = vec![
+        ("unknown_key", GOOD.replace("  duration: 1\n", "  duration: 1\n  durration: 2\n"), 7, "durration"),
+        ("bad_type", GOOD.replace("duration: 1", "duration: long"), 6, "duration"),
+        ("bad_muscle", GOOD.replace("target: soleus", "target: solues"), 12, "target"),
+        ("bad_state", GOOD.replace("states: ES MS", "states: ES Stance"), 10, "states"),
+        ("bad_decl", GOOD.replace("~1.2<0,10>", "~12<0,10>"), 12, "KF"),
+        ("bad_bounds", GOOD.replace("~1.2<0,10>", "~1.2<0,10"), 12, "KF"),
+        ("dof_gain_on_muscle", GOOD.replace("KF: \"~1.2<0,10>\"", "KP: 1.0"), 12, "KP"),
+        ("missing_model", GOOD.replace("models/ong2019.yaml", "models/nope.yaml"), 1, "model"),
+        ("bad_control_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  control_step: 0.003\n"), 7, "control_step"),
+        ("bad_deficit", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: both, max_isometric_force: -1}\ninitial_state:"), 3, "max_isometric_force"),
+        ("bad_deficit_muscle", GOOD.replace("initial_state:", "deficits:\n  - {muscle: solues, max_isometric_force: 0.5}\ninitial_state:"), 3, "muscle"),
+        ("unknown_shared", GOOD.replace("delay: 0.02", "delay: $nope"), 12, "delay"),
+    ];
+    for (name, text, line, field) in cases {
+        let e = match load_text(name, &text) {
+            Ok(_) => panic!("{name}: accepted"),
+            Err(e) => e,
+        };
+        let msg = e.to_string();
+        assert!(e.file.ends_with("s.yaml"), "{name}: file {msg}");
+        assert_eq!(e.line, Some(line), "{name}: {msg}");
+        assert!(e.field.contains(field), "{name}: field `{}` in {msg}", e.field);
+    }
+    // a missing include names the including file and line
+    let text = GOOD.replace("controller:\n  stance_load_threshold: \"~0.2<0.01,1>\"\n", "controller:\n  include: nowhere.yaml\nunused:\n");
+    let text = text.split("unused:").next().unwrap().to_string();
+    let e = load_text("include", &text).unwrap_err();
+    assert!(e.field.contains("include") && e.line == Some(8), "{e}");
+}
+
+#[test]
+fn deficits_scale_the_named_muscles() {
+    let text = GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: both, max_isometric_force: 0.25}\n  - {muscle: gastroc_l, optimal_fiber_length: 0.7}\ninitial_state:");
+    let sc = load_text("deficit", &text).unwrap();
+    let base = common::model("ong2019");
+    let m = |model: &gaitsim::model::Model, n: &str| model.muscles[model.muscle_index(n).unwrap()].clone();
+    for s in ["soleus_r", "soleus_l"] {
+        assert_eq!(m(&sc.model, s).max_isometric_force, 0.25 * m(&base, s).max_isometric_force);
+    }
+    assert_eq!(m(&sc.model, "gastroc_l").optimal_fiber_length, 0.7 * m(&base, "gastroc_l").optimal_fiber_length);
+    assert_eq!(m(&sc.model, "gastroc_r").optimal_fiber_length, m(&base, "gastroc_r").optimal_fiber_length);
+    assert_eq!(m(&sc.model, "soleus_r").optimal_fiber_length, m(&base, "soleus_r").optimal_fiber_length);
+}
+
+#[test]
+fn initial_state_carries_the_requested_ground_load() {
+    for load in [0.5, 1.0] {
+        let sc = load_text(&format!("load{load}"), &GOOD.replace("ground_load: 0.5", &format!("ground_load: {load}"))).unwrap();
+        let mut st = initial_state(&sc, &sc.params.means());
+        let bw = sc.model.total_mass * sc.model.gravity.norm();
+        let f = static_ground_force(&sc.model, &mut st);
+        assert!((f / bw - load).abs() < 1e-6, "ground carries {} BW, asked {load}", f / bw);
+    }
+}
+
+#[test]
+fn offsets_move_the_initial_state() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    let mut x = sc.params.means();
+    let knee = sc.params.index_of("knee_angle_r.offset").unwrap();
+    let vx = sc.params.index_of("pelvis_tx_u.offset").unwrap();
+    let a = initial_state(&sc, &x);
+    x[knee] = 0.1;
+    x[vx] = -0.2;
+    let b = initial_state(&sc, &x);
+    let k = sc.model.coordinate_index("knee_angle_r").unwrap();
+    let t = sc.model.coordinate_index("pelvis_tx").unwrap();
+    assert!((b.q[k] - a.q[k] - 0.1).abs() < 1e-12);
+    assert!((b.u[t] - a.u[t] + 0.2).abs() < 1e-12);
+}
+
+#[test]
+fn rollouts_are_deterministic_and_report_falls() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    let x = sc.params.means();
+    let a = rollout(&sc, &x, None);
+    let b = rollout(&sc, &x, None);
+    assert_eq!(a.duration.to_bits(), b.duration.to_bits());
+    assert_eq!(a.distance.to_bits(), b.distance.to_bits());
+    // the untuned controller does not walk 30 s: the fall is detected, not simulated through
+    assert!(a.fell && a.fall_time.is_some() && a.duration < 30.0);
+    let _ = ParamSet::default();
+}
