@@ -188,6 +188,8 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             println!("model: {} ({} dof, {} muscles, {} contact spheres)", m.name, m.ndof(), m.muscles.len(), m.spheres.len());
             println!("controller: {} laws on {} sensor channels, {}, max delay {} s", sc.controller.laws.len(),
                 sc.controller.channels.len(), if sc.controller.symmetric { "symmetric" } else { "per-leg parameters" }, sc.controller.max_delay);
+            println!("legs: foot {} and {}, reference {}, leg length {:.4} m", m.bodies[sc.controller.legs[0].foot_body].name,
+                m.bodies[sc.controller.legs[1].foot_body].name, m.bodies[sc.controller.legs[0].base_body].name, sc.controller.legs[0].length);
             println!("simulation: {} s, step {} s, control every {} step(s)", sc.simulation.duration, sc.simulation.step, sc.simulation.control_every);
             let w = sc.params.params.iter().map(|p| p.name.len()).max().unwrap_or(4).max(4);
             println!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
