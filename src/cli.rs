@@ -176,6 +176,20 @@ pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Str
     y.push_str(&format!("initial_com_height_m: {}\n", s.initial_com_height));
     y.push_str(&format!("integration_step_s: {}\n", sc.simulation.step));
     y.push_str(&format!("integration_steps: {}\n", s.integration_steps));
+    let t = &s.terms;
+    let o = &sc.objective;
+    y.push_str("objective:\n");
+    y.push_str(&format!("  J: {}\n", t.total));
+    y.push_str(&format!("  cost_of_transport: {{value: {}, weight: {}, unit: J/(kg m)}}\n", t.cost_of_transport, o.w_cot));
+    y.push_str(&format!("  speed: {{value: {}, weight: {}}}\n", t.speed, o.w_speed));
+    y.push_str(&format!("  ligament_injury: {{value: {}, weight: {}, unit: N^2 m^2 s}}\n", t.ligament_injury, o.w_injury));
+    y.push_str(&format!("  head_acceleration: {{value: {}, weight: {}, unit: m^2/s^3}}\n", t.head_acceleration, o.w_head));
+    if o.w_effort > 0.0 {
+        y.push_str(&format!("  effort: {{value: {}, weight: {}}}\n", t.effort, o.w_effort));
+    }
+    y.push_str(&format!("  metabolic_energy_J: {}\n", t.metabolic_energy));
+    let sp: Vec<String> = t.step_speeds.iter().map(|v| format!("{v:.4}")).collect();
+    y.push_str(&format!("  step_speeds_m_s: [{}]\n", sp.join(", ")));
     y
 }
 
@@ -227,6 +241,9 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             }
             println!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
                 wall, s.duration / wall.max(1e-9));
+            let t = &s.terms;
+            println!("J {:.4} = cot {:.4} + {} x speed {:.4} + {} x injury {:.4} + {} x head {:.4}", t.total, t.cost_of_transport,
+                sc.objective.w_speed, t.speed, sc.objective.w_injury, t.ligament_injury, sc.objective.w_head, t.head_acceleration);
             println!("wrote {} and {}", traj.display(), summ.display());
             Ok(())
         }

@@ -620,3 +620,18 @@ pub fn body_point(model: &Model, st: &State, body: usize, local: Vector2<f64>) -
     let b = &model.bodies[body];
     st.seg[b.segment].point(&(b.origin + rot(b.angle) * local))
 }
+
+/// Acceleration of a material point (given in the frame of segment `seg`) from the
+/// accelerations of the last evaluation: a = bias + J u' + alpha x r - omega^2 r.
+pub fn point_acceleration(model: &Model, st: &State, seg: usize, local: &Vector2<f64>) -> Vector2<f64> {
+    let k = &st.seg[seg];
+    let p = k.point(local);
+    let r = p - k.origin;
+    let mut a = k.bias;
+    let mut alpha = 0.0;
+    for &j in &model.segments[seg].dependencies {
+        a += Vector2::new(k.jx[j], k.jy[j]) * st.udot[j];
+        alpha += k.jt[j] * st.udot[j];
+    }
+    a + alpha * perp(r) - k.omega * k.omega * r
+}

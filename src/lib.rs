@@ -8,6 +8,8 @@ pub mod error;
 pub mod io;
 pub mod model;
 pub mod muscle;
+pub mod objective;
+pub mod optim;
 pub mod rollout;
 pub mod scenario;
 pub mod simulate;

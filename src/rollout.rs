@@ -8,6 +8,7 @@ use crate::dynamics::{self, center_of_mass, State};
 use crate::io::push_num;
 use crate::model::{Integrator, Model};
 use crate::scenario::{Scenario, StateVar};
+use crate::objective::{Measures, Terms};
 use crate::simulate;
 
 /// Vertical ground force of a static pose (penetration only, no velocity terms).
@@ -84,6 +85,8 @@ pub struct RolloutSummary {
     pub steps: u32,
     pub initial_com_height: f64,
     pub integration_steps: u64,
+    /// Objective terms and J.
+    pub terms: Terms,
 }
 
 /// Trajectory header: the `simulate` columns, then leg states and excitations.
@@ -122,6 +125,11 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     let nsteps = (sim.duration / sim.step).round() as u64;
     let mut out = RolloutSummary { initial_com_height: com0.y, ..Default::default() };
     let semi = model.integrator == Integrator::SemiImplicitEuler;
+    let obj = &sc.objective;
+    let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
+    measures.strikes.push((0.0, com0.x));
+    let mut strikes_seen = 0;
+    let mut end = (0.0, com0.x);
     for k in 0..=nsteps {
         // One evaluation serves the sensors, the output row and (semi-implicit) the step.
         dynamics::evaluate(model, &mut st, if semi { sim.step } else { 0.0 }, semi);
@@ -141,9 +149,16 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
             break;
         }
         out.distance = com.x - com0.x;
+        end = (st.time, com.x);
+        let strikes = cs.strikes[0] + cs.strikes[1];
+        if strikes != strikes_seen {
+            strikes_seen = strikes;
+            measures.strikes.push((st.time, com.x));
+        }
         if k == nsteps {
             break;
         }
+        measures.accumulate(model, obj, &st, sim.step);
         if semi {
             dynamics::advance_semi_implicit(model, &mut st, sim.step);
         } else {
@@ -154,5 +169,10 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     out.duration = st.time;
     out.speed = if st.time > 0.0 { out.distance / st.time } else { 0.0 };
     out.steps = cs.strikes[0] + cs.strikes[1];
+    out.terms = obj.terms(model, &measures, end, out.duration, sim.duration, out.fell);
+    if out.diverged {
+        // a diverged state says nothing about effort: score it as a fall at once
+        out.terms.total = out.terms.total.max(obj.w_speed);
+    }
     out
 }

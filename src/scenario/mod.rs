@@ -7,6 +7,7 @@ pub mod param;
 
 use crate::control::format::GaitStateSpec;
 use crate::control::GaitController;
+use crate::objective::{Objective, ObjectiveSpec};
 use crate::error::{yaml_error, InputError};
 use crate::model::compile::load_model;
 use crate::model::{Integrator, Model};
@@ -27,6 +28,26 @@ pub struct ScenarioFile {
     pub initial_state: Option<InitialStateSpec>,
     pub simulation: SimulationSpec,
     pub controller: GaitStateSpec,
+    #[serde(default)]
+    pub objective: ObjectiveSpec,
+    pub optimizer: Option<OptimizerSpec>,
+}
+
+/// CMA-ES and protocol settings; command-line options override them.
+#[derive(Debug, Deserialize, Default, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizerSpec {
+    pub lambda: Option<usize>,
+    pub mu: Option<usize>,
+    /// Parallel optimizations per set.
+    pub runs: Option<usize>,
+    /// Generations per set.
+    pub max_generations: Option<usize>,
+    /// Maximum number of sets.
+    pub max_sets: Option<usize>,
+    /// A set must improve the previous set's best by more than this fraction to continue.
+    pub min_improvement: Option<f64>,
+    pub seed: Option<u64>,
 }
 
 /// Scale factors on one muscle's parameters (1 = unchanged).
@@ -106,6 +127,8 @@ pub struct Scenario {
     pub controller: GaitController,
     pub initial: InitialState,
     pub simulation: Simulation,
+    pub objective: Objective,
+    pub optimizer: OptimizerSpec,
     /// Every file the scenario was built from (scenario, includes, model, init), for copying
     /// into result folders.
     pub sources: Vec<PathBuf>,
@@ -299,6 +322,7 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
         None => (sf.controller, file.clone()),
     };
     let controller = GaitController::compile(&model, &ctrl_file.display().to_string(), &ctrl_spec, &mut params)?;
+    let objective = Objective::compile(&model, path, &sf.objective)?;
 
     let name = sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
     let step = model.step;
@@ -310,6 +334,8 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
         controller,
         initial,
         simulation: Simulation { duration, step, control_every, fall_height },
+        objective,
+        optimizer: sf.optimizer.clone().unwrap_or_default(),
         sources,
     })
 }

@@ -1,0 +1,301 @@
+//! The objective of Ong et al. 2019 (eq. 6-12) and SCONE-style optional terms, measured
+//! during a rollout. J = w_cot J_cot + w_spd J_spd + w_inj J_inj + w_head J_head (+ effort).
+//! Constants and choices are in docs/objective.md.
+
+use crate::dynamics::{point_acceleration, State};
+use crate::error::InputError;
+use crate::model::Model;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::HashMap;
+
+// ---------------------------------------------------------------- scenario block
+
+#[derive(Debug, Deserialize, Default, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectiveSpec {
+    pub cost_of_transport: Option<CotSpec>,
+    pub speed: Option<SpeedSpec>,
+    pub ligament_injury: Option<WeightSpec>,
+    pub head_acceleration: Option<HeadSpec>,
+    pub effort: Option<EffortSpec>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct WeightSpec {
+    pub weight: f64,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct CotSpec {
+    pub weight: Option<f64>,
+    /// Basal rate coefficient (W/kg of body mass); OpenSim default 1.2.
+    pub basal_rate: Option<f64>,
+    /// Fraction of slow-twitch fibers by muscle name without side; default 0.5.
+    #[serde(default)]
+    pub slow_twitch: HashMap<Spanned<String>, f64>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedSpec {
+    pub weight: Option<f64>,
+    /// m/s; absent = unbounded.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct HeadSpec {
+    pub weight: Option<f64>,
+    /// Allowed |a_x| and |a_y| in units of g (Ong 2019: 0.25 and 0.5).
+    pub limit_x: Option<f64>,
+    pub limit_y: Option<f64>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct EffortSpec {
+    pub weight: f64,
+    /// Mean over time of the sum over muscles of activation^exponent (SCONE's effort); default 3.
+    pub exponent: Option<f64>,
+}
+
+// ---------------------------------------------------------------- compiled objective
+
+#[derive(Debug, Clone)]
+pub struct Objective {
+    pub w_cot: f64,
+    pub w_speed: f64,
+    pub w_injury: f64,
+    pub w_head: f64,
+    pub w_effort: f64,
+    pub effort_exponent: f64,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    /// g-multiples.
+    pub head_limit: [f64; 2],
+    pub basal_rate: f64,
+    /// Per muscle: mass (kg) and slow-twitch fraction.
+    pub muscle_mass: Vec<f64>,
+    pub slow_twitch: Vec<f64>,
+}
+
+/// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.
+pub const SPECIFIC_TENSION: f64 = 0.25e6;
+pub const MUSCLE_DENSITY: f64 = 1059.7;
+
+impl Objective {
+    /// Ong 2019 defaults for every absent term.
+    pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
+        let bad = |field: &str, msg: &str| InputError::new(file, None, format!("objective.{field}"), msg.to_string());
+        let nonneg = |v: f64, field: &str| if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(bad(field, "must be a non-negative number")) };
+        let cot = spec.cost_of_transport.clone();
+        let speed = spec.speed.clone();
+        let head = spec.head_acceleration.clone();
+        let mut slow_twitch = vec![0.5; model.muscles.len()];
+        if let Some(c) = &cot {
+            for (k, v) in &c.slow_twitch {
+                if !(0.0..=1.0).contains(v) {
+                    return Err(InputError::new(file, Some(k.referenced.line()), format!("objective.cost_of_transport.slow_twitch.{}", k.value), "must be within [0, 1]"));
+                }
+                let mut found = false;
+                for (i, m) in model.muscles.iter().enumerate() {
+                    if m.name == k.value || m.name.strip_suffix("_r").or(m.name.strip_suffix("_l")) == Some(k.value.as_str()) {
+                        slow_twitch[i] = *v;
+                        found = true;
+                    }
+                }
+                if !found {
+                    return Err(InputError::new(file, Some(k.referenced.line()), "objective.cost_of_transport.slow_twitch",
+                        format!("model {} has no muscle `{}`", model.name, k.value)));
+                }
+            }
+        }
+        let o = Objective {
+            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight).unwrap_or(1.0), "cost_of_transport.weight")?,
+            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight).unwrap_or(10000.0), "speed.weight")?,
+            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| w.weight).unwrap_or(0.1), "ligament_injury.weight")?,
+            w_head: nonneg(head.as_ref().and_then(|h| h.weight).unwrap_or(0.25), "head_acceleration.weight")?,
+            w_effort: nonneg(spec.effort.as_ref().map(|e| e.weight).unwrap_or(0.0), "effort.weight")?,
+            effort_exponent: spec.effort.as_ref().and_then(|e| e.exponent).unwrap_or(3.0),
+            speed_min: speed.as_ref().and_then(|s| s.min).unwrap_or(f64::NEG_INFINITY),
+            speed_max: speed.as_ref().and_then(|s| s.max).unwrap_or(f64::INFINITY),
+            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(0.25), "head_acceleration.limit_x")?,
+                nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(0.5), "head_acceleration.limit_y")?],
+            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(1.2), "cost_of_transport.basal_rate")?,
+            muscle_mass: model.muscles.iter().map(|m| m.max_isometric_force / SPECIFIC_TENSION * MUSCLE_DENSITY * m.optimal_fiber_length).collect(),
+            slow_twitch,
+        };
+        if !(o.speed_min <= o.speed_max) {
+            return Err(bad("speed", "min must not exceed max"));
+        }
+        Ok(o)
+    }
+}
+
+// ---------------------------------------------------------------- metabolics
+
+/// Metabolic power of one muscle (W): Umberger et al. 2003 as in OpenSim's
+/// Umberger2010MuscleMetabolicsProbe, with the modifications of Uchida et al. 2016
+/// (lengthening heat 4 alpha_S,ST as in Umberger 2003, negative mechanical work included,
+/// total power not negative), then the 1 W/kg minimum heat rate.
+///
+/// `u` excitation, `a` activation, `l` fiber length / l_opt, `v` fiber velocity in
+/// l_opt/s (lengthening positive), `f_iso` active force-length multiplier, `f_active`
+/// active fiber force (N), `v_fiber` fiber velocity (m/s), `vmax` in l_opt/s.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn umberger_power(mass: f64, slow: f64, u: f64, a: f64, l: f64, v: f64, f_iso: f64, f_active: f64, v_fiber: f64, vmax: f64) -> f64 {
+    const S: f64 = 1.5; // aerobic
+    let big_a = if u > a { u } else { 0.5 * (u + a) };
+    let h_am = 128.0 * (1.0 - slow) + 25.0;
+    let am = S * big_a.powf(0.6) * if l <= 1.0 { h_am } else { 0.4 * h_am + 0.6 * h_am * f_iso };
+    let alpha_ft = 153.0 / vmax;
+    let alpha_st = 100.0 / (vmax / 2.5);
+    let mut sl = if v <= 0.0 {
+        let st = (-alpha_st * v).min(100.0);
+        let ft = -alpha_ft * v;
+        S * big_a * big_a * (st * slow + ft * (1.0 - slow))
+    } else {
+        S * big_a * 4.0 * alpha_st * v
+    };
+    if l > 1.0 {
+        sl *= f_iso;
+    }
+    let w = -f_active.max(0.0) * v_fiber / mass;
+    // Uchida 2016 / OpenSim: the total may not be negative; raise the heat to make it zero
+    if am + sl + w < 0.0 {
+        sl = -am - w;
+    }
+    let heat = (am + sl).max(1.0);
+    (heat + w) * mass
+}
+
+// ---------------------------------------------------------------- measurement
+
+/// Accumulators over a rollout.
+#[derive(Debug, Clone, Default)]
+pub struct Measures {
+    pub metabolic_energy: f64,
+    pub ligament_integral: f64,
+    pub head_integral: f64,
+    pub effort_integral: f64,
+    /// (time, centre-of-mass x) at the start and at every foot strike.
+    pub strikes: Vec<(f64, f64)>,
+}
+
+impl Measures {
+    pub fn new(capacity: usize) -> Measures {
+        Measures { strikes: Vec::with_capacity(capacity), ..Default::default() }
+    }
+
+    /// Add one step of length `dt` at the evaluated state `st` (excitations set).
+    pub fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
+        let mut power = obj.basal_rate * model.total_mass;
+        let mut effort = 0.0;
+        for (i, m) in model.muscles.iter().enumerate() {
+            let f = &st.fiber[i];
+            let lopt = m.optimal_fiber_length;
+            let a = st.activation[i];
+            let f_active = m.max_isometric_force * a * f.active_fl * f.force_velocity;
+            power += umberger_power(obj.muscle_mass[i], obj.slow_twitch[i], st.excitation[i], a, st.fiber_length[i] / lopt,
+                f.fiber_velocity / lopt, f.active_fl, f_active, f.fiber_velocity, m.params.max_contraction_velocity);
+            if obj.w_effort > 0.0 {
+                effort += a.powf(obj.effort_exponent);
+            }
+        }
+        self.metabolic_energy += power * dt;
+        self.effort_integral += effort * dt;
+        let t2: f64 = (0..model.ndof()).map(|j| st.ligament_torque[j] * st.ligament_torque[j]).sum();
+        self.ligament_integral += t2 * dt;
+        if let Some((seg, p)) = &model.head_point {
+            let acc = point_acceleration(model, st, *seg, p);
+            let g = model.gravity.norm();
+            let ex = out_of_range(acc.x, -obj.head_limit[0] * g, obj.head_limit[0] * g);
+            let ey = out_of_range(acc.y, -obj.head_limit[1] * g, obj.head_limit[1] * g);
+            self.head_integral += (ex * ex + ey * ey) * dt;
+        }
+    }
+}
+
+/// Ong 2019 eq. 10: distance of x outside [lo, hi] (0 inside).
+#[inline]
+pub fn out_of_range(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo { lo - x } else if x > hi { x - hi } else { 0.0 }
+}
+
+/// Terms of J for one rollout.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Terms {
+    pub cost_of_transport: f64,
+    pub speed: f64,
+    pub ligament_injury: f64,
+    pub head_acceleration: f64,
+    pub effort: f64,
+    pub total: f64,
+    /// Gross metabolic energy (J) and the distance (m) it is divided by.
+    pub metabolic_energy: f64,
+    pub distance: f64,
+    /// Step speeds (m/s) between successive foot strikes.
+    pub step_speeds: Vec<f64>,
+}
+
+/// J_spd (Ong 2019 eq. 9-10 with t_des as normaliser): 1 - sum_s (t_s / t_des) v_pen,s,
+/// v_pen = max(0, 1 - out_of_range(v_s)). `marks` are (time, com x) at the start and at each
+/// foot strike; the stretch after the last strike is a step too. After a fall the rest of
+/// t_des counts as a step with v_pen = 0.
+pub fn speed_term(marks: &[(f64, f64)], end: (f64, f64), t_des: f64, vmin: f64, vmax: f64) -> (f64, Vec<f64>) {
+    let mut sum = 0.0;
+    let mut speeds = Vec::new();
+    let mut pts: Vec<(f64, f64)> = marks.to_vec();
+    if pts.last().map(|p| end.0 - p.0 > 1e-9).unwrap_or(true) {
+        pts.push(end);
+    }
+    for w in pts.windows(2) {
+        let dt = w[1].0 - w[0].0;
+        if dt <= 0.0 {
+            continue;
+        }
+        let v = (w[1].1 - w[0].1) / dt;
+        speeds.push(v);
+        let pen = (1.0 - out_of_range(v, vmin, vmax)).max(0.0);
+        sum += dt / t_des * pen;
+    }
+    ((1.0 - sum).clamp(0.0, 1.0), speeds)
+}
+
+impl Objective {
+    /// Combine the accumulated measures into J. `duration` is the time walked (fall or end),
+    /// `t_des` the scenario duration, `distance` the forward displacement of the centre of mass.
+    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64, fell: bool) -> Terms {
+        let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
+        // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
+        // backwards cannot make the cost of transport small or negative.
+        let d_eff = distance.max(0.1 * duration).max(1e-3);
+        let cot = m.metabolic_energy / (model.total_mass * d_eff);
+        let (spd, speeds) = speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max);
+        let _ = fell;
+        let effort = if duration > 0.0 { m.effort_integral / duration } else { 0.0 };
+        let mut t = Terms {
+            cost_of_transport: cot,
+            speed: spd,
+            ligament_injury: m.ligament_integral,
+            head_acceleration: m.head_integral,
+            effort,
+            total: 0.0,
+            metabolic_energy: m.metabolic_energy,
+            distance,
+            step_speeds: speeds,
+        };
+        t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury
+            + self.w_head * t.head_acceleration + self.w_effort * t.effort;
+        if !t.total.is_finite() {
+            t.total = f64::MAX;
+        }
+        t
+    }
+}

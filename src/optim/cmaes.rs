@@ -1,0 +1,242 @@
+//! CMA-ES after N. Hansen, "The CMA Evolution Strategy: A Tutorial" (arXiv:1604.00772),
+//! Table 1 defaults with positive recombination weights: weighted recombination, cumulative
+//! step-size adaptation, rank-one and rank-mu covariance updates. Ask/tell interface;
+//! every candidate draws from its own seeded random stream (seed, generation, index), so
+//! results do not depend on evaluation order or thread count.
+
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use rand::rngs::StdRng;
+use rand::SeedableRng;
+use rand_distr::{Distribution, StandardNormal};
+
+#[derive(Debug, Clone)]
+pub struct CmaParams {
+    pub n: usize,
+    pub lambda: usize,
+    pub mu: usize,
+    pub weights: Vec<f64>,
+    pub mu_eff: f64,
+    pub c_sigma: f64,
+    pub d_sigma: f64,
+    pub c_c: f64,
+    pub c_1: f64,
+    pub c_mu: f64,
+    /// E||N(0, I)||.
+    pub chi_n: f64,
+}
+
+impl CmaParams {
+    /// Tutorial Table 1. `lambda` default 4 + floor(3 ln n), `mu` default floor(lambda / 2).
+    pub fn new(n: usize, lambda: Option<usize>, mu: Option<usize>) -> CmaParams {
+        let nf = n as f64;
+        let lambda = lambda.unwrap_or(4 + (3.0 * nf.ln()).floor() as usize).max(2);
+        let mu = mu.unwrap_or(lambda / 2).clamp(1, lambda);
+        // w'_i = ln((lambda + 1) / 2) - ln i for i = 1..mu, normalised to sum 1. With
+        // mu < lambda/2 the tutorial's formula still gives positive weights; with the
+        // default mu = lambda/2 it is exactly Table 1.
+        let raw: Vec<f64> = (1..=mu).map(|i| ((lambda as f64 + 1.0) / 2.0).ln().max((mu as f64 + 0.5).ln()) - (i as f64).ln()).collect();
+        let s: f64 = raw.iter().sum();
+        let weights: Vec<f64> = raw.iter().map(|w| w / s).collect();
+        let mu_eff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
+        let c_sigma = (mu_eff + 2.0) / (nf + mu_eff + 5.0);
+        let d_sigma = 1.0 + 2.0 * (((mu_eff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + c_sigma;
+        let c_c = (4.0 + mu_eff / nf) / (nf + 4.0 + 2.0 * mu_eff / nf);
+        let c_1 = 2.0 / ((nf + 1.3).powi(2) + mu_eff);
+        let c_mu = (1.0 - c_1).min(2.0 * (mu_eff - 2.0 + 1.0 / mu_eff) / ((nf + 2.0).powi(2) + mu_eff));
+        let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
+        CmaParams { n, lambda, mu, weights, mu_eff, c_sigma, d_sigma, c_c, c_1, c_mu, chi_n }
+    }
+}
+
+/// One CMA-ES run. Search space: x = mean + sigma * B D z; the initial covariance is
+/// diag(std^2) with sigma = 1, so per-parameter standard deviations come from the scenario.
+#[derive(Debug, Clone)]
+pub struct Cmaes {
+    pub p: CmaParams,
+    pub seed: u64,
+    pub generation: u64,
+    pub mean: DVector<f64>,
+    pub sigma: f64,
+    pub cov: DMatrix<f64>,
+    pub p_sigma: DVector<f64>,
+    pub p_c: DVector<f64>,
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+    // eigen decomposition of cov, refreshed after each tell
+    b: DMatrix<f64>,
+    d: DVector<f64>,
+    /// Best candidate ever evaluated and its cost.
+    pub best_x: Vec<f64>,
+    pub best_f: f64,
+}
+
+/// A candidate: the point to evaluate (inside the bounds) and its standard-normal draw.
+#[derive(Debug, Clone)]
+pub struct Candidate {
+    pub x: Vec<f64>,
+}
+
+fn mix(mut z: u64) -> u64 {
+    // splitmix64 finaliser: decorrelates (seed, generation, index) into a stream seed
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+impl Cmaes {
+    pub fn new(mean: &[f64], std: &[f64], lower: &[f64], upper: &[f64], lambda: Option<usize>, mu: Option<usize>, seed: u64) -> Cmaes {
+        let n = mean.len();
+        let p = CmaParams::new(n, lambda, mu);
+        let cov = DMatrix::from_diagonal(&DVector::from_iterator(n, std.iter().map(|s| s * s)));
+        let mut c = Cmaes {
+            p,
+            seed,
+            generation: 0,
+            mean: DVector::from_column_slice(mean),
+            sigma: 1.0,
+            cov,
+            p_sigma: DVector::zeros(n),
+            p_c: DVector::zeros(n),
+            lower: lower.to_vec(),
+            upper: upper.to_vec(),
+            b: DMatrix::identity(n, n),
+            d: DVector::from_iterator(n, std.iter().copied()),
+            best_x: mean.to_vec(),
+            best_f: f64::INFINITY,
+        };
+        c.decompose();
+        c
+    }
+
+    fn decompose(&mut self) {
+        // enforce symmetry against round-off before the eigen solver
+        let n = self.p.n;
+        for i in 0..n {
+            for j in 0..i {
+                let v = 0.5 * (self.cov[(i, j)] + self.cov[(j, i)]);
+                self.cov[(i, j)] = v;
+                self.cov[(j, i)] = v;
+            }
+        }
+        let e = SymmetricEigen::new(self.cov.clone());
+        self.b = e.eigenvectors;
+        self.d = e.eigenvalues.map(|v| v.max(1e-300).sqrt());
+    }
+
+    /// The standard-normal vector of candidate `k` of the current generation.
+    pub fn draw(&self, k: usize) -> DVector<f64> {
+        let s = mix(self.seed ^ mix(self.generation.wrapping_mul(0x1000_0000_01b3) ^ mix(k as u64 + 1)));
+        let mut rng = StdRng::seed_from_u64(s);
+        DVector::from_iterator(self.p.n, (0..self.p.n).map(|_| StandardNormal.sample(&mut rng)))
+    }
+
+    /// The lambda candidates of this generation, clipped to the bounds.
+    pub fn ask(&self) -> Vec<Candidate> {
+        (0..self.p.lambda).map(|k| {
+            let z = self.draw(k);
+            let y = &self.b * z.component_mul(&self.d);
+            let x = &self.mean + y * self.sigma;
+            Candidate { x: x.iter().enumerate().map(|(i, v)| v.clamp(self.lower[i], self.upper[i])).collect() }
+        }).collect()
+    }
+
+    /// Update from the costs of `ask`'s candidates (same order). The clipped points are the
+    /// ones used for the update ("repair" of the tutorial's boundary handling).
+    pub fn tell(&mut self, cands: &[Candidate], costs: &[f64]) {
+        let n = self.p.n;
+        let mut order: Vec<usize> = (0..cands.len()).collect();
+        // NaN sorts last; ties keep candidate order (stable sort), so the update is deterministic
+        order.sort_by(|&a, &b| costs[a].partial_cmp(&costs[b]).unwrap_or_else(|| costs[a].is_nan().cmp(&costs[b].is_nan())));
+        if costs[order[0]] < self.best_f {
+            self.best_f = costs[order[0]];
+            self.best_x = cands[order[0]].x.clone();
+        }
+        let ys: Vec<DVector<f64>> = order.iter().take(self.p.mu)
+            .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
+        let mut y_w = DVector::zeros(n);
+        for (w, y) in self.p.weights.iter().zip(&ys) {
+            y_w += y * *w;
+        }
+        self.mean += &y_w * self.sigma;
+        // C^(-1/2) y_w = B D^-1 B^T y_w
+        let inv_sqrt_y = &self.b * (self.b.transpose() * &y_w).component_div(&self.d);
+        let cs = self.p.c_sigma;
+        self.p_sigma = &self.p_sigma * (1.0 - cs) + inv_sqrt_y * (cs * (2.0 - cs) * self.p.mu_eff).sqrt();
+        let g1 = (self.generation + 1) as f64;
+        let ps_norm = self.p_sigma.norm();
+        let h_sigma = ps_norm / (1.0 - (1.0 - cs).powf(2.0 * g1)).sqrt() < (1.4 + 2.0 / (n as f64 + 1.0)) * self.p.chi_n;
+        let hs = if h_sigma { 1.0 } else { 0.0 };
+        let cc = self.p.c_c;
+        self.p_c = &self.p_c * (1.0 - cc) + &y_w * (hs * (cc * (2.0 - cc) * self.p.mu_eff).sqrt());
+        let delta_h = (1.0 - hs) * cc * (2.0 - cc);
+        let (c1, cmu) = (self.p.c_1, self.p.c_mu);
+        let sum_w: f64 = self.p.weights.iter().sum();
+        let mut cov = &self.cov * (1.0 + c1 * delta_h - c1 - cmu * sum_w);
+        cov += (&self.p_c * self.p_c.transpose()) * c1;
+        for (w, y) in self.p.weights.iter().zip(&ys) {
+            cov += (y * y.transpose()) * (cmu * w);
+        }
+        self.cov = cov;
+        self.sigma *= ((cs / self.p.d_sigma) * (ps_norm / self.p.chi_n - 1.0)).exp();
+        self.generation += 1;
+        self.decompose();
+    }
+
+    /// Largest standard deviation along any axis (sigma * max D).
+    pub fn max_std(&self) -> f64 {
+        self.sigma * self.d.max()
+    }
+
+    // ------------------------------------------------------------ checkpoint text form
+
+    /// Exact text form (shortest round-trip float formatting) for checkpoints.
+    pub fn to_text(&self) -> String {
+        let v = |x: &[f64]| x.iter().map(|f| format!("{f:?}")).collect::<Vec<_>>().join(" ");
+        let mut s = String::new();
+        s.push_str(&format!("n {}\nlambda {}\nmu {}\nseed {}\ngeneration {}\nsigma {:?}\nbest_f {:?}\n",
+            self.p.n, self.p.lambda, self.p.mu, self.seed, self.generation, self.sigma, self.best_f));
+        s.push_str(&format!("mean {}\n", v(self.mean.as_slice())));
+        s.push_str(&format!("p_sigma {}\n", v(self.p_sigma.as_slice())));
+        s.push_str(&format!("p_c {}\n", v(self.p_c.as_slice())));
+        s.push_str(&format!("lower {}\nupper {}\n", v(&self.lower), v(&self.upper)));
+        s.push_str(&format!("best_x {}\n", v(&self.best_x)));
+        s.push_str(&format!("cov {}\n", v(self.cov.as_slice())));
+        s
+    }
+
+    pub fn from_text(text: &str) -> Result<Cmaes, String> {
+        let mut map = std::collections::HashMap::new();
+        for l in text.lines() {
+            if let Some((k, rest)) = l.split_once(' ') {
+                map.insert(k.to_string(), rest.to_string());
+            } else if !l.trim().is_empty() {
+                map.insert(l.trim().to_string(), String::new());
+            }
+        }
+        let get = |k: &str| map.get(k).ok_or_else(|| format!("checkpoint lacks `{k}`"));
+        let num = |k: &str| -> Result<f64, String> { get(k)?.trim().parse::<f64>().map_err(|e| format!("`{k}`: {e}")) };
+        let int = |k: &str| -> Result<u64, String> { get(k)?.trim().parse::<u64>().map_err(|e| format!("`{k}`: {e}")) };
+        let vec = |k: &str| -> Result<Vec<f64>, String> {
+            get(k)?.split_whitespace().map(|t| t.parse::<f64>().map_err(|e| format!("`{k}`: {e}"))).collect()
+        };
+        let n = int("n")? as usize;
+        let mean = vec("mean")?;
+        let cov = vec("cov")?;
+        if mean.len() != n || cov.len() != n * n {
+            return Err("checkpoint dimensions do not match".into());
+        }
+        let lower = vec("lower")?;
+        let upper = vec("upper")?;
+        let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(int("lambda")? as usize), Some(int("mu")? as usize), int("seed")?);
+        c.generation = int("generation")?;
+        c.sigma = num("sigma")?;
+        c.best_f = num("best_f")?;
+        c.p_sigma = DVector::from_vec(vec("p_sigma")?);
+        c.p_c = DVector::from_vec(vec("p_c")?);
+        c.best_x = vec("best_x")?;
+        c.cov = DMatrix::from_vec(n, n, cov);
+        c.decompose();
+        Ok(c)
+    }
+}

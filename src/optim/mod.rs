@@ -1,0 +1,4 @@
+//! Optimization: CMA-ES (`cmaes`) and the protocol that turns a scenario into a gait
+//! (`protocol`: sets of parallel runs, checkpoints, result folders).
+
+pub mod cmaes;

@@ -1,0 +1,130 @@
+//! CMA-ES on the tutorial's standard test functions in 10 dimensions, and determinism.
+//!
+//! Budgets: Hansen & Ostermeier 2001 (Evol. Comput. 9:159, Fig. 3/4) and Hansen's tutorial
+//! report for default CMA-ES in n = 10 about 1.5e3 evaluations to reach 1e-10 on the sphere,
+//! 6e3 on the ellipsoid with condition 1e6, and 6e3 to 8e3 on Rosenbrock (start around 0.1,
+//! sigma 0.5; a few percent of runs end in the local optimum). Our limits are twice these
+//! (3e3, 1.2e4, 1.6e4 evaluations to 1e-8) and every seed tried must make it.
+
+use gaitsim::optim::cmaes::Cmaes;
+
+fn sphere(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum()
+}
+fn ellipsoid(x: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    x.iter().enumerate().map(|(i, v)| 1e6f64.powf(i as f64 / (n - 1.0)) * v * v).sum()
+}
+fn rosenbrock(x: &[f64]) -> f64 {
+    x.windows(2).map(|w| 100.0 * (w[0] * w[0] - w[1]).powi(2) + (w[0] - 1.0).powi(2)).sum()
+}
+
+/// Evaluations until f < target (or None within the budget).
+fn evaluations(f: fn(&[f64]) -> f64, x0: f64, sigma: f64, seed: u64, budget: usize) -> Option<usize> {
+    let n = 10;
+    let mut c = Cmaes::new(&vec![x0; n], &vec![sigma; n], &vec![-1e9; n], &vec![1e9; n], None, None, seed);
+    let mut evals = 0;
+    while evals < budget {
+        let cands = c.ask();
+        let costs: Vec<f64> = cands.iter().map(|k| f(&k.x)).collect();
+        evals += costs.len();
+        if costs.iter().any(|v| *v < 1e-8) {
+            return Some(evals);
+        }
+        c.tell(&cands, &costs);
+    }
+    None
+}
+
+#[test]
+fn default_parameters_follow_table_1() {
+    let c = Cmaes::new(&[0.0; 10], &[1.0; 10], &[-1.0; 10], &[1.0; 10], None, None, 1);
+    let p = &c.p;
+    assert_eq!((p.lambda, p.mu), (10, 5), "lambda = 4 + floor(3 ln 10), mu = lambda / 2");
+    assert!((p.weights.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+    assert!(p.weights.windows(2).all(|w| w[0] > w[1]));
+    // mu_eff for lambda = 10: 3.1672 (tutorial: about lambda / 4 to lambda / 3)
+    assert!((p.mu_eff - 3.1672).abs() < 1e-3, "{}", p.mu_eff);
+    assert!((p.c_sigma - (p.mu_eff + 2.0) / (10.0 + p.mu_eff + 5.0)).abs() < 1e-15);
+    assert!((p.c_1 - 2.0 / (11.3f64.powi(2) + p.mu_eff)).abs() < 1e-15);
+    let ong = Cmaes::new(&[0.0; 90], &[1.0; 90], &[-1.0; 90], &[1.0; 90], Some(16), Some(8), 1);
+    assert_eq!((ong.p.lambda, ong.p.mu), (16, 8));
+}
+
+#[test]
+fn sphere_ellipsoid_and_rosenbrock_in_10_d() {
+    for seed in 1..=5 {
+        let s = evaluations(sphere, 1.0, 0.5, seed, 3000);
+        assert!(s.is_some(), "sphere seed {seed} failed within 3000 evaluations");
+        let e = evaluations(ellipsoid, 1.0, 0.5, seed, 12000);
+        assert!(e.is_some(), "ellipsoid seed {seed} failed within 12000 evaluations");
+        let r = evaluations(rosenbrock, 0.1, 0.5, seed, 16000);
+        assert!(r.is_some(), "rosenbrock seed {seed} failed within 16000 evaluations");
+        eprintln!("seed {seed}: sphere {:?}, ellipsoid {:?}, rosenbrock {:?} evaluations", s, e, r);
+    }
+}
+
+#[test]
+fn candidates_depend_only_on_seed_generation_and_index() {
+    let mk = || Cmaes::new(&[0.5; 6], &[0.2; 6], &[0.0; 6], &[1.0; 6], Some(8), None, 42);
+    let (mut a, mut b) = (mk(), mk());
+    for _ in 0..20 {
+        let ca = a.ask();
+        let cb = b.ask();
+        for (x, y) in ca.iter().zip(&cb) {
+            assert_eq!(x.x, y.x);
+            assert!(x.x.iter().all(|v| (0.0..=1.0).contains(v)), "candidates respect the bounds");
+        }
+        // evaluate b's candidates in reverse order: the update must not care
+        let fa: Vec<f64> = ca.iter().map(|k| sphere(&k.x.iter().map(|v| v - 0.3).collect::<Vec<_>>())).collect();
+        let mut fb = vec![0.0; cb.len()];
+        for k in (0..cb.len()).rev() {
+            fb[k] = sphere(&cb[k].x.iter().map(|v| v - 0.3).collect::<Vec<_>>());
+        }
+        a.tell(&ca, &fa);
+        b.tell(&cb, &fb);
+    }
+    assert_eq!(a.mean, b.mean);
+    let other = Cmaes::new(&[0.5; 6], &[0.2; 6], &[0.0; 6], &[1.0; 6], Some(8), None, 43);
+    assert_ne!(other.ask()[0].x, mk().ask()[0].x, "another seed gives another stream");
+}
+
+#[test]
+fn checkpoint_text_round_trips_exactly() {
+    let mut c = Cmaes::new(&[0.3; 5], &[0.1; 5], &[-1.0; 5], &[1.0; 5], None, None, 7);
+    for _ in 0..5 {
+        let k = c.ask();
+        let f: Vec<f64> = k.iter().map(|x| rosenbrock(&x.x)).collect();
+        c.tell(&k, &f);
+    }
+    let d = Cmaes::from_text(&c.to_text()).unwrap();
+    assert_eq!(c.mean, d.mean);
+    assert_eq!(c.cov, d.cov);
+    assert_eq!(c.sigma.to_bits(), d.sigma.to_bits());
+    assert_eq!(c.ask()[3].x, d.ask()[3].x, "a resumed run continues identically");
+}
+
+/// With a large population the rank-mu update carries the covariance learning (tutorial,
+/// section 3.2): on the ellipsoid with lambda = 40 the default needs about 1.1e4 evaluations
+/// (measured), rank-one alone about three times as many.
+#[test]
+fn rank_mu_update_learns_with_large_populations() {
+    let n = 10;
+    for seed in 1..=3 {
+        let mut c = Cmaes::new(&vec![1.0; n], &vec![0.5; n], &vec![-1e9; n], &vec![1e9; n], Some(40), None, seed);
+        let mut evals = 0;
+        let mut reached = false;
+        while evals < 16000 {
+            let k = c.ask();
+            let f: Vec<f64> = k.iter().map(|x| ellipsoid(&x.x)).collect();
+            evals += f.len();
+            if f.iter().any(|v| *v < 1e-8) {
+                reached = true;
+                break;
+            }
+            c.tell(&k, &f);
+        }
+        eprintln!("lambda 40 seed {seed}: {evals} evaluations");
+        assert!(reached, "seed {seed}: ellipsoid with lambda 40 not solved within 16000 evaluations");
+    }
+}
