@@ -8,6 +8,7 @@ use crate::model::compile::{embedded_default_model, load_model};
 use crate::model::Model;
 use crate::io::par::{read_par, values_from_par};
 use crate::rollout::{self, RolloutSummary};
+use crate::optim::protocol::{optimize, Progress, Settings};
 use crate::scenario::{self, Scenario};
 use crate::simulate::{self, Excitation, SimOptions};
 use clap::{Parser, Subcommand};
@@ -82,6 +83,42 @@ pub enum Command {
         /// Timed repetitions; the median is reported.
         #[arg(long, default_value_t = 5)]
         repeats: usize,
+    },
+    /// Optimize a scenario's free parameters with CMA-ES (sets of parallel runs).
+    Optimize {
+        /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
+        scenario: Option<String>,
+        /// Initial guess: a .par file's best values (default: the scenario's means; for the
+        /// built-in scenario, the built-in scenarios/ong2019/init/healthy.par).
+        #[arg(long)]
+        init: Option<String>,
+        /// Parallel optimizations per set.
+        #[arg(long)]
+        runs: Option<usize>,
+        /// Generations per set.
+        #[arg(long)]
+        max_generations: Option<usize>,
+        /// Maximum number of sets.
+        #[arg(long)]
+        max_sets: Option<usize>,
+        #[arg(long)]
+        lambda: Option<usize>,
+        #[arg(long)]
+        mu: Option<usize>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Result folder (default: results/<scenario name>/<date-time>-s<seed>); must not exist.
+        #[arg(long, conflicts_with = "resume")]
+        out: Option<PathBuf>,
+        /// Continue the optimization in this result folder from its last checkpoint.
+        #[arg(long)]
+        resume: Option<PathBuf>,
+        /// No progress bar; a line every 10 generations.
+        #[arg(long)]
+        quiet: bool,
     },
     /// Validate a scenario and the model it names; list its free parameters.
     Check {
@@ -193,8 +230,113 @@ pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Str
     y
 }
 
+/// UTC date-time `YYYYMMDD-HHMMSS` from the system clock (civil-from-days, H. Hinnant).
+fn timestamp() -> String {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0) as i64;
+    let (days, rem) = (secs.div_euclid(86400), secs.rem_euclid(86400));
+    let z = days + 719468;
+    let era = z.div_euclid(146097);
+    let doe = z - era * 146097;
+    let yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + if m <= 2 { 1 } else { 0 };
+    format!("{y:04}{m:02}{d:02}-{:02}{:02}{:02}", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> {
+    match v {
+        Some(0) => Err(InputError::new("command line", None, name, "must be at least 1")),
+        v => Ok(v),
+    }
+}
+
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
+        Command::Optimize { scenario, init, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } => {
+            let embedded = scenario.is_none();
+            let sc = match &scenario {
+                Some(p) => scenario::load(p)?,
+                None => scenario::load_embedded()?,
+            };
+            let o = &sc.optimizer;
+            let st = Settings {
+                runs: count_arg(runs, "--runs")?.or(o.runs).unwrap_or(4),
+                max_generations: count_arg(max_generations, "--max-generations")?.or(o.max_generations).unwrap_or(200),
+                max_sets: count_arg(max_sets, "--max-sets")?.or(o.max_sets).unwrap_or(3),
+                min_improvement: o.min_improvement.unwrap_or(0.05),
+                lambda: count_arg(lambda, "--lambda")?.or(o.lambda),
+                mu: count_arg(mu, "--mu")?.or(o.mu),
+                seed: seed.or(o.seed).unwrap_or(1),
+                threads: count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)),
+                quiet,
+                stop_after: None,
+            };
+            if let (Some(l), Some(m)) = (st.lambda, st.mu) {
+                if m > l {
+                    return Err(InputError::new("command line", None, "--mu", "mu must not exceed lambda").into());
+                }
+            }
+            let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+            let (dir, progress) = match &resume {
+                Some(d) => {
+                    let ck = d.join("checkpoint.txt");
+                    let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
+                        format!("no checkpoint to resume from: {e}")))?;
+                    let p = Progress::from_text(&text, &names).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume", e))?;
+                    if p.finished {
+                        eprintln!("{}: this optimization already finished (set {}, best J {:.4})", d.display(), p.set, p.best_f);
+                    } else {
+                        eprintln!("resuming {} at set {} generation {} (best J {:.4})", d.display(), p.set, p.generation(), p.best_f);
+                    }
+                    (d.clone(), p)
+                }
+                None => {
+                    let dir = out.clone().unwrap_or_else(|| PathBuf::from("results").join(&sc.name).join(format!("{}-s{}", timestamp(), st.seed)));
+                    if dir.exists() && std::fs::read_dir(&dir).map(|mut r| r.next().is_some()).unwrap_or(true) {
+                        return Err(InputError::new("command line", None, "--out", format!(
+                            "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
+                    }
+                    std::fs::create_dir_all(&dir)?;
+                    let x0 = match (&init, embedded) {
+                        (Some(p), _) => scenario_values(&sc, &Some(p.clone()))?,
+                        (None, true) => {
+                            let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
+                            let e = crate::io::par::parse_par(scenario::EMBEDDED_INIT_PAR, text)?;
+                            crate::io::par::values_from_par(scenario::EMBEDDED_INIT_PAR, &e, &sc.params)?.0
+                        }
+                        (None, false) => sc.params.means(),
+                    };
+                    if embedded {
+                        for (k, v) in scenario::embedded_files() {
+                            write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
+                        }
+                    } else {
+                        crate::optim::protocol::copy_inputs(&sc, &dir)?;
+                    }
+                    (dir, Progress::start(&sc, &st, &x0))
+                }
+            };
+            eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
+                sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
+            let scp = sc.clone();
+            let d2 = dir.clone();
+            let outcome = optimize(&sc, &st, &dir, progress, |p, s| {
+                write_atomic(&d2.join(format!("set{}.par", p.set)), std::fs::read(d2.join("best.par"))?.as_slice())?;
+                write_atomic(&d2.join("summary.yaml"), summary_yaml(&scp, s, Some("best.par")).as_bytes())
+            })?;
+            if let Some(b) = &outcome.best {
+                write_atomic(&dir.join("summary.yaml"), summary_yaml(&sc, b, Some("best.par")).as_bytes())?;
+                println!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
+                println!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
+            }
+            println!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
+                outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
+            println!("wrote {}", dir.join("best.par").display());
+            Ok(())
+        }
         Command::Check { scenario } => {
             let sc = scenario::load(&scenario)?;
             let m = &sc.model;

@@ -172,7 +172,7 @@ pub fn umberger_power(mass: f64, slow: f64, u: f64, a: f64, l: f64, v: f64, f_is
         sl = -am - w;
     }
     let heat = (am + sl).max(1.0);
-    (heat + w) * mass
+    ((heat + w) * mass).max(0.0)
 }
 
 // ---------------------------------------------------------------- measurement

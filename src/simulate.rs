@@ -101,6 +101,12 @@ pub struct InitFile {
 pub fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| InputError::new(path, None, "-", format!("cannot read state file: {e}")))?;
+    load_init_str(model, path, &text)
+}
+
+/// `load_init` on text already read (`path` names it in errors).
+pub fn load_init_str(model: &Model, path: &str, text: &str) -> Result<State, InputError> {
+    let text = text.to_string();
     let f: InitFile = serde_saphyr::from_str(&text).map_err(|e| crate::error::yaml_error(path, &text, &e))?;
     let mut st = State::new(model);
     for (section, map) in [("coordinates", &f.coordinates), ("speeds", &f.speeds)] {

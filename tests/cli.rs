@@ -88,3 +88,31 @@ fn evaluate_writes_trajectory_and_summary() {
     let (ok, _, err) = gaitsim_out(&args);
     assert!(!ok && err.contains("--force"), "re-running must not overwrite silently: {err}");
 }
+
+#[test]
+fn optimize_writes_results_and_never_overwrites() {
+    let dir = std::env::temp_dir().join(format!("gaitsim-optcli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let d = dir.to_str().unwrap();
+    let args = ["optimize", "scenarios/smoke.yaml", "--max-generations", "2", "--threads", "2", "--quiet", "--out", d];
+    let (ok, out, err) = gaitsim_out(&args);
+    assert!(ok, "{err}");
+    assert!(out.contains("rollouts/s"), "{out}");
+    for f in ["best.par", "history.csv", "checkpoint.txt", "summary.yaml", "inputs/scenarios/smoke.yaml", "inputs/models/ong2019.yaml",
+        "inputs/scenarios/ong2019/controller.yaml"] {
+        assert!(dir.join(f).exists(), "missing {f}");
+    }
+    // the copied inputs are a loadable scenario
+    let (ok, _, err) = gaitsim_out(&["check", dir.join("inputs/scenarios/smoke.yaml").to_str().unwrap()]);
+    assert!(ok, "{err}");
+    // best.par loads back into the scenario
+    let (ok, _, err) = gaitsim_out(&["evaluate", "scenarios/smoke.yaml", "--par", dir.join("best.par").to_str().unwrap(), "--out",
+        dir.join("eval").to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let (ok, _, err) = gaitsim_out(&args);
+    assert!(!ok && err.contains("--resume"), "must refuse to overwrite: {err}");
+    let (ok, _, err) = gaitsim_out(&["optimize", "scenarios/smoke.yaml", "--quiet", "--resume", d]);
+    assert!(ok && err.contains("already finished"), "{err}");
+    let (ok, _, err) = gaitsim_out(&["optimize", "scenarios/smoke.yaml", "--runs", "0", "--out", d]);
+    assert!(!ok && err.contains("--runs"), "{err}");
+}

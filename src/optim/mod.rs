@@ -2,3 +2,4 @@
 //! (`protocol`: sets of parallel runs, checkpoints, result folders).
 
 pub mod cmaes;
+pub mod protocol;

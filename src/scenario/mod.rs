@@ -9,7 +9,7 @@ use crate::control::format::GaitStateSpec;
 use crate::control::GaitController;
 use crate::objective::{Objective, ObjectiveSpec};
 use crate::error::{yaml_error, InputError};
-use crate::model::compile::load_model;
+use crate::model::compile::compile_model_str;
 use crate::model::{Integrator, Model};
 use param::{parse_decl, ParamRef, ParamSet, ParamValue};
 use serde::Deserialize;
@@ -150,8 +150,49 @@ pub fn glob_match(pattern: &str, s: &str) -> bool {
     }
 }
 
-fn read(path: &Path) -> Result<String, InputError> {
-    std::fs::read_to_string(path).map_err(|e| InputError::new(&path.display().to_string(), None, "-", format!("cannot read: {e}")))
+/// Where scenario files come from: the file system, or the copies built into the binary.
+pub trait Files {
+    fn read(&self, path: &Path) -> std::io::Result<String>;
+}
+
+pub struct Disk;
+impl Files for Disk {
+    fn read(&self, path: &Path) -> std::io::Result<String> {
+        std::fs::read_to_string(path)
+    }
+}
+
+/// The default scenario and everything it names, built into the binary, so the main job
+/// runs from the binary alone. Paths are the repository's.
+pub struct Embedded;
+pub const EMBEDDED_SCENARIO: &str = "scenarios/ong2019/healthy_self_selected.yaml";
+pub const EMBEDDED_INIT_PAR: &str = "scenarios/ong2019/init/healthy.par";
+const EMBEDDED_FILES: &[(&str, &str)] = &[
+    ("scenarios/ong2019/healthy_self_selected.yaml", include_str!("../../scenarios/ong2019/healthy_self_selected.yaml")),
+    ("scenarios/ong2019/controller.yaml", include_str!("../../scenarios/ong2019/controller.yaml")),
+    ("scenarios/scone/init/InitStateH0918Gait10ActA.yaml", include_str!("../../scenarios/scone/init/InitStateH0918Gait10ActA.yaml")),
+    ("scenarios/ong2019/init/healthy.par", include_str!("../../scenarios/ong2019/init/healthy.par")),
+    ("models/ong2019.yaml", include_str!("../../models/ong2019.yaml")),
+];
+/// The built-in files (repository path, content).
+pub fn embedded_files() -> &'static [(&'static str, &'static str)] {
+    EMBEDDED_FILES
+}
+
+impl Embedded {
+    pub fn get(path: &Path) -> Option<&'static str> {
+        let p = crate::optim::protocol::normalize(path);
+        EMBEDDED_FILES.iter().find(|(k, _)| Path::new(k) == p).map(|(_, v)| *v)
+    }
+}
+impl Files for Embedded {
+    fn read(&self, path: &Path) -> std::io::Result<String> {
+        Embedded::get(path).map(str::to_string).ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "not embedded"))
+    }
+}
+
+fn read_with(fs: &dyn Files, path: &Path) -> Result<String, InputError> {
+    fs.read(path).map_err(|e| InputError::new(&path.display().to_string(), None, "-", format!("cannot read: {e}")))
 }
 
 /// Apply deficits to a model: factors on F_max, l_opt and l_slack.
@@ -198,16 +239,24 @@ pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -
 
 /// Load and compile a scenario file.
 pub fn load(path: &str) -> Result<Scenario, InputError> {
+    load_from(path, &Disk)
+}
+
+/// The built-in default scenario (Ong 2019 healthy, self-selected speed).
+pub fn load_embedded() -> Result<Scenario, InputError> {
+    load_from(EMBEDDED_SCENARIO, &Embedded)
+}
+
+pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
-    let text = read(&file)?;
+    let text = read_with(fs, &file)?;
     let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
     let mut sources = vec![file.clone()];
 
     let model_path = rel(&file, &sf.model.value);
-    if !model_path.exists() {
-        return Err(InputError::new(path, Some(sf.model.referenced.line()), "model", format!("model file {} not found", model_path.display())));
-    }
-    let mut model = load_model(&model_path.display().to_string())?;
+    let model_text = fs.read(&model_path).map_err(|_| InputError::new(path, Some(sf.model.referenced.line()), "model",
+        format!("model file {} not found", model_path.display())))?;
+    let mut model = compile_model_str(&model_text, &model_path.display().to_string())?;
     sources.push(model_path);
     apply_deficits(&mut model, path, &sf.deficits)?;
 
@@ -260,10 +309,8 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
         if let Some(f) = &is.file {
             let ip = rel(&file, &f.value);
             let ips = ip.display().to_string();
-            let st = crate::simulate::load_init(&model, &ips)
-                .map_err(|e| if e.line.is_none() && !ip.exists() {
-                    InputError::new(path, Some(f.referenced.line()), "initial_state.file", format!("{} not found", ips))
-                } else { e })?;
+            let itext = fs.read(&ip).map_err(|_| InputError::new(path, Some(f.referenced.line()), "initial_state.file", format!("{} not found", ips)))?;
+            let st = crate::simulate::load_init_str(&model, &ips, &itext)?;
             initial.q = st.q.iter().take(n).copied().collect();
             initial.u = st.u.iter().take(n).copied().collect();
             initial.activation = st.activation.clone();
@@ -310,7 +357,7 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
                 return Err(InputError::new(path, Some(inc.referenced.line()), "controller.include", "an included controller takes no other keys here"));
             }
             let ip = rel(&file, &inc.value);
-            let it = read(&ip).map_err(|_| InputError::new(path, Some(inc.referenced.line()), "controller.include", format!("{} not found", ip.display())))?;
+            let it = read_with(fs, &ip).map_err(|_| InputError::new(path, Some(inc.referenced.line()), "controller.include", format!("{} not found", ip.display())))?;
             let ips = ip.display().to_string();
             let spec: GaitStateSpec = serde_saphyr::from_str(&it).map_err(|e| yaml_error(&ips, &it, &e))?;
             if spec.include.is_some() {

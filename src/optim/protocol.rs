@@ -1,0 +1,322 @@
+//! The optimization protocol (Ong et al. 2019, after SCONE): a set of N CMA-ES runs from
+//! the same initial guess, run in lockstep so each generation's N x lambda rollouts are
+//! evaluated in parallel; when a set ends, its best solution seeds the next set; stop when
+//! a set improves on the previous one by no more than `min_improvement`, or at `max_sets`.
+//!
+//! Everything needed to continue is checkpointed after every generation (atomically), so an
+//! interrupted optimization resumes with at most the running generation lost.
+
+use crate::io::par::format_par;
+use crate::io::write_atomic;
+use crate::objective::Terms;
+use crate::optim::cmaes::Cmaes;
+use crate::rollout::{rollout, RolloutSummary};
+use crate::scenario::Scenario;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub runs: usize,
+    pub max_generations: usize,
+    pub max_sets: usize,
+    pub min_improvement: f64,
+    pub lambda: Option<usize>,
+    pub mu: Option<usize>,
+    pub seed: u64,
+    pub threads: usize,
+    pub quiet: bool,
+    /// Return after this many generations in this call, as if the process were stopped
+    /// right after a checkpoint (tests of resuming use it).
+    pub stop_after: Option<u64>,
+}
+
+/// Result of one candidate rollout as the optimizer sees it.
+#[derive(Debug, Clone)]
+pub struct Score {
+    pub cost: f64,
+    pub summary: Option<RolloutSummary>,
+}
+
+/// Evaluate one parameter vector. A panic or a non-finite cost scores as the worst fall
+/// (10000 x speed weight), so one bad rollout never ends an optimization.
+pub fn score(sc: &Scenario, x: &[f64]) -> Score {
+    let worst = sc.objective.w_speed.max(1.0) * 10.0;
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| rollout(sc, x, None))) {
+        Ok(s) if s.terms.total.is_finite() => Score { cost: s.terms.total, summary: Some(s) },
+        Ok(s) => Score { cost: worst, summary: Some(s) },
+        Err(_) => Score { cost: worst, summary: None },
+    }
+}
+
+/// Protocol state, checkpointed after every generation.
+#[derive(Debug, Clone)]
+pub struct Progress {
+    pub set: usize,
+    pub runs: Vec<Cmaes>,
+    pub previous_set_best: f64,
+    pub best_x: Vec<f64>,
+    pub best_f: f64,
+    /// Index of the run that found best_x (for the .par mean and std columns).
+    pub best_run: usize,
+    pub evaluations: u64,
+    pub finished: bool,
+}
+
+fn mix(a: u64, b: u64) -> u64 {
+    let mut z = a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64]) -> Vec<Cmaes> {
+    let lower: Vec<f64> = sc.params.params.iter().map(|p| p.min).collect();
+    let upper: Vec<f64> = sc.params.params.iter().map(|p| p.max).collect();
+    let std = sc.params.stds();
+    let mean: Vec<f64> = mean.iter().enumerate().map(|(i, v)| v.clamp(lower[i], upper[i])).collect();
+    (0..st.runs).map(|r| Cmaes::new(&mean, &std, &lower, &upper, st.lambda, st.mu, mix(st.seed, (set * 1000 + r) as u64 + 1))).collect()
+}
+
+impl Progress {
+    pub fn start(sc: &Scenario, st: &Settings, init: &[f64]) -> Progress {
+        Progress {
+            set: 1,
+            runs: new_set(sc, st, 1, init),
+            previous_set_best: f64::INFINITY,
+            best_x: init.to_vec(),
+            best_f: f64::INFINITY,
+            best_run: 0,
+            evaluations: 0,
+            finished: false,
+        }
+    }
+
+    pub fn generation(&self) -> u64 {
+        self.runs.first().map(|r| r.generation).unwrap_or(0)
+    }
+
+    pub fn to_text(&self, names: &[String]) -> String {
+        let mut s = String::new();
+        s.push_str("gaitsim-checkpoint 1\n");
+        s.push_str(&format!("parameters {}\n", names.join(" ")));
+        s.push_str(&format!("set {}\nprevious_set_best {:?}\nbest_f {:?}\nbest_run {}\nevaluations {}\nfinished {}\n",
+            self.set, self.previous_set_best, self.best_f, self.best_run, self.evaluations, self.finished));
+        s.push_str(&format!("best_x {}\n", self.best_x.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(" ")));
+        for (i, r) in self.runs.iter().enumerate() {
+            s.push_str(&format!("=== run {i}\n"));
+            s.push_str(&r.to_text());
+        }
+        s
+    }
+
+    pub fn from_text(text: &str, names: &[String]) -> Result<Progress, String> {
+        let mut parts = text.split("=== run ");
+        let head = parts.next().unwrap_or("");
+        let get = |k: &str| -> Result<String, String> {
+            head.lines().find_map(|l| l.strip_prefix(&format!("{k} ")).map(str::to_string)).ok_or_else(|| format!("checkpoint lacks `{k}`"))
+        };
+        if !head.starts_with("gaitsim-checkpoint 1") {
+            return Err("not a gaitsim checkpoint".into());
+        }
+        let stored: Vec<String> = get("parameters")?.split_whitespace().map(str::to_string).collect();
+        if stored != names {
+            return Err("the checkpoint's parameters differ from the scenario's".into());
+        }
+        let f = |k: &str| -> Result<f64, String> { get(k)?.trim().parse().map_err(|e| format!("{k}: {e}")) };
+        let u = |k: &str| -> Result<u64, String> { get(k)?.trim().parse().map_err(|e| format!("{k}: {e}")) };
+        let mut runs = Vec::new();
+        for p in parts {
+            let body = p.split_once('\n').map(|(_, b)| b).unwrap_or("");
+            runs.push(Cmaes::from_text(body)?);
+        }
+        Ok(Progress {
+            set: u("set")? as usize,
+            runs,
+            previous_set_best: f("previous_set_best")?,
+            best_x: get("best_x")?.split_whitespace().map(|t| t.parse::<f64>().map_err(|e| e.to_string())).collect::<Result<_, _>>()?,
+            best_f: f("best_f")?,
+            best_run: u("best_run")? as usize,
+            evaluations: u("evaluations")?,
+            finished: get("finished")?.trim() == "true",
+        })
+    }
+}
+
+pub const HISTORY_HEADER: &str = "set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,cost_of_transport,speed,ligament_injury,head_acceleration,effort";
+
+fn history_row(set: usize, run: usize, generation: u64, evals: u64, best: f64, median: f64, sigma: f64, s: Option<&RolloutSummary>) -> String {
+    let t = s.map(|s| s.terms.clone()).unwrap_or_default();
+    let (d, v) = s.map(|s| (s.duration, s.speed)).unwrap_or((0.0, 0.0));
+    format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v},{},{},{},{},{}\n", t.cost_of_transport, t.speed,
+        t.ligament_injury, t.head_acceleration, t.effort)
+}
+
+/// Keep history rows up to the checkpoint's generation (rows of a generation that was
+/// running when the process stopped are dropped; that generation is redone).
+fn trim_history(text: &str, set: usize, generation: u64) -> String {
+    let mut out = String::new();
+    for (i, l) in text.lines().enumerate() {
+        if i == 0 {
+            out.push_str(l);
+            out.push('\n');
+            continue;
+        }
+        let mut c = l.split(',');
+        let s: usize = c.next().and_then(|v| v.parse().ok()).unwrap_or(usize::MAX);
+        let _run = c.next();
+        let g: u64 = c.next().and_then(|v| v.parse().ok()).unwrap_or(u64::MAX);
+        if s < set || (s == set && g <= generation) {
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+pub struct Outcome {
+    pub progress: Progress,
+    pub best: Option<RolloutSummary>,
+    pub wall: f64,
+    pub rollouts: u64,
+}
+
+/// Run (or continue) the protocol, writing into `dir`: checkpoint.txt, history.csv, best.par.
+/// `on_best` is called with the best rollout's summary whenever a set ends.
+pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_set_end: impl FnMut(&Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
+    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let hist_path = dir.join("history.csv");
+    let mut history = match std::fs::read_to_string(&hist_path) {
+        Ok(t) => trim_history(&t, progress.set, progress.generation()),
+        Err(_) => format!("{HISTORY_HEADER}\n"),
+    };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(st.threads.max(1)).build()
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
+    let bar = if st.quiet { indicatif::ProgressBar::hidden() } else {
+        let b = indicatif::ProgressBar::new((st.max_generations * st.max_sets) as u64);
+        b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+        b.set_position(((progress.set - 1) * st.max_generations) as u64 + progress.generation());
+        b
+    };
+    let t0 = Instant::now();
+    let mut rollouts = 0u64;
+    let mut best_summary: Option<RolloutSummary> = None;
+    let mut done_here = 0u64;
+    while !progress.finished {
+        if st.stop_after.is_some_and(|n| done_here >= n) {
+            return Ok(Outcome { progress, best: None, wall: t0.elapsed().as_secs_f64(), rollouts });
+        }
+        done_here += 1;
+        // one generation of every run, all rollouts in parallel
+        let asks: Vec<Vec<crate::optim::cmaes::Candidate>> = progress.runs.iter().map(|r| r.ask()).collect();
+        let flat: Vec<(usize, usize)> = asks.iter().enumerate().flat_map(|(r, a)| (0..a.len()).map(move |k| (r, k))).collect();
+        let tg = Instant::now();
+        let scores: Vec<Score> = pool.install(|| flat.par_iter().map(|&(r, k)| score(sc, &asks[r][k].x)).collect());
+        let dt = tg.elapsed().as_secs_f64();
+        rollouts += scores.len() as u64;
+        progress.evaluations += scores.len() as u64;
+        let mut i = 0;
+        for (r, a) in asks.iter().enumerate() {
+            let s = &scores[i..i + a.len()];
+            i += a.len();
+            let costs: Vec<f64> = s.iter().map(|x| x.cost).collect();
+            let mut sorted = costs.clone();
+            sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+            let kbest = (0..costs.len()).min_by(|&a, &b| costs[a].partial_cmp(&costs[b]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+            if costs[kbest] < progress.best_f {
+                progress.best_f = costs[kbest];
+                progress.best_x = a[kbest].x.clone();
+                progress.best_run = r;
+                best_summary = s[kbest].summary.clone();
+            }
+            let run = &mut progress.runs[r];
+            let sigma = run.sigma;
+            history.push_str(&history_row(progress.set, r, run.generation + 1, progress.evaluations, costs[kbest], sorted[sorted.len() / 2], sigma,
+                s[kbest].summary.as_ref()));
+            run.tell(a, &costs);
+        }
+        let generation = progress.generation() as usize;
+        let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < 1e-12);
+        if set_done {
+            let set_best = progress.best_f;
+            let improved = !progress.previous_set_best.is_finite() || set_best < progress.previous_set_best * (1.0 - st.min_improvement);
+            if progress.set >= st.max_sets || !improved {
+                progress.finished = true;
+            } else {
+                progress.previous_set_best = set_best;
+                progress.set += 1;
+                progress.runs = new_set(sc, st, progress.set, &progress.best_x);
+            }
+        }
+        // checkpoint first, then the files that can be rebuilt from it
+        write_atomic(&dir.join("checkpoint.txt"), progress.to_text(&names).as_bytes())?;
+        write_atomic(&hist_path, history.as_bytes())?;
+        let r = &progress.runs[progress.best_run.min(progress.runs.len() - 1)];
+        let run_std: Vec<f64> = (0..names.len()).map(|i| r.sigma * r.cov[(i, i)].sqrt()).collect();
+        write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &run_std).as_bytes())?;
+        let msg = match &best_summary {
+            Some(b) => format!("set {} generation {generation}: best J {:.3} (cot {:.3}, spd {:.4}, inj {:.1}, head {:.2}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
+                progress.set, progress.best_f, b.terms.cost_of_transport, b.terms.speed, b.terms.ligament_injury, b.terms.head_acceleration,
+                b.duration, b.speed, scores.len() as f64 / dt.max(1e-9)),
+            None => format!("set {} generation {generation}: best J {:.3}", progress.set, progress.best_f),
+        };
+        bar.set_message(msg.clone());
+        bar.inc(1);
+        if st.quiet && generation % 10 == 0 {
+            eprintln!("{msg}");
+        }
+        if set_done {
+            let s = best_summary.clone().unwrap_or_else(|| score(sc, &progress.best_x).summary.unwrap_or_default());
+            on_set_end(&progress, &s)?;
+        }
+    }
+    bar.finish();
+    let best = Some(score(sc, &progress.best_x).summary.unwrap_or_default());
+    Ok(Outcome { progress, best, wall: t0.elapsed().as_secs_f64(), rollouts })
+}
+
+/// Copy every input file of a scenario under `dir/inputs/`, keeping their relative layout,
+/// so the copied scenario loads from there as it is.
+pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
+    let abs: Vec<PathBuf> = sc.sources.iter().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())).collect();
+    let norm: Vec<PathBuf> = abs.iter().map(|p| normalize(p)).collect();
+    let mut root = norm[0].parent().map(Path::to_path_buf).unwrap_or_default();
+    for p in &norm[1..] {
+        while !p.starts_with(&root) {
+            if !root.pop() {
+                break;
+            }
+        }
+    }
+    let inputs = dir.join("inputs");
+    for p in &norm {
+        let rel = p.strip_prefix(&root).unwrap_or(p);
+        let dst = inputs.join(rel);
+        let data = std::fs::read(p)?;
+        write_atomic(&dst, &data)?;
+    }
+    Ok(inputs.join(norm[0].strip_prefix(&root).unwrap_or(&norm[0])))
+}
+
+/// Lexical normalisation (`a/b/../c` -> `a/c`), no file-system access.
+pub fn normalize(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            std::path::Component::ParentDir => {
+                if !out.pop() {
+                    out.push("..");
+                }
+            }
+            std::path::Component::CurDir => {}
+            other => out.push(other.as_os_str()),
+        }
+    }
+    out
+}
+
+pub fn terms_line(t: &Terms) -> String {
+    format!("J {:.4} = cot {:.4} + w x speed {:.5} + w x injury {:.3} + w x head {:.3}", t.total, t.cost_of_transport, t.speed, t.ligament_injury, t.head_acceleration)
+}

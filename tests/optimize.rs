@@ -1,0 +1,79 @@
+//! The optimization protocol: the same seed gives the same result at 1 and 2 threads, and
+//! an optimization stopped after a checkpoint and resumed ends exactly where an
+//! uninterrupted one does.
+
+use gaitsim::optim::protocol::{optimize, Progress, Settings};
+use gaitsim::scenario;
+use std::path::PathBuf;
+
+fn smoke() -> scenario::Scenario {
+    let mut sc = scenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/smoke.yaml")).unwrap();
+    sc.simulation.duration = 0.6; // keep the test short
+    sc
+}
+
+fn settings(threads: usize) -> Settings {
+    Settings { runs: 2, max_generations: 3, max_sets: 2, min_improvement: 0.05, lambda: Some(8), mu: Some(4), seed: 11,
+        threads, quiet: true, stop_after: None }
+}
+
+fn dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("gaitsim-opt-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn same_seed_same_result_at_any_thread_count() {
+    let sc = smoke();
+    let x0 = sc.params.means();
+    let mut out = Vec::new();
+    for threads in [1, 2] {
+        let d = dir(&format!("t{threads}"));
+        let st = settings(threads);
+        let o = optimize(&sc, &st, &d, Progress::start(&sc, &st, &x0), |_, _| Ok(())).unwrap();
+        assert!(o.progress.finished);
+        out.push((std::fs::read_to_string(d.join("best.par")).unwrap(), std::fs::read_to_string(d.join("history.csv")).unwrap(), o.progress.best_f));
+    }
+    assert_eq!(out[0].0, out[1].0, "best.par differs between 1 and 2 threads");
+    assert_eq!(out[0].1, out[1].1, "history differs between 1 and 2 threads");
+    assert!(out[0].2.is_finite());
+    // history: header plus one row per run and generation
+    let rows = out[0].1.lines().count() - 1;
+    assert!(rows >= 2 * 3 && rows % 2 == 0, "{rows} rows");
+}
+
+#[test]
+fn resume_continues_exactly() {
+    let sc = smoke();
+    let x0 = sc.params.means();
+    let st = settings(2);
+    let full = dir("full");
+    let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_, _| Ok(())).unwrap();
+    // stop after 2 generations (as if killed right after the checkpoint), then resume
+    let part = dir("part");
+    let mut stopped = st.clone();
+    stopped.stop_after = Some(2);
+    let b = optimize(&sc, &stopped, &part, Progress::start(&sc, &st, &x0), |_, _| Ok(())).unwrap();
+    assert!(!b.progress.finished);
+    // the history of a generation that was running when the process died is dropped on resume
+    let mut h = std::fs::read_to_string(part.join("history.csv")).unwrap();
+    h.push_str("1,0,3,999,1,1,1,0,0,0,0,0,0,0\n");
+    std::fs::write(part.join("history.csv"), h).unwrap();
+    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
+    let p = Progress::from_text(&text, &names).unwrap();
+    assert_eq!(p.generation(), 2);
+    let c = optimize(&sc, &st, &part, p, |_, _| Ok(())).unwrap();
+    assert!(c.progress.finished);
+    assert_eq!(c.progress.best_f.to_bits(), a.progress.best_f.to_bits());
+    assert_eq!(c.progress.best_x, a.progress.best_x);
+    for f in ["best.par", "history.csv", "checkpoint.txt"] {
+        assert_eq!(std::fs::read_to_string(full.join(f)).unwrap(), std::fs::read_to_string(part.join(f)).unwrap(), "{f}");
+    }
+    // a checkpoint of another scenario is refused
+    let mut other = names.clone();
+    other[0] = "something_else".into();
+    assert!(Progress::from_text(&text, &other).is_err());
+}
