@@ -83,6 +83,15 @@ pub enum Command {
         /// Timed repetitions; the median is reported.
         #[arg(long, default_value_t = 5)]
         repeats: usize,
+        /// Closed-loop mode: time rollouts of this scenario (controller, objective) instead.
+        #[arg(long, conflicts_with = "model")]
+        scenario: Option<String>,
+        /// Parameters for the closed-loop rollouts (default: the scenario's means).
+        #[arg(long, requires = "scenario")]
+        par: Option<String>,
+        /// Thread counts to time in closed-loop mode.
+        #[arg(long, value_delimiter = ',', default_value = "1,2")]
+        threads: Vec<usize>,
     },
     /// Optimize a scenario's free parameters with CMA-ES (sets of parallel runs).
     Optimize {
@@ -483,7 +492,33 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             eprintln!("wrote {} poses to {}", t.rows.len(), out.display());
             Ok(())
         }
-        Command::Bench { model, duration, step, integrator, repeats } => {
+        Command::Bench { scenario: Some(path), par, threads, repeats, .. } => {
+            // Closed-loop rollouts as the optimizer runs them: a batch of 16 identical
+            // rollouts per thread count; rollouts/s is what one generation sees.
+            use rayon::prelude::*;
+            let sc = scenario::load(&path)?;
+            let x = scenario_values(&sc, &par)?;
+            let one = rollout::rollout(&sc, &x, None);
+            println!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
+                sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps);
+            for &t in &threads {
+                let t = t.max(1);
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
+                let batch = 16 * t;
+                let mut walls = Vec::new();
+                for _ in 0..repeats.max(1) {
+                    let t0 = Instant::now();
+                    let n: u64 = pool.install(|| (0..batch).into_par_iter().map(|_| rollout::rollout(&sc, &x, None).integration_steps).sum());
+                    walls.push((t0.elapsed().as_secs_f64(), n));
+                }
+                walls.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+                let (wall, steps) = walls[walls.len() / 2];
+                println!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
+                    batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, one.duration * batch as f64 / wall / t as f64);
+            }
+            Ok(())
+        }
+        Command::Bench { model, duration, step, integrator, repeats, .. } => {
             let mut model = model_arg(&model)?;
             if let Some(i) = integrator {
                 model.integrator = parse_integrator(&i)?;
