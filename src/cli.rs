@@ -129,6 +129,33 @@ pub enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Gait analysis of a result against normative data (Schwartz et al. 2008).
+    Analyze {
+        /// An evaluate folder (trajectory.csv, summary.yaml) or an optimize folder (best.par, inputs/).
+        #[arg(required_unless_present = "compare")]
+        result: Option<String>,
+        /// Overlay several results in the same plots, with a table of differences.
+        #[arg(long, num_args = 2.., conflicts_with = "result")]
+        compare: Vec<String>,
+        /// Normative group (VerySlow, Slow, Free, Fast, VeryFast); default: nearest in dimensionless speed.
+        #[arg(long)]
+        reference: Option<String>,
+        /// Output folder (default: RESULT/analysis, or compare/ for --compare).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Vertical ground reaction threshold for contact, in body weights.
+        #[arg(long, default_value_t = 0.02)]
+        grf_threshold: f64,
+        /// Degrees added to hip flexion (Ong et al. 2019 used 11.6 for the pelvis definition).
+        #[arg(long, default_value_t = 0.0)]
+        hip_offset: f64,
+        /// Steps skipped at the start.
+        #[arg(long, default_value_t = 2)]
+        skip_steps: usize,
+        /// Replace an existing analysis folder.
+        #[arg(long)]
+        force: bool,
+    },
     /// Validate a scenario and the model it names; list its free parameters.
     Check {
         scenario: String,
@@ -229,7 +256,7 @@ pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Str
     y.push_str(&format!("  cost_of_transport: {{value: {}, weight: {}, unit: J/(kg m)}}\n", t.cost_of_transport, o.w_cot));
     y.push_str(&format!("  speed: {{value: {}, weight: {}}}\n", t.speed, o.w_speed));
     y.push_str(&format!("  ligament_injury: {{value: {}, weight: {}, unit: N^2 m^2 s}}\n", t.ligament_injury, o.w_injury));
-    y.push_str(&format!("  head_acceleration: {{value: {}, weight: {}, unit: m^2/s^3}}\n", t.head_acceleration, o.w_head));
+    y.push_str(&format!("  head_acceleration: {{value: {}, weight: {}, unit: g^2 s}}\n", t.head_acceleration, o.w_head));
     if o.w_effort > 0.0 {
         y.push_str(&format!("  effort: {{value: {}, weight: {}}}\n", t.effort, o.w_effort));
     }
@@ -262,8 +289,130 @@ fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> 
     }
 }
 
+/// Value of `key: X` or `key: {value: X` in a summary.yaml (top level or nested).
+fn summary_value(text: &str, key: &str) -> Option<String> {
+    text.lines().find_map(|l| {
+        let l = l.trim();
+        let rest = l.strip_prefix(key)?.strip_prefix(':')?.trim();
+        let rest = rest.strip_prefix("{value:").map(|r| r.split(',').next().unwrap_or("").trim()).unwrap_or(rest);
+        Some(rest.trim_matches('"').to_string())
+    })
+}
+
+/// Find the trajectory, the scenario (for the model) and the cost of transport of a result
+/// folder; an optimize folder is evaluated first (into RESULT/evaluate/).
+fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
+    let d = std::path::Path::new(dir);
+    let (eval_dir, sc) = if d.join("trajectory.csv").exists() && d.join("summary.yaml").exists() {
+        let text = std::fs::read_to_string(d.join("summary.yaml"))?;
+        let sf = summary_value(&text, "scenario_file").ok_or_else(|| InputError::new(&d.join("summary.yaml").display().to_string(), None,
+            "scenario_file", "summary names no scenario"))?;
+        let cands = [std::path::PathBuf::from(&sf), d.join(&sf)];
+        let p = cands.iter().find(|p| p.exists()).ok_or_else(|| InputError::new(&d.join("summary.yaml").display().to_string(), None,
+            "scenario_file", format!("scenario {sf} not found")))?;
+        (d.to_path_buf(), scenario::load(&p.display().to_string())?)
+    } else if d.join("best.par").exists() {
+        // the scenario copy in inputs/ whose free parameters match best.par
+        let entries = read_par(&d.join("best.par").display().to_string())?;
+        let mut found = None;
+        let mut stack = vec![d.join("inputs")];
+        while let Some(p) = stack.pop() {
+            let Ok(rd) = std::fs::read_dir(&p) else { continue };
+            let mut items: Vec<_> = rd.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+            items.sort();
+            for q in items {
+                if q.is_dir() {
+                    stack.push(q);
+                } else if q.extension().is_some_and(|e| e == "yaml") {
+                    if let Ok(sc) = scenario::load(&q.display().to_string()) {
+                        if values_from_par("best.par", &entries, &sc.params).is_ok() && sc.params.len() == entries.len() {
+                            found = Some(sc);
+                        }
+                    }
+                }
+            }
+        }
+        let sc = found.ok_or_else(|| InputError::new(&d.display().to_string(), None, "inputs", "no scenario in inputs/ matches best.par"))?;
+        let ev = d.join("evaluate");
+        if ev.join("trajectory.csv").exists() {
+            eprintln!("using the existing evaluation in {}", ev.display());
+        } else {
+            let x = values_from_par("best.par", &entries, &sc.params)?.0;
+            let every = ((0.01 / sc.simulation.step).round() as u64).max(1);
+            let mut table = rollout::header(&sc.model);
+            table.push('\n');
+            let s = rollout::rollout(&sc, &x, Some((&mut table, every)));
+            write_atomic(&ev.join("trajectory.csv"), table.as_bytes())?;
+            write_atomic(&ev.join("summary.yaml"), summary_yaml(&sc, &s, Some("../best.par")).as_bytes())?;
+            eprintln!("evaluated best.par into {}", ev.display());
+        }
+        (ev, sc)
+    } else {
+        return Err(InputError::new(dir, None, "RESULT", "neither an evaluate folder (trajectory.csv, summary.yaml) nor an optimize folder (best.par)").into());
+    };
+    let text = std::fs::read_to_string(eval_dir.join("summary.yaml"))?;
+    let cot = summary_value(&text, "cost_of_transport").and_then(|v| v.parse().ok());
+    let tr = crate::analysis::Trajectory::read(&eval_dir.join("trajectory.csv").display().to_string())?;
+    Ok((tr, sc, cot))
+}
+
+fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {
+    if out.join("analysis.json").exists() || out.join("compare.json").exists() {
+        if !force {
+            return Err(InputError::new("command line", None, "--out", format!("{} already holds an analysis; pass --force to replace it", out.display())));
+        }
+        eprintln!("replacing the analysis in {}", out.display());
+    }
+    Ok(())
+}
+
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
+        Command::Analyze { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } => {
+            if !(grf_threshold > 0.0 && grf_threshold < 1.0) {
+                return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());
+            }
+            let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
+            if let Some(r) = result {
+                let (tr, sc, cot) = resolve_result(&r)?;
+                let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
+                let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));
+                prepare_out(&out, force)?;
+                let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
+                println!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
+                for (k, v, u) in &a.spatiotemporal {
+                    println!("{k}: {v:.3} {u}");
+                }
+                println!("{:<28} {:>8} {:>6}", "curve", "RMSE/SD", "NCC");
+                for (k, r, c) in &a.comparison {
+                    println!("{k:<28} {r:>8.2} {c:>6.2}");
+                }
+                println!("wrote {} files to {}", files.len(), out.display());
+            } else {
+                let mut items = Vec::new();
+                for r in &compare {
+                    let (tr, sc, cot) = resolve_result(r)?;
+                    let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
+                    items.push((r.clone(), a));
+                }
+                let out = out.unwrap_or_else(|| PathBuf::from("compare"));
+                prepare_out(&out, force)?;
+                std::fs::create_dir_all(&out)?;
+                let list: Vec<(&str, &crate::analysis::Analysis)> = items.iter().map(|(l, a)| (l.as_str(), a)).collect();
+                crate::analysis::output::figures(&out, &list)?;
+                let html = crate::analysis::output::report_html(&out, "Gait comparison", &list, None)?;
+                write_atomic(&out.join("report.html"), html.as_bytes())?;
+                let json = serde_json::json!({ "results": items.iter().map(|(l, a)| serde_json::json!({"result": l, "analysis": a.to_json()})).collect::<Vec<_>>() });
+                write_atomic(&out.join("compare.json"), serde_json::to_string_pretty(&json)?.as_bytes())?;
+                println!("{:<34} {}", "measure", compare.join("  "));
+                for (i, (k, _, u)) in items[0].1.discrete.iter().enumerate() {
+                    let vals: Vec<String> = items.iter().map(|(_, a)| format!("{:.3}", a.discrete[i].1)).collect();
+                    println!("{:<34} {}", format!("{k} ({u})"), vals.join("  "));
+                }
+                println!("wrote {}", out.display());
+            }
+            Ok(())
+        }
         Command::Optimize { scenario, init, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } => {
             let embedded = scenario.is_none();
             let sc = match &scenario {

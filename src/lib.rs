@@ -13,4 +13,5 @@ pub mod optim;
 pub mod rollout;
 pub mod scenario;
 pub mod simulate;
+pub mod analysis;
 pub mod cli;

@@ -213,10 +213,10 @@ impl Measures {
         let t2: f64 = (0..model.ndof()).map(|j| st.ligament_torque[j] * st.ligament_torque[j]).sum();
         self.ligament_integral += t2 * dt;
         if let Some((seg, p)) = &model.head_point {
-            let acc = point_acceleration(model, st, *seg, p);
-            let g = model.gravity.norm();
-            let ex = out_of_range(acc.x, -obj.head_limit[0] * g, obj.head_limit[0] * g);
-            let ey = out_of_range(acc.y, -obj.head_limit[1] * g, obj.head_limit[1] * g);
+            // in units of g, like the limits: J_head is in g^2 s (docs/objective.md)
+            let acc = point_acceleration(model, st, *seg, p) / model.gravity.norm();
+            let ex = out_of_range(acc.x, -obj.head_limit[0], obj.head_limit[0]);
+            let ey = out_of_range(acc.y, -obj.head_limit[1], obj.head_limit[1]);
             self.head_integral += (ex * ex + ey * ey) * dt;
         }
     }

@@ -92,6 +92,9 @@ pub struct RolloutSummary {
 /// Trajectory header: the `simulate` columns, then leg states and excitations.
 pub fn header(model: &Model) -> String {
     let mut h = simulate::header(model);
+    for c in &model.coordinates {
+        h.push_str(&format!(",{}.moment", c.name));
+    }
     h.push_str(",state_r,state_l");
     for m in &model.muscles {
         h.push_str(&format!(",{}.excitation", m.name));
@@ -101,6 +104,11 @@ pub fn header(model: &Model) -> String {
 
 fn row(model: &Model, st: &State, cs: &ControllerState, out: &mut String) {
     simulate::row_fields(model, st, out);
+    // internal joint moment: muscle plus ligament generalized force at each coordinate
+    for j in 0..model.ndof() {
+        out.push(',');
+        push_num(out, st.muscle_torque[j] + st.ligament_torque[j]);
+    }
     for s in cs.leg_state {
         out.push(',');
         push_num(out, s.map(|s| s as i32 as f64).unwrap_or(-1.0));

@@ -1,0 +1,466 @@
+//! Gait analysis of a simulated walk, the way a gait lab reports one: events from the
+//! vertical ground reaction, cycle-normalised curves with mean and SD, spatio-temporal
+//! numbers, Ong et al. 2019's discrete measures, and comparison with Schwartz et al. 2008.
+//! Conventions and definitions are in docs/analysis.md.
+
+pub mod normative;
+pub mod output;
+pub mod plot;
+
+use crate::error::InputError;
+use crate::io::read_numeric_csv;
+use crate::model::Model;
+use normative::Group;
+use serde_json::{json, Value};
+use std::collections::HashMap;
+
+/// Curve names in output order.
+pub const CURVE_NAMES: [&str; 9] = ["hip_flexion", "knee_flexion", "ankle_dorsiflexion", "pelvic_tilt", "hip_extension_moment",
+    "knee_extension_moment", "ankle_plantarflexion_moment", "grf_horizontal", "grf_vertical"];
+
+pub fn curve_unit(name: &str) -> &'static str {
+    if name.ends_with("moment") { "N m/kg" } else if name.starts_with("grf") { "BW" } else { "deg" }
+}
+
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Vertical GRF threshold for contact, in body weights.
+    pub grf_threshold: f64,
+    /// Added to the hip flexion angle (Ong et al. 2019 used 11.6 deg for the pelvis definition).
+    pub hip_offset_deg: f64,
+    /// Steps skipped at the start.
+    pub skip_steps: usize,
+    /// Normative group name; default: nearest in dimensionless speed.
+    pub reference: Option<String>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { grf_threshold: 0.02, hip_offset_deg: 0.0, skip_steps: 2, reference: None }
+    }
+}
+
+/// A simulated trajectory as columns.
+pub struct Trajectory {
+    pub file: String,
+    pub columns: HashMap<String, Vec<f64>>,
+}
+
+impl Trajectory {
+    pub fn read(path: &str) -> Result<Trajectory, InputError> {
+        let t = read_numeric_csv(path)?;
+        let mut columns: HashMap<String, Vec<f64>> = HashMap::new();
+        for (i, c) in t.columns.iter().enumerate() {
+            columns.insert(c.clone(), t.rows.iter().map(|r| r[i]).collect());
+        }
+        Ok(Trajectory { file: path.to_string(), columns })
+    }
+    pub fn col(&self, name: &str) -> Result<&[f64], InputError> {
+        self.columns.get(name).map(|v| v.as_slice())
+            .ok_or_else(|| InputError::new(&self.file, Some(1), name, "column missing (write trajectories with `gaitsim evaluate`)"))
+    }
+}
+
+/// Crossings of `y` through `threshold`: (rising times, falling times), linearly interpolated.
+pub fn crossings(t: &[f64], y: &[f64], threshold: f64) -> (Vec<f64>, Vec<f64>) {
+    let (mut up, mut down) = (Vec::new(), Vec::new());
+    for k in 1..t.len().min(y.len()) {
+        let (a, b) = (y[k - 1] - threshold, y[k] - threshold);
+        if (a <= 0.0) != (b <= 0.0) {
+            let w = a / (a - b);
+            let tc = t[k - 1] + w * (t[k] - t[k - 1]);
+            if b > 0.0 { up.push(tc) } else { down.push(tc) }
+        }
+    }
+    (up, down)
+}
+
+/// Linear interpolation of (t, y) at time x (clamped at the ends).
+pub fn interp(t: &[f64], y: &[f64], x: f64) -> f64 {
+    if t.is_empty() {
+        return f64::NAN;
+    }
+    let k = t.partition_point(|v| *v <= x);
+    if k == 0 {
+        return y[0];
+    }
+    if k >= t.len() {
+        return y[t.len() - 1];
+    }
+    let w = (x - t[k - 1]) / (t[k] - t[k - 1]);
+    y[k - 1] * (1.0 - w) + y[k] * w
+}
+
+/// Resample `y` over [t0, t1] at n evenly spaced points (0 to 100 % of the cycle).
+pub fn normalise(t: &[f64], y: &[f64], t0: f64, t1: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|i| interp(t, y, t0 + (t1 - t0) * i as f64 / (n - 1) as f64)).collect()
+}
+
+pub fn mean_sd(cycles: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
+    let n = cycles.first().map(|c| c.len()).unwrap_or(0);
+    let m = cycles.len() as f64;
+    let mean: Vec<f64> = (0..n).map(|i| cycles.iter().map(|c| c[i]).sum::<f64>() / m).collect();
+    let sd = (0..n).map(|i| {
+        if cycles.len() < 2 { 0.0 } else { (cycles.iter().map(|c| (c[i] - mean[i]).powi(2)).sum::<f64>() / (m - 1.0)).sqrt() }
+    }).collect();
+    (mean, sd)
+}
+
+/// Ong 2019 Table 1: RMSE of the simulated curve from the normative mean in units of the
+/// normative SD, over 101 points (1 % of cycle; normative data interpolated from 2 %).
+pub fn rmse_sd(sim: &[f64], mean: &[f64], sd: &[f64]) -> f64 {
+    let n = sim.len();
+    let z2: f64 = (0..n).map(|i| ((sim[i] - mean[i]) / sd[i]).powi(2)).sum();
+    (z2 / n as f64).sqrt()
+}
+
+/// Normalised cross-correlation at zero lag (Wren et al. 2006): covariance of the
+/// mean-removed curves over the product of their norms, in [-1, 1].
+pub fn ncc(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let num: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let da: f64 = a.iter().map(|x| (x - ma).powi(2)).sum::<f64>().sqrt();
+    let db: f64 = b.iter().map(|y| (y - mb).powi(2)).sum::<f64>().sqrt();
+    num / (da * db)
+}
+
+/// 51-point normative curve resampled to `n` points.
+pub fn resample_51(v: &[f64], n: usize) -> Vec<f64> {
+    let t: Vec<f64> = (0..v.len()).map(|i| i as f64 * 2.0).collect();
+    (0..n).map(|i| interp(&t, v, 100.0 * i as f64 / (n - 1) as f64)).collect()
+}
+
+/// One gait cycle of one leg: strike, foot off, next strike (s).
+#[derive(Debug, Clone, Copy)]
+pub struct Cycle {
+    pub strike: f64,
+    pub off: f64,
+    pub next: f64,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct LegEvents {
+    pub strikes: Vec<f64>,
+    pub offs: Vec<f64>,
+    pub cycles: Vec<Cycle>,
+}
+
+/// Contact intervals of one foot from its vertical ground reaction: above `threshold`,
+/// with gaps shorter than `min_gap` merged and contacts shorter than `min_contact` dropped,
+/// so a heel that lifts for a few milliseconds does not make a new step.
+pub fn contacts(t: &[f64], fy: &[f64], threshold: f64, min_gap: f64, min_contact: f64) -> Vec<(f64, f64)> {
+    let (up, down) = crossings(t, fy, threshold);
+    let mut iv: Vec<(f64, f64)> = Vec::new();
+    let loaded_at_start = fy.first().is_some_and(|v| *v > threshold);
+    let mut ups = up.into_iter().peekable();
+    let mut downs = down.into_iter().peekable();
+    let mut start = if loaded_at_start { Some(t[0]) } else { None };
+    loop {
+        match start {
+            Some(s0) => match downs.next() {
+                Some(d) if d > s0 => {
+                    iv.push((s0, d));
+                    start = None;
+                }
+                Some(_) => continue,
+                None => {
+                    iv.push((s0, *t.last().unwrap_or(&s0)));
+                    break;
+                }
+            },
+            None => match ups.next() {
+                Some(u) => {
+                    while downs.peek().is_some_and(|d| *d <= u) {
+                        downs.next();
+                    }
+                    start = Some(u);
+                }
+                None => break,
+            },
+        }
+    }
+    let mut merged: Vec<(f64, f64)> = Vec::new();
+    for c in iv {
+        match merged.last_mut() {
+            Some(last) if c.0 - last.1 < min_gap => last.1 = c.1,
+            _ => merged.push(c),
+        }
+    }
+    merged.retain(|c| c.1 - c.0 >= min_contact);
+    merged
+}
+
+/// Foot strikes (starts of contact) and foot offs (ends of contact), and the full cycles
+/// that start at or after the (skip + 1)-th strike of either leg. A contact present at
+/// t = 0 has no strike.
+pub fn events(t: &[f64], grf_y: [&[f64]; 2], threshold_n: f64, skip_steps: usize) -> [LegEvents; 2] {
+    let mut legs = [LegEvents::default(), LegEvents::default()];
+    for s in 0..2 {
+        let c = contacts(t, grf_y[s], threshold_n, 0.05, 0.05);
+        let t0 = t.first().copied().unwrap_or(0.0);
+        let t1 = t.last().copied().unwrap_or(0.0);
+        legs[s].strikes = c.iter().filter(|c| c.0 > t0).map(|c| c.0).collect();
+        legs[s].offs = c.iter().filter(|c| c.1 < t1).map(|c| c.1).collect();
+    }
+    let mut all: Vec<f64> = legs.iter().flat_map(|l| l.strikes.iter().copied()).collect();
+    all.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let start = all.get(skip_steps).copied().unwrap_or(f64::INFINITY);
+    for l in legs.iter_mut() {
+        for w in l.strikes.windows(2) {
+            if w[0] + 1e-9 < start {
+                continue;
+            }
+            if let Some(&off) = l.offs.iter().find(|&&o| o > w[0] && o < w[1]) {
+                l.cycles.push(Cycle { strike: w[0], off, next: w[1] });
+            }
+        }
+    }
+    legs
+}
+
+/// Everything the analysis computed, ready for output.
+pub struct Analysis {
+    pub source: String,
+    pub model: String,
+    pub options: Options,
+    pub body_mass: f64,
+    pub leg_length: f64,
+    pub events: [LegEvents; 2],
+    /// Per curve: per leg (r, l) and both legs pooled; mean and SD at 101 and at 51 points.
+    pub curves: HashMap<String, [(Vec<f64>, Vec<f64>); 3]>,
+    pub curves51: HashMap<String, [(Vec<f64>, Vec<f64>); 3]>,
+    pub spatiotemporal: Vec<(String, f64, &'static str)>,
+    pub discrete: Vec<(String, f64, &'static str)>,
+    pub reference: Option<Group>,
+    pub dimensionless_speed: f64,
+    /// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference.
+    pub comparison: Vec<(String, f64, f64)>,
+    /// Per discrete measure: (normative mean, SD, Z).
+    pub discrete_z: HashMap<String, (f64, f64, f64)>,
+}
+
+/// Leg length for dimensionless speed: height of the hip joint centre above the ground in
+/// the default standing pose (the model's default pose, lowered onto the ground).
+pub fn leg_length(model: &Model) -> f64 {
+    let mut st = crate::dynamics::State::new(model);
+    crate::simulate::place_on_ground(model, &mut st);
+    crate::dynamics::kinematics(model, &mut st);
+    let femur = model.body_index("femur_r").or_else(|| model.bodies.iter().position(|b| b.name.starts_with("femur")));
+    match femur {
+        Some(b) => crate::dynamics::body_point(model, &st, b, nalgebra::Vector2::zeros()).y - model.ground_height,
+        None => f64::NAN,
+    }
+}
+
+/// Analyse a trajectory of `model`. `cot` is the gross cost of transport (J/(kg m)) if known.
+pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>) -> Result<Analysis, InputError> {
+    let t = tr.col("time")?;
+    let bw = model.total_mass * model.gravity.norm();
+    let sides = ["r", "l"];
+    let gy = [tr.col("grf_r.y")?, tr.col("grf_l.y")?];
+    let ev = events(t, gy, opts.grf_threshold * bw, opts.skip_steps);
+    if ev.iter().all(|l| l.cycles.is_empty()) {
+        return Err(InputError::new(&tr.file, None, "grf_r.y",
+            format!("no full gait cycle after skipping {} steps (strikes r {}, l {}): the gait is too short to analyse",
+                opts.skip_steps, ev[0].strikes.len(), ev[1].strikes.len())));
+    }
+    let deg = 180.0 / std::f64::consts::PI;
+    let m = model.total_mass;
+    let tilt = tr.col("pelvis_tilt")?;
+    let mut signals: HashMap<String, [Vec<f64>; 2]> = HashMap::new();
+    for (si, s) in sides.iter().enumerate() {
+        let hip = tr.col(&format!("hip_flexion_{s}"))?;
+        let knee = tr.col(&format!("knee_angle_{s}"))?;
+        let ankle = tr.col(&format!("ankle_angle_{s}"))?;
+        let mh = tr.col(&format!("hip_flexion_{s}.moment"))?;
+        let mk = tr.col(&format!("knee_angle_{s}.moment"))?;
+        let ma = tr.col(&format!("ankle_angle_{s}.moment"))?;
+        let gx = tr.col(&format!("grf_{s}.x"))?;
+        let vals: [(&str, Vec<f64>); 9] = [
+            ("hip_flexion", hip.iter().map(|v| v * deg + opts.hip_offset_deg).collect()),
+            ("knee_flexion", knee.iter().map(|v| -v * deg).collect()),
+            ("ankle_dorsiflexion", ankle.iter().map(|v| v * deg).collect()),
+            ("pelvic_tilt", tilt.iter().map(|v| -v * deg).collect()),
+            ("hip_extension_moment", mh.iter().map(|v| -v / m).collect()),
+            ("knee_extension_moment", mk.iter().map(|v| v / m).collect()),
+            ("ankle_plantarflexion_moment", ma.iter().map(|v| -v / m).collect()),
+            ("grf_horizontal", gx.iter().map(|v| v / bw).collect()),
+            ("grf_vertical", gy[si].iter().map(|v| v / bw).collect()),
+        ];
+        for (name, v) in vals {
+            signals.entry(name.to_string()).or_insert_with(|| [Vec::new(), Vec::new()])[si] = v;
+        }
+    }
+    let mut curves = HashMap::new();
+    let mut curves51 = HashMap::new();
+    for name in CURVE_NAMES {
+        let sig = &signals[name];
+        for (n, store) in [(101usize, &mut curves), (51usize, &mut curves51)] {
+            let per: Vec<Vec<Vec<f64>>> = (0..2).map(|s| ev[s].cycles.iter().map(|c| normalise(t, &sig[s], c.strike, c.next, n)).collect()).collect();
+            let pooled: Vec<Vec<f64>> = per.iter().flatten().cloned().collect();
+            let ms = |c: &[Vec<f64>]| if c.is_empty() { (vec![f64::NAN; n], vec![f64::NAN; n]) } else { mean_sd(c) };
+            store.insert(name.to_string(), [ms(&per[0]), ms(&per[1]), ms(&pooled)]);
+        }
+    }
+
+    // spatio-temporal, pooled over the cycles of both legs
+    let comx = tr.col("com.x")?;
+    let cycles: Vec<(usize, Cycle)> = (0..2).flat_map(|s| ev[s].cycles.iter().map(move |c| (s, *c))).collect();
+    let avg = |f: &dyn Fn(usize, &Cycle) -> f64| cycles.iter().map(|(s, c)| f(*s, c)).sum::<f64>() / cycles.len() as f64;
+    let stride_time = avg(&|_, c| c.next - c.strike);
+    let stride_length = avg(&|_, c| interp(t, comx, c.next) - interp(t, comx, c.strike));
+    let speed = stride_length / stride_time;
+    let stance = avg(&|_, c| (c.off - c.strike) / (c.next - c.strike) * 100.0);
+    // double support: both feet loaded, as a fraction of each cycle
+    let loaded = |s: usize, x: f64| interp(t, gy[s], x) > opts.grf_threshold * bw;
+    let double_support = avg(&|s, c| {
+        let n = 400;
+        let both = (0..n).filter(|i| {
+            let x = c.strike + (c.next - c.strike) * (*i as f64 + 0.5) / n as f64;
+            loaded(s, x) && loaded(1 - s, x)
+        }).count();
+        both as f64 / n as f64 * 100.0
+    });
+    // step length: centre-of-mass advance from a strike to the next strike of the other foot
+    let step_lengths: Vec<f64> = cycles.iter().filter_map(|(s, c)| {
+        ev[1 - *s].strikes.iter().find(|&&x| x > c.strike && x < c.next).map(|&x| interp(t, comx, x) - interp(t, comx, c.strike))
+    }).collect();
+    let step_length = step_lengths.iter().sum::<f64>() / step_lengths.len().max(1) as f64;
+    let cadence = 120.0 / stride_time;
+    let mut spatiotemporal = vec![
+        ("speed".to_string(), speed, "m/s"),
+        ("stride_length".to_string(), stride_length, "m"),
+        ("step_length".to_string(), step_length, "m"),
+        ("stride_time".to_string(), stride_time, "s"),
+        ("cadence".to_string(), cadence, "steps/min"),
+        ("stance".to_string(), stance, "% cycle"),
+        ("double_support".to_string(), double_support, "% cycle"),
+        ("cycles_right".to_string(), ev[0].cycles.len() as f64, "count"),
+        ("cycles_left".to_string(), ev[1].cycles.len() as f64, "count"),
+    ];
+    if let Some(c) = cot {
+        spatiotemporal.push(("cost_of_transport".to_string(), c, "J/(kg m)"));
+    }
+
+    // Ong 2019 Fig. 5 measures, from the pooled mean curves; stance ends at the mean foot off
+    let c101 = |n: &str| &curves[n][2].0;
+    let stance_idx = ((stance / 100.0) * 100.0).round().clamp(1.0, 100.0) as usize;
+    let max_in = |v: &[f64], hi: usize| v[..=hi].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let discrete = vec![
+        ("speed".to_string(), speed, "m/s"),
+        ("stance".to_string(), stance, "% cycle"),
+        ("peak_ankle_plantarflexion_moment".to_string(), max_in(c101("ankle_plantarflexion_moment"), 100), "N m/kg"),
+        ("peak_propulsive_grf".to_string(), max_in(c101("grf_horizontal"), stance_idx), "BW"),
+        ("ankle_dorsiflexion_at_contact".to_string(), c101("ankle_dorsiflexion")[0], "deg"),
+        ("mean_ankle_dorsiflexion_stance".to_string(), c101("ankle_dorsiflexion")[..=stance_idx].iter().sum::<f64>() / (stance_idx + 1) as f64, "deg"),
+        ("peak_knee_flexion_stance".to_string(), max_in(c101("knee_flexion"), stance_idx), "deg"),
+        ("peak_hip_flexion_stance".to_string(), max_in(c101("hip_flexion"), stance_idx), "deg"),
+    ];
+
+    let leg = leg_length(model);
+    let dimless = speed / (model.gravity.norm() * leg).sqrt();
+    let reference = normative::select(dimless, opts.reference.as_deref());
+    if let (Some(name), None) = (&opts.reference, &reference) {
+        return Err(InputError::new("command line", None, "--reference", format!("unknown group `{name}` (VerySlow, Slow, Free, Fast, VeryFast)")));
+    }
+    let mut comparison = Vec::new();
+    let mut discrete_z = HashMap::new();
+    if let Some(g) = &reference {
+        for name in CURVE_NAMES {
+            if let Some((mean, sd)) = g.curves.get(name) {
+                let (m101, s101) = (resample_51(mean, 101), resample_51(sd, 101));
+                let sim = c101(name);
+                comparison.push((name.to_string(), rmse_sd(sim, &m101, &s101), ncc(sim, &m101)));
+            }
+        }
+        let vn = (model.gravity.norm() * leg).sqrt();
+        let foot_off = g.foot_off.0;
+        let ni = ((foot_off / 2.0).round() as usize).min(50);
+        let curve = |n: &str| g.curves.get(n).cloned().unwrap_or((vec![f64::NAN; 51], vec![f64::NAN; 51]));
+        let (df, dfsd) = curve("ankle_dorsiflexion");
+        let (kf, kfsd) = curve("knee_flexion");
+        let (hf, hfsd) = curve("hip_flexion");
+        let argmax = |v: &[f64], hi: usize| (0..=hi).max_by(|&a, &b| v[a].partial_cmp(&v[b]).unwrap()).unwrap_or(0);
+        let (ka, ha) = (argmax(&kf, ni), argmax(&hf, ni));
+        let p = |k: &str| g.parameters.get(k).copied().unwrap_or((f64::NAN, f64::NAN));
+        let norms: Vec<(&str, (f64, f64))> = vec![
+            ("speed", (g.dimensionless_speed.0 * vn, g.dimensionless_speed.1 * vn)),
+            ("stance", g.foot_off),
+            ("peak_ankle_plantarflexion_moment", p("Max Plantarflex Mom  [N-m/kg]")),
+            ("peak_propulsive_grf", p("Peak Propuls Force  [BW]")),
+            ("ankle_dorsiflexion_at_contact", p("Dorsiflex at Foot Cont  [deg]")),
+            ("mean_ankle_dorsiflexion_stance", (df[..=ni].iter().sum::<f64>() / (ni + 1) as f64, dfsd[..=ni].iter().sum::<f64>() / (ni + 1) as f64)),
+            ("peak_knee_flexion_stance", (kf[ka], kfsd[ka])),
+            ("peak_hip_flexion_stance", (hf[ha], hfsd[ha])),
+        ];
+        for (name, (mu, sd)) in norms {
+            let v = discrete.iter().find(|d| d.0 == name).map(|d| d.1).unwrap_or(f64::NAN);
+            discrete_z.insert(name.to_string(), (mu, sd, (v - mu) / sd));
+        }
+    }
+    Ok(Analysis {
+        source: tr.file.clone(),
+        model: model.name.clone(),
+        options: opts.clone(),
+        body_mass: model.total_mass,
+        leg_length: leg,
+        events: ev,
+        curves,
+        curves51,
+        spatiotemporal,
+        discrete,
+        reference,
+        dimensionless_speed: dimless,
+        comparison,
+        discrete_z,
+    })
+}
+
+fn num(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
+}
+
+impl Analysis {
+    pub fn to_json(&self) -> Value {
+        let ev = |l: &LegEvents| json!({
+            "foot_strikes_s": l.strikes, "foot_offs_s": l.offs,
+            "cycles": l.cycles.iter().map(|c| json!({"strike_s": c.strike, "foot_off_s": c.off, "next_strike_s": c.next})).collect::<Vec<_>>(),
+        });
+        let mut st = serde_json::Map::new();
+        for (k, v, u) in &self.spatiotemporal {
+            st.insert(k.clone(), json!({"value": num(*v), "unit": u}));
+        }
+        let mut disc = serde_json::Map::new();
+        for (k, v, u) in &self.discrete {
+            let mut o = json!({"value": num(*v), "unit": u});
+            if let Some((m, s, z)) = self.discrete_z.get(k) {
+                o["normative_mean"] = num(*m);
+                o["normative_sd"] = num(*s);
+                o["z"] = num(*z);
+            }
+            disc.insert(k.clone(), o);
+        }
+        let mut cmp = serde_json::Map::new();
+        for (k, r, c) in &self.comparison {
+            cmp.insert(k.clone(), json!({"rmse_sd": num(*r), "ncc": num(*c), "unit": curve_unit(k)}));
+        }
+        json!({
+            "source": self.source,
+            "model": self.model,
+            "body_mass_kg": self.body_mass,
+            "leg_length_m": self.leg_length,
+            "leg_length_definition": "hip joint centre height above the ground, default standing pose",
+            "dimensionless_speed": num(self.dimensionless_speed),
+            "reference": self.reference.as_ref().map(|g| json!({"study": "Schwartz et al. 2008", "group": g.name,
+                "dimensionless_speed_mean": g.dimensionless_speed.0, "dimensionless_speed_sd": g.dimensionless_speed.1})),
+            "options": {"grf_threshold_bw": self.options.grf_threshold, "hip_offset_deg": self.options.hip_offset_deg,
+                "skipped_steps": self.options.skip_steps},
+            "conventions": "angles in degrees, flexion/dorsiflexion/anterior pelvic tilt positive; internal moments in N m/kg, hip and knee extensor and ankle plantarflexor positive; ground reaction in body weights, forward (propulsive) and upward positive",
+            "events": {"right": ev(&self.events[0]), "left": ev(&self.events[1])},
+            "spatiotemporal": st,
+            "discrete_measures": disc,
+            "comparison_with_reference": cmp,
+        })
+    }
+}

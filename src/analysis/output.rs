@@ -1,0 +1,266 @@
+//! Files of an analysis: curves.csv, analysis.json, figures, report.html, the stick-figure
+//! animation (animated SVG) and an OpenSim motion file.
+
+use super::plot::{figure, Panel, Series};
+use super::{curve_unit, Analysis, Trajectory, CURVE_NAMES};
+use crate::dynamics::{body_point, kinematics, State};
+use crate::io::write_atomic;
+use crate::model::Model;
+use nalgebra::Vector2;
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub fn curves_csv(a: &Analysis, n: usize) -> String {
+    let store = if n == 101 { &a.curves } else { &a.curves51 };
+    let mut s = String::from("percent_cycle");
+    for name in CURVE_NAMES {
+        for leg in ["r", "l", "both"] {
+            let _ = write!(s, ",{name}_{leg}_mean,{name}_{leg}_sd");
+        }
+    }
+    s.push('\n');
+    for i in 0..n {
+        let _ = write!(s, "{}", 100.0 * i as f64 / (n - 1) as f64);
+        for name in CURVE_NAMES {
+            for k in 0..3 {
+                let (m, sd) = &store[name][k];
+                let _ = write!(s, ",{},{}", m[i], sd[i]);
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+const GROUPS: [(&str, &str, &[&str]); 3] = [
+    ("angles", "Joint angles", &["hip_flexion", "knee_flexion", "ankle_dorsiflexion", "pelvic_tilt"]),
+    ("moments", "Internal joint moments", &["hip_extension_moment", "knee_extension_moment", "ankle_plantarflexion_moment"]),
+    ("grf", "Ground reaction", &["grf_horizontal", "grf_vertical"]),
+];
+
+fn pretty(name: &str) -> String {
+    name.replace('_', " ")
+}
+
+/// Figures for one or more analyses (overlaid); the normative band is the first analysis's
+/// reference group.
+pub fn figures(dir: &Path, list: &[(&str, &Analysis)]) -> Result<Vec<String>, String> {
+    let mut written = Vec::new();
+    let first = list[0].1;
+    for (stem, title, names) in GROUPS {
+        let panels: Vec<Panel> = names.iter().map(|n| Panel {
+            title: pretty(n),
+            unit: curve_unit(n),
+            band: first.reference.as_ref().and_then(|g| g.curves.get(*n)).map(|(m, s)| (m.as_slice(), s.as_slice())),
+            series: list.iter().map(|(label, a)| Series {
+                label: label.to_string(),
+                mean: &a.curves[*n][2].0,
+                sd: if list.len() == 1 { Some(&a.curves[*n][2].1[..]) } else { None },
+            }).collect(),
+            foot_off: first.spatiotemporal.iter().find(|s| s.0 == "stance").map(|s| s.1),
+        }).collect();
+        let t = match &first.reference {
+            Some(g) => format!("{title}: simulation (mean, ±1 SD) and Schwartz 2008 {} (mean ± 2 SD)", g.name),
+            None => title.to_string(),
+        };
+        figure(dir, stem, &t, &panels)?;
+        written.push(stem.to_string());
+    }
+    Ok(written)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+fn f(v: f64, d: usize) -> String {
+    if v.is_finite() { format!("{v:.d$}") } else { "-".into() }
+}
+
+/// Self-contained HTML: tables, the SVG figures and the animation inline.
+pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animation: Option<&str>) -> Result<String, String> {
+    let mut h = String::new();
+    let _ = write!(h, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;margin:24px;max-width:1150px}}table{{border-collapse:collapse;margin:8px 0 20px}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}td:first-child{{text-align:left}}.fig svg{{max-width:100%;height:auto}}</style></head><body>\n", esc(title));
+    let _ = write!(h, "<h1>{}</h1>\n", esc(title));
+    for (label, a) in list {
+        let _ = write!(h, "<p><b>{}</b>: {} (model {}, leg length {:.3} m, dimensionless speed {:.3}; reference: {})</p>\n", esc(label), esc(&a.source),
+            esc(&a.model), a.leg_length, a.dimensionless_speed, a.reference.as_ref().map(|g| format!("Schwartz et al. 2008, {}", g.name)).unwrap_or("none".into()));
+    }
+    // spatio-temporal
+    h.push_str("<h2>Spatio-temporal</h2><table><tr><th>measure</th><th>unit</th>");
+    for (label, _) in list { let _ = write!(h, "<th>{}</th>", esc(label)); }
+    if list.len() == 2 { h.push_str("<th>difference</th>"); }
+    h.push_str("</tr>\n");
+    for (i, (name, _, unit)) in list[0].1.spatiotemporal.iter().enumerate() {
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), unit);
+        let vals: Vec<f64> = list.iter().map(|(_, a)| a.spatiotemporal.get(i).map(|s| s.1).unwrap_or(f64::NAN)).collect();
+        for v in &vals { let _ = write!(h, "<td>{}</td>", f(*v, 3)); }
+        if list.len() == 2 { let _ = write!(h, "<td>{}</td>", f(vals[1] - vals[0], 3)); }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n<h2>Discrete measures (Ong et al. 2019, Fig. 5)</h2><table><tr><th>measure</th><th>unit</th>");
+    for (label, _) in list { let _ = write!(h, "<th>{}</th><th>Z</th>", esc(label)); }
+    h.push_str("<th>normative mean</th><th>normative SD</th></tr>\n");
+    for (i, (name, _, unit)) in list[0].1.discrete.iter().enumerate() {
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), unit);
+        for (_, a) in list {
+            let v = a.discrete.get(i).map(|d| d.1).unwrap_or(f64::NAN);
+            let z = a.discrete_z.get(name).map(|z| z.2).unwrap_or(f64::NAN);
+            let _ = write!(h, "<td>{}</td><td>{}</td>", f(v, 3), f(z, 2));
+        }
+        let (m, s) = list[0].1.discrete_z.get(name).map(|z| (z.0, z.1)).unwrap_or((f64::NAN, f64::NAN));
+        let _ = write!(h, "<td>{}</td><td>{}</td></tr>\n", f(m, 3), f(s, 3));
+    }
+    h.push_str("</table>\n<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
+    for (label, _) in list { let _ = write!(h, "<th>{} RMSE (SD)</th><th>{} NCC</th>", esc(label), esc(label)); }
+    h.push_str("</tr>\n");
+    for name in CURVE_NAMES {
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), curve_unit(name));
+        for (_, a) in list {
+            let c = a.comparison.iter().find(|c| c.0 == name);
+            let _ = write!(h, "<td>{}</td><td>{}</td>", f(c.map(|c| c.1).unwrap_or(f64::NAN), 2), f(c.map(|c| c.2).unwrap_or(f64::NAN), 2));
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n");
+    for (stem, title, _) in GROUPS {
+        let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
+        let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
+        let _ = write!(h, "<h2>{title}</h2><div class=\"fig\">{body}</div>\n");
+    }
+    if let Some(anim) = animation {
+        let body = anim.find("<svg").map(|i| &anim[i..]).unwrap_or(anim);
+        let _ = write!(h, "<h2>Motion</h2><div class=\"fig\">{body}</div>\n");
+    }
+    h.push_str("<p>Conventions: angles in degrees with flexion, dorsiflexion and anterior pelvic tilt positive; internal moments (sum of muscle and ligament torques at the joint) in N m/kg with hip and knee extensor and ankle plantarflexor positive; ground reaction in body weights, forward and upward positive. Cycles start at foot strike (vertical ground reaction rising through the threshold); the first steps are skipped.</p>\n</body></html>\n");
+    Ok(h)
+}
+
+/// Stick figure of the walk as an animated SVG (SMIL), camera following the pelvis.
+pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result<String, crate::error::InputError> {
+    let t = tr.col("time")?;
+    let fps = 25.0;
+    let t_end = t.last().copied().unwrap_or(0.0).min(t[0] + max_seconds);
+    let frames: Vec<f64> = (0..).map(|k| t[0] + k as f64 / fps).take_while(|x| *x <= t_end).collect();
+    let coords: Vec<Option<&[f64]>> = model.coordinates.iter().map(|c| tr.col(&c.name).ok()).collect();
+    // segments to draw: every body to its parent body, torso to the head point, the feet soles
+    let mut lines: Vec<(usize, Vector2<f64>, usize, Vector2<f64>)> = Vec::new();
+    for (bi, b) in model.bodies.iter().enumerate() {
+        if let Some(p) = b.parent {
+            lines.push((p, Vector2::zeros(), bi, Vector2::zeros()));
+        }
+    }
+    if let (Some((hseg, hp)), Some(torso)) = (&model.head_point, model.body_index("torso")) {
+        // head point is in segment coordinates; express through the torso body frame
+        let tb = &model.bodies[torso];
+        if tb.segment == *hseg {
+            let (s, c) = tb.angle.sin_cos();
+            let d = hp - tb.origin;
+            lines.push((torso, Vector2::zeros(), torso, Vector2::new(c * d.x + s * d.y, -s * d.x + c * d.y)));
+        }
+    }
+    let mut sphere_lines = Vec::new();
+    for side in [1i8, -1] {
+        let sp: Vec<_> = model.spheres.iter().filter(|s| s.side == side).collect();
+        for w in sp.windows(2) {
+            sphere_lines.push((w[0].segment, w[0].pos, w[1].segment, w[1].pos, side));
+        }
+    }
+    let mut st = State::new(model);
+    let scale = 300.0; // px per m
+    let (w, h, ground_y) = (700.0, 520.0, 470.0);
+    let mut xs: Vec<Vec<[f64; 4]>> = vec![Vec::new(); lines.len() + sphere_lines.len()];
+    let mut ticks = Vec::new();
+    for &ft in &frames {
+        for (ci, c) in coords.iter().enumerate() {
+            if let Some(v) = c { st.q[ci] = super::interp(t, v, ft); }
+        }
+        kinematics(model, &mut st);
+        let cam = model.coordinate_index("pelvis_tx").map(|i| st.q[i]).unwrap_or(0.0);
+        let px = |p: Vector2<f64>| [w / 2.0 + (p.x - cam) * scale, ground_y - (p.y - model.ground_height) * scale];
+        for (k, (a, la, b, lb)) in lines.iter().enumerate() {
+            let pa = px(body_point(model, &st, *a, *la));
+            let pb = px(body_point(model, &st, *b, *lb));
+            xs[k].push([pa[0], pa[1], pb[0], pb[1]]);
+        }
+        for (k, (sa, pa, sb, pb, _)) in sphere_lines.iter().enumerate() {
+            let a = px(st.seg[*sa].point(pa));
+            let b = px(st.seg[*sb].point(pb));
+            xs[lines.len() + k].push([a[0], a[1], b[0], b[1]]);
+        }
+        ticks.push(-(cam * scale).rem_euclid(0.5 * scale));
+    }
+    let dur = frames.len() as f64 / fps;
+    let mut s = String::new();
+    let _ = write!(s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
+    let _ = write!(s, "<line x1=\"0\" y1=\"{ground_y}\" x2=\"{w}\" y2=\"{ground_y}\" stroke=\"#444\" stroke-width=\"2\"/>\n<g>");
+    let mut x = -0.5 * scale;
+    while x < w + scale {
+        let _ = write!(s, "<line x1=\"{x:.1}\" y1=\"{ground_y}\" x2=\"{:.1}\" y2=\"{}\" stroke=\"#888\"/>", x - 10.0, ground_y + 12.0);
+        x += 0.5 * scale;
+    }
+    let tv: Vec<String> = ticks.iter().map(|v| format!("{v:.1} 0")).collect();
+    let _ = write!(s, "<animateTransform attributeName=\"transform\" type=\"translate\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/></g>\n", tv.join(";"));
+    for (k, series) in xs.iter().enumerate() {
+        let color = if k >= lines.len() {
+            if sphere_lines[k - lines.len()].4 == 1 { "#c81e1e" } else { "#1e5ac8" }
+        } else {
+            let b = &model.bodies[lines[k].2];
+            if b.name.ends_with("_r") { "#c81e1e" } else if b.name.ends_with("_l") { "#1e5ac8" } else { "#222" }
+        };
+        let first = series[0];
+        let _ = write!(s, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{color}\" stroke-width=\"5\" stroke-linecap=\"round\">", first[0], first[1], first[2], first[3]);
+        for (ai, attr) in ["x1", "y1", "x2", "y2"].iter().enumerate() {
+            let vals: Vec<String> = series.iter().map(|v| format!("{:.1}", v[ai])).collect();
+            let _ = write!(s, "<animate attributeName=\"{attr}\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/>", vals.join(";"));
+        }
+        s.push_str("</line>\n");
+    }
+    let _ = write!(s, "<text x=\"10\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">{} s of simulated walking, right leg red, left leg blue</text>\n</svg>\n", f(dur, 1));
+    Ok(s)
+}
+
+/// OpenSim motion file (.mot): time and every coordinate (angles in degrees), plus the
+/// locked lumbar angle when the model welds the torso.
+pub fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate::error::InputError> {
+    let t = tr.col("time")?;
+    let mut names: Vec<String> = vec!["time".into()];
+    let mut cols: Vec<Vec<f64>> = vec![t.to_vec()];
+    for c in &model.coordinates {
+        let v = tr.col(&c.name)?;
+        names.push(c.name.clone());
+        cols.push(if c.rotational { v.iter().map(|x| x.to_degrees()).collect() } else { v.to_vec() });
+    }
+    if model.coordinate_index("lumbar_extension").is_none() {
+        if let (Some(torso), Some(pelvis)) = (model.body_index("torso"), model.body_index("pelvis")) {
+            let (tb, pb) = (&model.bodies[torso], &model.bodies[pelvis]);
+            if tb.segment == pb.segment {
+                names.push("lumbar_extension".into());
+                cols.push(vec![(tb.angle - pb.angle).to_degrees(); t.len()]);
+            }
+        }
+    }
+    let mut s = format!("gaitsim\nversion=1\nnRows={}\nnColumns={}\ninDegrees=yes\nendheader\n{}\n", t.len(), names.len(), names.join("\t"));
+    for i in 0..t.len() {
+        let row: Vec<String> = cols.iter().map(|c| format!("{:.6}", c[i])).collect();
+        s.push_str(&row.join("\t"));
+        s.push('\n');
+    }
+    Ok(s)
+}
+
+/// Write every output of a single analysis into `dir`.
+pub fn write_all(dir: &Path, a: &Analysis, model: &Model, tr: &Trajectory) -> Result<Vec<String>, Box<dyn std::error::Error>> {
+    std::fs::create_dir_all(dir)?;
+    write_atomic(&dir.join("analysis.json"), serde_json::to_string_pretty(&a.to_json())?.as_bytes())?;
+    write_atomic(&dir.join("curves.csv"), curves_csv(a, 101).as_bytes())?;
+    write_atomic(&dir.join("curves_51.csv"), curves_csv(a, 51).as_bytes())?;
+    figures(dir, &[("simulation", a)])?;
+    let anim = animation_svg(model, tr, 6.0)?;
+    write_atomic(&dir.join("animation.svg"), anim.as_bytes())?;
+    write_atomic(&dir.join("motion.mot"), motion_mot(model, tr)?.as_bytes())?;
+    let html = report_html(dir, &format!("Gait analysis: {}", a.source), &[("simulation", a)], Some(&anim))?;
+    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    Ok(["analysis.json", "curves.csv", "curves_51.csv", "angles.png", "angles.svg", "moments.png", "moments.svg", "grf.png", "grf.svg",
+        "animation.svg", "motion.mot", "report.html"].iter().map(|s| s.to_string()).collect())
+}

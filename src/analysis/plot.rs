@@ -1,0 +1,111 @@
+//! Figures (PNG and SVG, no system libraries): one figure per group of curves, each panel
+//! with the normative mean ± 2 SD band and one line per analysed gait.
+
+use plotters::prelude::*;
+use plotters::style::{register_font, FontStyle};
+use std::path::Path;
+use std::sync::Once;
+
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn fonts() {
+    REGISTER.call_once(|| {
+        // DejaVu Sans is built in, so text renders the same on every machine.
+        let _ = register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// One curve to draw: label, 101-point mean (0..100 %) and optional SD.
+pub struct Series<'a> {
+    pub label: String,
+    pub mean: &'a [f64],
+    pub sd: Option<&'a [f64]>,
+}
+
+pub struct Panel<'a> {
+    pub title: String,
+    pub unit: &'static str,
+    /// Normative 51-point mean and SD.
+    pub band: Option<(&'a [f64], &'a [f64])>,
+    pub series: Vec<Series<'a>>,
+    /// Vertical line at foot off (% cycle) of the first series.
+    pub foot_off: Option<f64>,
+}
+
+const COLORS: [RGBColor; 6] = [RGBColor(200, 30, 30), RGBColor(30, 90, 200), RGBColor(20, 140, 60), RGBColor(150, 60, 170),
+    RGBColor(220, 130, 0), RGBColor(60, 60, 60)];
+
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, title: &str, panels: &[Panel]) -> Result<(), String>
+where DB::ErrorType: 'static {
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let (top, body) = root.split_vertically(36);
+    top.titled(title, ("sans-serif", 22)).map_err(e)?;
+    let cols = if panels.len() > 2 { 2 } else { panels.len() };
+    let rows = panels.len().div_ceil(cols);
+    let areas = body.split_evenly((rows, cols));
+    for (p, area) in panels.iter().zip(areas) {
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        let mut see = |v: f64| if v.is_finite() { lo = lo.min(v); hi = hi.max(v); };
+        if let Some((m, s)) = p.band {
+            for i in 0..m.len() { see(m[i] - 2.0 * s[i]); see(m[i] + 2.0 * s[i]); }
+        }
+        for s in &p.series {
+            s.mean.iter().for_each(|v| see(*v));
+        }
+        if !lo.is_finite() { lo = -1.0; hi = 1.0; }
+        let pad = 0.05 * (hi - lo).max(1e-6);
+        let mut chart = ChartBuilder::on(&area)
+            .caption(format!("{} ({})", p.title, p.unit), ("sans-serif", 16))
+            .margin(8).x_label_area_size(28).y_label_area_size(48)
+            .build_cartesian_2d(0.0..100.0, (lo - pad)..(hi + pad)).map_err(e)?;
+        chart.configure_mesh().x_desc("% gait cycle").light_line_style(WHITE.mix(0.0)).label_style(("sans-serif", 12)).draw().map_err(e)?;
+        if let Some((m, s)) = p.band {
+            let pct: Vec<f64> = (0..m.len()).map(|i| i as f64 * 100.0 / (m.len() - 1) as f64).collect();
+            let mut poly: Vec<(f64, f64)> = pct.iter().zip(m.iter().zip(s)).map(|(x, (m, s))| (*x, m + 2.0 * s)).collect();
+            poly.extend(pct.iter().zip(m.iter().zip(s)).rev().map(|(x, (m, s))| (*x, m - 2.0 * s)));
+            chart.draw_series(std::iter::once(Polygon::new(poly, RGBColor(170, 170, 170).mix(0.35).filled()))).map_err(e)?
+                .label("normative mean ± 2 SD").legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], RGBColor(170, 170, 170).mix(0.5).filled()));
+            chart.draw_series(LineSeries::new(pct.iter().zip(m).map(|(x, y)| (*x, *y)), BLACK.stroke_width(1))).map_err(e)?;
+        }
+        for (k, s) in p.series.iter().enumerate() {
+            let c = COLORS[k % COLORS.len()];
+            let n = s.mean.len();
+            let pts = (0..n).map(|i| (i as f64 * 100.0 / (n - 1) as f64, s.mean[i])).filter(|p| p.1.is_finite());
+            chart.draw_series(LineSeries::new(pts, c.stroke_width(2))).map_err(e)?
+                .label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], c.stroke_width(2)));
+            if let Some(sd) = s.sd {
+                let up = (0..n).map(|i| (i as f64 * 100.0 / (n - 1) as f64, s.mean[i] + sd[i])).filter(|p| p.1.is_finite());
+                let dn = (0..n).map(|i| (i as f64 * 100.0 / (n - 1) as f64, s.mean[i] - sd[i])).filter(|p| p.1.is_finite());
+                chart.draw_series(LineSeries::new(up, c.mix(0.5).stroke_width(1))).map_err(e)?;
+                chart.draw_series(LineSeries::new(dn, c.mix(0.5).stroke_width(1))).map_err(e)?;
+            }
+        }
+        if let Some(fo) = p.foot_off {
+            chart.draw_series(LineSeries::new(vec![(fo, lo - pad), (fo, hi + pad)], BLACK.mix(0.4).stroke_width(1))).map_err(e)?;
+        }
+        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 11)).position(SeriesLabelPosition::UpperRight).draw().map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+/// Write `<stem>.png` and `<stem>.svg`.
+pub fn figure(dir: &Path, stem: &str, title: &str, panels: &[Panel]) -> Result<(), String> {
+    fonts();
+    let rows = panels.len().div_ceil(if panels.len() > 2 { 2 } else { panels.len().max(1) });
+    let size = (1100, 60 + 330 * rows as u32);
+    let png = dir.join(format!("{stem}.png"));
+    let svg = dir.join(format!("{stem}.svg"));
+    // write to temporary names, then rename: results are never half written
+    let tmp_png = dir.join(format!(".{stem}.png.tmp.png"));
+    let tmp_svg = dir.join(format!(".{stem}.svg.tmp.svg"));
+    draw(BitMapBackend::new(&tmp_png, size).into_drawing_area(), title, panels)?;
+    draw(SVGBackend::new(&tmp_svg, size).into_drawing_area(), title, panels)?;
+    std::fs::rename(&tmp_png, &png).map_err(|e| e.to_string())?;
+    std::fs::rename(&tmp_svg, &svg).map_err(|e| e.to_string())?;
+    Ok(())
+}
