@@ -116,3 +116,46 @@ fn optimize_writes_results_and_never_overwrites() {
     let (ok, _, err) = gaitsim_out(&["optimize", "scenarios/smoke.yaml", "--runs", "0", "--out", d]);
     assert!(!ok && err.contains("--runs"), "{err}");
 }
+
+#[test]
+fn analyze_writes_every_output_and_compares() {
+    let base = std::env::temp_dir().join(format!("gaitsim-an-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    // a gait long enough to analyse: SCONE's starting guess with its published offsets
+    // walks 20 s on H0918
+    let par = base.join("offsets.par");
+    std::fs::create_dir_all(&base).unwrap();
+    std::fs::write(&par, "pelvis_tilt.offset -0.023923001\nhip_flexion_r.offset 0.0015020252\nknee_angle_r.offset 0.026946966\n\
+ankle_angle_r.offset -0.0089391041\nhip_flexion_l.offset 0.049424631\nknee_angle_l.offset -0.0071028657\nankle_angle_l.offset -0.053023954\n").unwrap();
+    let ev = base.join("ev");
+    let (ok, _, err) = gaitsim_out(&["evaluate", "scenarios/scone/h0918_rs2.yaml", "--par", par.to_str().unwrap(), "--out", ev.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let (ok, out, err) = gaitsim_out(&["analyze", ev.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.contains("hip_flexion") && out.contains("reference: "), "{out}");
+    for f in ["analysis.json", "curves.csv", "curves_51.csv", "angles.png", "angles.svg", "moments.png", "grf.svg", "report.html", "animation.svg", "motion.mot"] {
+        let p = ev.join("analysis").join(f);
+        assert!(p.exists() && std::fs::metadata(&p).unwrap().len() > 100, "missing or empty {f}");
+    }
+    let json = std::fs::read_to_string(ev.join("analysis/analysis.json")).unwrap();
+    for key in ["\"rmse_sd\"", "\"ncc\"", "\"peak_ankle_plantarflexion_moment\"", "\"cadence\"", "\"unit\"", "\"Schwartz et al. 2008\""] {
+        assert!(json.contains(key), "analysis.json lacks {key}");
+    }
+    let html = std::fs::read_to_string(ev.join("analysis/report.html")).unwrap();
+    assert!(html.contains("<svg") && html.contains("<animate") && !html.contains("src=\""), "report must be self-contained");
+    let mot = std::fs::read_to_string(ev.join("analysis/motion.mot")).unwrap();
+    assert!(mot.contains("inDegrees=yes") && mot.contains("knee_angle_r"));
+    let (ok, _, err) = gaitsim_out(&["analyze", ev.to_str().unwrap()]);
+    assert!(!ok && err.contains("--force"), "{err}");
+    let cmp = base.join("cmp");
+    let (ok, out, err) = gaitsim_out(&["analyze", "--compare", ev.to_str().unwrap(), ev.to_str().unwrap(), "--out", cmp.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.contains("peak_knee_flexion_stance"), "{out}");
+    assert!(cmp.join("compare.json").exists() && cmp.join("report.html").exists() && cmp.join("angles.png").exists());
+    // a walk that is too short gives a clear error
+    let short = base.join("short");
+    let (ok, _, _) = gaitsim_out(&["evaluate", "scenarios/smoke.yaml", "--out", short.to_str().unwrap()]);
+    assert!(ok);
+    let (ok, _, err) = gaitsim_out(&["analyze", short.to_str().unwrap()]);
+    assert!(!ok && err.contains("cycle") && !err.contains("panicked"), "{err}");
+}
