@@ -156,6 +156,17 @@ pub enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Run a sweep of optimizations (cases seeded from each other), then summarise them.
+    Sweep {
+        sweep: String,
+        /// Print the plan (order, seeds, which results exist) and stop.
+        #[arg(long)]
+        dry_run: bool,
+        #[arg(long)]
+        threads: Option<usize>,
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Validate a scenario and the model it names; list its free parameters.
     Check {
         scenario: String,
@@ -290,6 +301,10 @@ fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> 
 }
 
 /// Value of `key: X` or `key: {value: X` in a summary.yaml (top level or nested).
+pub fn summary_value_public(text: &str, key: &str) -> Option<String> {
+    summary_value(text, key)
+}
+
 fn summary_value(text: &str, key: &str) -> Option<String> {
     text.lines().find_map(|l| {
         let l = l.trim();
@@ -301,6 +316,10 @@ fn summary_value(text: &str, key: &str) -> Option<String> {
 
 /// Find the trajectory, the scenario (for the model) and the cost of transport of a result
 /// folder; an optimize folder is evaluated first (into RESULT/evaluate/).
+pub fn resolve_result_public(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
+    resolve_result(dir)
+}
+
 fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
     let d = std::path::Path::new(dir);
     let (eval_dir, sc) = if d.join("trajectory.csv").exists() && d.join("summary.yaml").exists() {
@@ -368,6 +387,21 @@ fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {
 
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
+        Command::Sweep { sweep, dry_run, threads, quiet } => {
+            let sw = crate::sweep::load(&sweep)?;
+            println!("sweep {} -> {} ({} cases, {} at a time)", sw.name, sw.out.display(), sw.cases.len(), sw.parallel);
+            for l in crate::sweep::plan(&sw) {
+                println!("  {l}");
+            }
+            if dry_run {
+                return Ok(());
+            }
+            let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+            crate::sweep::run(&sw, threads, quiet)?;
+            let n = crate::sweep::summarise(&sw)?;
+            println!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
+            Ok(())
+        }
         Command::Analyze { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } => {
             if !(grf_threshold > 0.0 && grf_threshold < 1.0) {
                 return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());

@@ -13,5 +13,6 @@ pub mod optim;
 pub mod rollout;
 pub mod scenario;
 pub mod simulate;
+pub mod sweep;
 pub mod analysis;
 pub mod cli;

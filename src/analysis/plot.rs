@@ -109,3 +109,45 @@ pub fn figure(dir: &Path, stem: &str, title: &str, panels: &[Panel]) -> Result<(
     std::fs::rename(&tmp_svg, &svg).map_err(|e| e.to_string())?;
     Ok(())
 }
+
+/// Ong 2019 Fig. 5 style: Z-score of each measure (x) per case (one colour per case), with
+/// the +-2 SD lines. Writes `<stem>.png` and `<stem>.svg`.
+pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String> {
+    fonts();
+    fn draw_z<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String>
+    where DB::ErrorType: 'static {
+        let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+        root.fill(&WHITE).map_err(e)?;
+        let zmax = cases.iter().flat_map(|c| c.1.iter().map(|v| v.1.abs())).filter(|v| v.is_finite()).fold(3.0f64, f64::max).min(30.0);
+        let n = measures.len() as f64;
+        let mut chart = ChartBuilder::on(&root).caption(title, ("sans-serif", 18)).margin(12).x_label_area_size(150).y_label_area_size(50)
+            .build_cartesian_2d(-0.5..(n - 0.5), -zmax * 1.05..zmax * 1.05).map_err(e)?;
+        let labels: Vec<String> = measures.iter().map(|m| m.replace('_', " ")).collect();
+        chart.configure_mesh().y_desc("Z-score").x_labels(measures.len()).x_label_formatter(&|x| {
+            let i = x.round() as i64;
+            if (x - i as f64).abs() < 0.01 && i >= 0 && (i as usize) < labels.len() { labels[i as usize].clone() } else { String::new() }
+        }).x_label_style(("sans-serif", 11).into_font().transform(FontTransform::Rotate90)).label_style(("sans-serif", 12)).draw().map_err(e)?;
+        for z in [-2.0, 2.0] {
+            chart.draw_series(LineSeries::new(vec![(-0.5, z), (n - 0.5, z)], BLACK.mix(0.4).stroke_width(1))).map_err(e)?;
+        }
+        let k = cases.len().max(1) as f64;
+        for (ci, (name, vals)) in cases.iter().enumerate() {
+            let c = COLORS[ci % COLORS.len()];
+            let off = (ci as f64 - (k - 1.0) / 2.0) * 0.6 / k;
+            let pts: Vec<(f64, f64)> = vals.iter().enumerate().filter(|(_, v)| v.1.is_finite()).map(|(i, v)| (i as f64 + off, v.1.clamp(-zmax, zmax))).collect();
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 5, c.filled()))).map_err(e)?
+                .label(name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
+        }
+        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK.mix(0.3)).label_font(("sans-serif", 11)).draw().map_err(e)?;
+        root.present().map_err(e)?;
+        Ok(())
+    }
+    let size = (1100, 650);
+    let tmp_png = dir.join(format!(".{stem}.tmp.png"));
+    let tmp_svg = dir.join(format!(".{stem}.tmp.svg"));
+    draw_z(BitMapBackend::new(&tmp_png, size).into_drawing_area(), title, measures, cases)?;
+    draw_z(SVGBackend::new(&tmp_svg, size).into_drawing_area(), title, measures, cases)?;
+    std::fs::rename(&tmp_png, dir.join(format!("{stem}.png"))).map_err(|e| e.to_string())?;
+    std::fs::rename(&tmp_svg, dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
+    Ok(())
+}

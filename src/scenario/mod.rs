@@ -20,17 +20,60 @@ use std::sync::Arc;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
+    /// Another scenario file (relative to this one) whose sections this file inherits; each
+    /// top-level section written here replaces the base's section as a whole.
+    pub base: Option<Spanned<String>>,
     pub name: Option<String>,
     /// Model file, relative to the scenario file.
-    pub model: Spanned<String>,
-    #[serde(default)]
-    pub deficits: Vec<DeficitSpec>,
+    pub model: Option<Spanned<String>>,
+    pub deficits: Option<Vec<DeficitSpec>>,
     pub initial_state: Option<InitialStateSpec>,
-    pub simulation: SimulationSpec,
-    pub controller: GaitStateSpec,
-    #[serde(default)]
-    pub objective: ObjectiveSpec,
+    pub simulation: Option<SimulationSpec>,
+    pub controller: Option<GaitStateSpec>,
+    pub objective: Option<ObjectiveSpec>,
     pub optimizer: Option<OptimizerSpec>,
+}
+
+/// A section and the file it came from (for relative paths and error messages).
+struct From<T> {
+    value: T,
+    file: PathBuf,
+}
+
+fn from<T>(value: T, file: &Path) -> From<T> {
+    From { value, file: file.to_path_buf() }
+}
+
+/// Read a scenario and its chain of bases; later (derived) files win section by section.
+#[allow(clippy::type_complexity)]
+fn read_chain(path: &Path, fs: &dyn Files, depth: usize) -> Result<(
+    Option<From<Spanned<String>>>, Option<From<Vec<DeficitSpec>>>, Option<From<InitialStateSpec>>, Option<From<SimulationSpec>>,
+    Option<From<GaitStateSpec>>, Option<From<ObjectiveSpec>>, Option<OptimizerSpec>, Vec<PathBuf>), InputError> {
+    let label = path.display().to_string();
+    let text = read_with(fs, path)?;
+    let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(&label, &text, &e))?;
+    let (mut model, mut deficits, mut init, mut sim, mut ctrl, mut obj, mut opt, mut files) = match &sf.base {
+        Some(b) => {
+            if depth >= 4 {
+                return Err(InputError::new(&label, Some(b.referenced.line()), "base", "bases nest too deep (a cycle?)"));
+            }
+            let bp = rel(path, &b.value);
+            if fs.read(&bp).is_err() {
+                return Err(InputError::new(&label, Some(b.referenced.line()), "base", format!("{} not found", bp.display())));
+            }
+            read_chain(&bp, fs, depth + 1)?
+        }
+        None => (None, None, None, None, None, None, None, Vec::new()),
+    };
+    files.push(path.to_path_buf());
+    if let Some(v) = sf.model { model = Some(from(v, path)); }
+    if let Some(v) = sf.deficits { deficits = Some(from(v, path)); }
+    if let Some(v) = sf.initial_state { init = Some(from(v, path)); }
+    if let Some(v) = sf.simulation { sim = Some(from(v, path)); }
+    if let Some(v) = sf.controller { ctrl = Some(from(v, path)); }
+    if let Some(v) = sf.objective { obj = Some(from(v, path)); }
+    if sf.optimizer.is_some() { opt = sf.optimizer; }
+    Ok((model, deficits, init, sim, ctrl, obj, opt, files))
 }
 
 /// CMA-ES and protocol settings; command-line options override them.
@@ -250,17 +293,29 @@ pub fn load_embedded() -> Result<Scenario, InputError> {
 pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
     let text = read_with(fs, &file)?;
-    let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
+    let top: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
+    let (model_s, deficits_s, init_s, sim_s, ctrl_s, obj_s, optimizer, chain) = read_chain(&file, fs, 0)?;
     let mut sources = vec![file.clone()];
+    sources.extend(chain.into_iter().filter(|p| *p != file));
+    let missing = |k: &str| InputError::new(path, None, k, format!("missing field `{k}` (here or in a base scenario)"));
+    let model_s = model_s.ok_or_else(|| missing("model"))?;
+    let sim_s = sim_s.ok_or_else(|| missing("simulation"))?;
+    let ctrl_s = ctrl_s.ok_or_else(|| missing("controller"))?;
 
-    let model_path = rel(&file, &sf.model.value);
-    let model_text = fs.read(&model_path).map_err(|_| InputError::new(path, Some(sf.model.referenced.line()), "model",
+    let mpath = model_s.file.display().to_string();
+    let model_path = rel(&model_s.file, &model_s.value.value);
+    let model_text = fs.read(&model_path).map_err(|_| InputError::new(&mpath, Some(model_s.value.referenced.line()), "model",
         format!("model file {} not found", model_path.display())))?;
     let mut model = compile_model_str(&model_text, &model_path.display().to_string())?;
     sources.push(model_path);
-    apply_deficits(&mut model, path, &sf.deficits)?;
+    if let Some(d) = &deficits_s {
+        apply_deficits(&mut model, &d.file.display().to_string(), &d.value)?;
+    }
 
-    let sim = &sf.simulation;
+    let sim = &sim_s.value;
+    let spath = sim_s.file.display().to_string();
+    let path_owned = spath.clone();
+    let path: &str = &path_owned;
     let duration = sim.duration.value;
     if !(duration > 0.0 && duration.is_finite()) {
         return Err(InputError::new(path, Some(sim.duration.referenced.line()), "simulation.duration", "must be positive"));
@@ -305,9 +360,12 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
         offsets: Vec::new(),
         ground_load: None,
     };
-    if let Some(is) = &sf.initial_state {
+    if let Some(init_from) = &init_s {
+        let is = &init_from.value;
+        let ipath_owned = init_from.file.display().to_string();
+        let path: &str = &ipath_owned;
         if let Some(f) = &is.file {
-            let ip = rel(&file, &f.value);
+            let ip = rel(&init_from.file, &f.value);
             let ips = ip.display().to_string();
             let itext = fs.read(&ip).map_err(|_| InputError::new(path, Some(f.referenced.line()), "initial_state.file", format!("{} not found", ips)))?;
             let st = crate::simulate::load_init_str(&model, &ips, &itext)?;
@@ -350,13 +408,16 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     }
 
     // The controller may live in another file (`include:`), relative to this one.
-    let (ctrl_spec, ctrl_file): (GaitStateSpec, PathBuf) = match sf.controller.include.clone() {
+    let cfile = ctrl_s.file.clone();
+    let cpath_owned = cfile.display().to_string();
+    let (ctrl_spec, ctrl_file): (GaitStateSpec, PathBuf) = match ctrl_s.value.include.clone() {
         Some(inc) => {
-            let c = &sf.controller;
+            let path: &str = &cpath_owned;
+            let c = &ctrl_s.value;
             if c.symmetric.is_some() || !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.0.is_empty() {
                 return Err(InputError::new(path, Some(inc.referenced.line()), "controller.include", "an included controller takes no other keys here"));
             }
-            let ip = rel(&file, &inc.value);
+            let ip = rel(&cfile, &inc.value);
             let it = read_with(fs, &ip).map_err(|_| InputError::new(path, Some(inc.referenced.line()), "controller.include", format!("{} not found", ip.display())))?;
             let ips = ip.display().to_string();
             let spec: GaitStateSpec = serde_saphyr::from_str(&it).map_err(|e| yaml_error(&ips, &it, &e))?;
@@ -366,12 +427,15 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
             sources.push(ip.clone());
             (spec, ip)
         }
-        None => (sf.controller, file.clone()),
+        None => (ctrl_s.value, cfile.clone()),
     };
     let controller = GaitController::compile(&model, &ctrl_file.display().to_string(), &ctrl_spec, &mut params)?;
-    let objective = Objective::compile(&model, path, &sf.objective)?;
+    let objective = match &obj_s {
+        Some(o) => Objective::compile(&model, &o.file.display().to_string(), &o.value)?,
+        None => Objective::compile(&model, path, &ObjectiveSpec::default())?,
+    };
 
-    let name = sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
+    let name = top.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
     let step = model.step;
     Ok(Scenario {
         name,
@@ -382,7 +446,7 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
         initial,
         simulation: Simulation { duration, step, control_every, fall_height },
         objective,
-        optimizer: sf.optimizer.clone().unwrap_or_default(),
+        optimizer: optimizer.unwrap_or_default(),
         sources,
     })
 }

@@ -1,0 +1,281 @@
+//! Sweeps: many optimizations in dependency order, each seeded from another case's result,
+//! restartable (finished cases are skipped, interrupted ones resumed), with one summary
+//! table and a Z-score figure at the end.
+
+use crate::analysis::{self, Options};
+use crate::error::{yaml_error, InputError};
+use crate::io::par::{read_par, values_from_par};
+use crate::io::write_atomic;
+use crate::optim::protocol::{copy_inputs, optimize, Progress, Settings};
+use crate::scenario::{self, OptimizerSpec};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    pub name: Option<String>,
+    /// Result folder of the sweep, relative to the sweep file; one sub-folder per case.
+    pub out: Spanned<String>,
+    /// Protocol settings for every case (override the scenarios' `optimizer:` blocks).
+    pub optimize: Option<OptimizerSpec>,
+    /// Cases optimized at the same time (each gets threads / parallel worker threads).
+    pub parallel: Option<usize>,
+    pub cases: Vec<CaseSpec>,
+}
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct CaseSpec {
+    pub name: Spanned<String>,
+    /// Scenario file, relative to the sweep file.
+    pub scenario: Spanned<String>,
+    /// Initial guess: another case's best solution ...
+    pub seed_from: Option<Spanned<String>>,
+    /// ... or a .par file (relative to the sweep file); neither: the scenario's means.
+    pub init: Option<Spanned<String>>,
+}
+
+pub struct Case {
+    pub name: String,
+    pub scenario: PathBuf,
+    pub seed_from: Option<usize>,
+    pub init: Option<PathBuf>,
+}
+
+pub struct Sweep {
+    pub name: String,
+    pub file: PathBuf,
+    pub out: PathBuf,
+    pub optimize: OptimizerSpec,
+    pub parallel: usize,
+    /// In dependency order.
+    pub cases: Vec<Case>,
+}
+
+fn rel(base: &Path, p: &str) -> PathBuf {
+    let p = Path::new(p);
+    if p.is_absolute() { p.to_path_buf() } else { base.parent().unwrap_or(Path::new(".")).join(p) }
+}
+
+pub fn load(path: &str) -> Result<Sweep, InputError> {
+    let file = PathBuf::from(path);
+    let text = std::fs::read_to_string(&file).map_err(|e| InputError::new(path, None, "-", format!("cannot read: {e}")))?;
+    let sf: SweepFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
+    let mut index: HashMap<String, usize> = HashMap::new();
+    for (i, c) in sf.cases.iter().enumerate() {
+        if index.insert(c.name.value.clone(), i).is_some() {
+            return Err(InputError::new(path, Some(c.name.referenced.line()), "cases.name", format!("case `{}` is listed twice", c.name.value)));
+        }
+        let sp = rel(&file, &c.scenario.value);
+        if !sp.exists() {
+            return Err(InputError::new(path, Some(c.scenario.referenced.line()), "cases.scenario", format!("{} not found", sp.display())));
+        }
+        if c.seed_from.is_some() && c.init.is_some() {
+            return Err(InputError::new(path, Some(c.name.referenced.line()), "cases", "give seed_from or init, not both"));
+        }
+    }
+    // topological order (Kahn), stable in file order
+    let n = sf.cases.len();
+    let dep: Vec<Option<usize>> = sf.cases.iter().map(|c| c.seed_from.as_ref().map(|s| {
+        index.get(&s.value).copied().ok_or_else(|| InputError::new(path, Some(s.referenced.line()), "cases.seed_from", format!("no case named `{}`", s.value)))
+    }).transpose()).collect::<Result<_, _>>()?;
+    let mut placed = vec![false; n];
+    let mut order = Vec::new();
+    while order.len() < n {
+        let before = order.len();
+        for i in 0..n {
+            if !placed[i] && dep[i].is_none_or(|d| placed[d]) {
+                placed[i] = true;
+                order.push(i);
+            }
+        }
+        if order.len() == before {
+            let i = (0..n).find(|i| !placed[*i]).unwrap_or(0);
+            return Err(InputError::new(path, Some(sf.cases[i].name.referenced.line()), "cases.seed_from", "seeding forms a cycle"));
+        }
+    }
+    let pos: HashMap<usize, usize> = order.iter().enumerate().map(|(k, i)| (*i, k)).collect();
+    let cases = order.iter().map(|&i| {
+        let c = &sf.cases[i];
+        Case { name: c.name.value.clone(), scenario: rel(&file, &c.scenario.value), seed_from: dep[i].map(|d| pos[&d]),
+            init: c.init.as_ref().map(|p| rel(&file, &p.value)) }
+    }).collect();
+    Ok(Sweep {
+        name: sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("sweep").to_string()),
+        out: rel(&file, &sf.out.value),
+        optimize: sf.optimize.unwrap_or_default(),
+        parallel: sf.parallel.unwrap_or(1).max(1),
+        file,
+        cases,
+    })
+}
+
+/// State of a case's result folder.
+pub fn status(dir: &Path) -> &'static str {
+    match std::fs::read_to_string(dir.join("checkpoint.txt")) {
+        Ok(t) if t.lines().any(|l| l == "finished true") => "done",
+        Ok(_) => "interrupted",
+        Err(_) => "todo",
+    }
+}
+
+pub fn plan(sw: &Sweep) -> Vec<String> {
+    sw.cases.iter().map(|c| {
+        let dir = sw.out.join(&c.name);
+        let seed = match (&c.seed_from, &c.init) {
+            (Some(d), _) => format!("seeded from {}", sw.cases[*d].name),
+            (None, Some(p)) => format!("init {}", p.display()),
+            _ => "scenario means".into(),
+        };
+        format!("{:<28} {:<12} {}  ({})", c.name, status(&dir), c.scenario.display(), seed)
+    }).collect()
+}
+
+fn settings(sw: &Sweep, sc: &scenario::Scenario, threads: usize, quiet: bool) -> Settings {
+    let (a, b) = (&sw.optimize, &sc.optimizer);
+    Settings {
+        runs: a.runs.or(b.runs).unwrap_or(4),
+        max_generations: a.max_generations.or(b.max_generations).unwrap_or(200),
+        max_sets: a.max_sets.or(b.max_sets).unwrap_or(2),
+        min_improvement: a.min_improvement.or(b.min_improvement).unwrap_or(0.05),
+        lambda: a.lambda.or(b.lambda),
+        mu: a.mu.or(b.mu),
+        seed: a.seed.or(b.seed).unwrap_or(1),
+        threads,
+        quiet,
+        stop_after: None,
+    }
+}
+
+fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let c = &sw.cases[k];
+    let dir = sw.out.join(&c.name);
+    let sc = scenario::load(&c.scenario.display().to_string()).map_err(|e| e.to_string())?;
+    let st = settings(sw, &sc, threads, quiet);
+    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let progress = match status(&dir) {
+        "interrupted" => Progress::from_text(&std::fs::read_to_string(dir.join("checkpoint.txt"))?, &names)?,
+        _ => {
+            let init = match (&c.seed_from, &c.init) {
+                (Some(d), _) => Some(sw.out.join(&sw.cases[*d].name).join("best.par")),
+                (None, Some(p)) => Some(p.clone()),
+                _ => None,
+            };
+            let x0 = match init {
+                Some(p) => {
+                    let ps = p.display().to_string();
+                    let e = read_par(&ps).map_err(|e| e.to_string())?;
+                    values_from_par(&ps, &e, &sc.params).map_err(|e| e.to_string())?.0
+                }
+                None => sc.params.means(),
+            };
+            std::fs::create_dir_all(&dir)?;
+            copy_inputs(&sc, &dir)?;
+            // the initial guess, for provenance (which case seeded this one, with what)
+            crate::io::par::write_par(&dir.join("init.par"), &sc.params, &x0, &x0, &sc.params.stds())?;
+            Progress::start(&sc, &st, &x0)
+        }
+    };
+    eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
+    let scp = sc.clone();
+    let d2 = dir.clone();
+    let out = optimize(&sc, &st, &dir, progress, |_, s| {
+        write_atomic(&d2.join("summary.yaml"), crate::cli::summary_yaml(&scp, s, Some("best.par")).as_bytes())
+    })?;
+    if let Some(b) = &out.best {
+        write_atomic(&dir.join("summary.yaml"), crate::cli::summary_yaml(&sc, b, Some("best.par")).as_bytes())?;
+        eprintln!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
+            if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall);
+    }
+    Ok(())
+}
+
+/// Run every case not yet done, in dependency order; `parallel` ready cases at a time.
+pub fn run(sw: &Sweep, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error>> {
+    let n = sw.cases.len();
+    let mut done: Vec<bool> = sw.cases.iter().map(|c| status(&sw.out.join(&c.name)) == "done").collect();
+    for (c, d) in sw.cases.iter().zip(&done) {
+        if *d {
+            eprintln!("[{}] {}: result exists, skipped", sw.name, c.name);
+        }
+    }
+    while done.iter().any(|d| !d) {
+        let ready: Vec<usize> = (0..n).filter(|&i| !done[i] && sw.cases[i].seed_from.is_none_or(|d| done[d])).take(sw.parallel).collect();
+        if ready.is_empty() {
+            return Err("no case can start (a seed case failed?)".into());
+        }
+        let per = (threads / ready.len()).max(1);
+        let results: Vec<Result<(), String>> = std::thread::scope(|s| {
+            let hs: Vec<_> = ready.iter().map(|&k| s.spawn(move || run_case(sw, k, per, quiet).map_err(|e| e.to_string()))).collect();
+            hs.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("case panicked".into()))).collect()
+        });
+        for (k, r) in ready.iter().zip(results) {
+            r.map_err(|e| format!("case {}: {e}", sw.cases[*k].name))?;
+            done[*k] = true;
+        }
+    }
+    Ok(())
+}
+
+/// Analyse every finished case and write sweep_summary.csv and the Z-score figure.
+pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
+    let mut rows = Vec::new();
+    let mut header: Vec<String> = vec!["case".into(), "scenario".into(), "status".into(), "J".into(), "walked_s".into(), "fell".into()];
+    let mut zs: Vec<(String, Vec<(String, f64)>)> = Vec::new();
+    let mut measure_names: Vec<String> = Vec::new();
+    for c in &sw.cases {
+        let dir = sw.out.join(&c.name);
+        let st = status(&dir);
+        if st != "done" {
+            rows.push(vec![c.name.clone(), c.scenario.display().to_string(), st.to_string()]);
+            continue;
+        }
+        let (tr, sc, cot) = crate::cli::resolve_result_public(&dir.display().to_string())?;
+        let a = match analysis::analyse(&tr, &sc.model, &Options::default(), cot) {
+            Ok(a) => Some(a),
+            Err(e) => {
+                eprintln!("{}: {e}", c.name);
+                None
+            }
+        };
+        let summary = std::fs::read_to_string(dir.join("summary.yaml")).unwrap_or_default();
+        let get = |k: &str| crate::cli::summary_value_public(&summary, k).unwrap_or_default();
+        let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), get("J"), get("duration_s"), get("fell")];
+        if let Some(a) = &a {
+            if let Some(out) = Some(dir.join("analysis")) {
+                let _ = crate::analysis::output::write_all(&out, a, &sc.model, &tr);
+            }
+            if measure_names.is_empty() {
+                for (k, _, u) in &a.discrete {
+                    measure_names.push(k.clone());
+                    header.push(format!("{k} [{u}]"));
+                    header.push(format!("{k}_z"));
+                }
+                header.push("cost_of_transport [J/(kg m)]".into());
+            }
+            for (k, v, _) in &a.discrete {
+                row.push(format!("{v}"));
+                row.push(a.discrete_z.get(k).map(|z| format!("{}", z.2)).unwrap_or_default());
+            }
+            row.push(cot.map(|c| c.to_string()).unwrap_or_default());
+            zs.push((c.name.clone(), a.discrete.iter().map(|(k, _, _)| (k.clone(), a.discrete_z.get(k).map(|z| z.2).unwrap_or(f64::NAN))).collect()));
+        }
+        rows.push(row);
+    }
+    let mut csv = header.join(",");
+    csv.push('\n');
+    for r in &rows {
+        csv.push_str(&r.join(","));
+        csv.push('\n');
+    }
+    std::fs::create_dir_all(&sw.out)?;
+    write_atomic(&sw.out.join("sweep_summary.csv"), csv.as_bytes())?;
+    if !zs.is_empty() {
+        crate::analysis::plot::z_figure(&sw.out, "sweep_z_scores", &format!("{}: Z-scores against Schwartz 2008 (Ong 2019 Fig. 5 measures)", sw.name),
+            &measure_names, &zs)?;
+    }
+    Ok(zs.len())
+}

@@ -1,0 +1,80 @@
+//! Sweeps: dependency order, seeding, skipping finished cases, the summary table; and the
+//! scenario `base:` inheritance the sweep scenarios are written with.
+
+use std::process::Command;
+
+fn gaitsim(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap();
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
+}
+
+#[test]
+fn derived_scenarios_change_one_thing() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let base = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/speed_1.25.yaml")).unwrap();
+    let slow = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/speed_0.50.yaml")).unwrap();
+    assert_eq!(slow.name, "speed_0.50");
+    assert!((slow.objective.speed_min - 0.45).abs() < 1e-12 && (slow.objective.speed_max - 0.55).abs() < 1e-12);
+    assert_eq!(slow.params.len(), base.params.len());
+    assert_eq!(slow.simulation.duration, base.simulation.duration);
+    let weak = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/deficits/pf_weak_severe.yaml")).unwrap();
+    let healthy = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    for m in ["soleus_r", "gastroc_l"] {
+        let i = weak.model.muscle_index(m).unwrap();
+        assert_eq!(weak.model.muscles[i].max_isometric_force, 0.0625 * healthy.model.muscles[i].max_isometric_force);
+    }
+    assert_eq!(weak.simulation.duration, 30.0);
+    assert_eq!(weak.objective.speed_min, 0.75);
+    // 7 speeds and 18 deficits
+    for v in ["0.50", "0.75", "1.00", "1.25", "1.50", "1.75", "2.00"] {
+        assert!(std::path::Path::new(&format!("{root}/scenarios/ong2019/speed_{v}.yaml")).exists());
+    }
+    let n = std::fs::read_dir(format!("{root}/scenarios/ong2019/deficits")).unwrap().count();
+    assert_eq!(n, 18);
+    // a missing base names the file and line
+    let dir = std::env::temp_dir().join(format!("gaitsim-base-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("d.yaml"), "name: x\nbase: nowhere.yaml\n").unwrap();
+    let e = gaitsim::scenario::load(dir.join("d.yaml").to_str().unwrap()).unwrap_err();
+    assert_eq!((e.line, e.field.as_str()), (Some(2), "base"), "{e}");
+}
+
+#[test]
+fn sweeps_run_in_order_skip_finished_cases_and_summarise() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sweep = dir.join("sweep.yaml");
+    // listed out of order: b is seeded from a, c from b
+    std::fs::write(&sweep, format!("name: t\nout: out\noptimize: {{runs: 1, max_generations: 1, max_sets: 1, lambda: 4, mu: 2}}\ncases:\n\
+  - {{name: c, scenario: {root}/scenarios/smoke.yaml, seed_from: b}}\n\
+  - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n\
+  - {{name: b, scenario: {root}/scenarios/smoke.yaml, seed_from: a}}\n")).unwrap();
+    let s = sweep.to_str().unwrap();
+    let (ok, out, err) = gaitsim(&["sweep", s, "--dry-run"]);
+    assert!(ok, "{err}");
+    let order: Vec<&str> = out.lines().skip(1).map(|l| l.split_whitespace().next().unwrap()).collect();
+    assert_eq!(order, ["a", "b", "c"], "dependency order");
+    assert!(out.contains("todo") && !dir.join("out").exists(), "dry run writes nothing");
+    let (ok, _, err) = gaitsim(&["sweep", s, "--quiet", "--threads", "2"]);
+    assert!(ok, "{err}");
+    for c in ["a", "b", "c"] {
+        assert!(dir.join("out").join(c).join("best.par").exists(), "case {c}");
+    }
+    let table = std::fs::read_to_string(dir.join("out/sweep_summary.csv")).unwrap();
+    assert_eq!(table.lines().count(), 4, "{table}");
+    // b starts from a's best solution, c from b's
+    let best = |f: &str| -> Vec<String> {
+        std::fs::read_to_string(dir.join(f)).unwrap().lines().map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" ")).collect()
+    };
+    assert_eq!(best("out/b/init.par"), best("out/a/best.par"));
+    assert_eq!(best("out/c/init.par"), best("out/b/best.par"));
+    assert_ne!(best("out/a/init.par"), best("out/a/best.par"), "a moved away from the scenario means");
+    let (ok, _, err) = gaitsim(&["sweep", s, "--quiet"]);
+    assert!(ok && err.matches("skipped").count() == 3, "finished cases are skipped: {err}");
+    // an unknown seed is refused with its line
+    std::fs::write(&sweep, format!("out: out\ncases:\n  - {{name: a, scenario: {root}/scenarios/smoke.yaml, seed_from: zz}}\n")).unwrap();
+    let (ok, _, err) = gaitsim(&["sweep", s, "--dry-run"]);
+    assert!(!ok && err.contains(":3:") && err.contains("seed_from"), "{err}");
+}
