@@ -515,8 +515,8 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
             let scp = sc.clone();
             let d2 = dir.clone();
-            let outcome = optimize(&sc, &st, &dir, progress, |p, s| {
-                write_atomic(&d2.join(format!("set{}.par", p.set)), std::fs::read(d2.join("best.par"))?.as_slice())?;
+            let outcome = optimize(&sc, &st, &dir, progress, |set, _, s| {
+                write_atomic(&d2.join(format!("set{set}.par")), std::fs::read(d2.join("best.par"))?.as_slice())?;
                 write_atomic(&d2.join("summary.yaml"), summary_yaml(&scp, s, Some("best.par")).as_bytes())
             })?;
             if let Some(b) = &outcome.best {

@@ -182,7 +182,8 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
     let scp = sc.clone();
     let d2 = dir.clone();
-    let out = optimize(&sc, &st, &dir, progress, |_, s| {
+    let out = optimize(&sc, &st, &dir, progress, |set, _, s| {
+        write_atomic(&d2.join(format!("set{set}.par")), std::fs::read(d2.join("best.par"))?.as_slice())?;
         write_atomic(&d2.join("summary.yaml"), crate::cli::summary_yaml(&scp, s, Some("best.par")).as_bytes())
     })?;
     if let Some(b) = &out.best {

@@ -183,8 +183,8 @@ pub struct Outcome {
 }
 
 /// Run (or continue) the protocol, writing into `dir`: checkpoint.txt, history.csv, best.par.
-/// `on_best` is called with the best rollout's summary whenever a set ends.
-pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_set_end: impl FnMut(&Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
+/// `on_set_end(set, progress, best)` is called whenever a set ends, with the number of the set that ended.
+pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_set_end: impl FnMut(usize, &Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let hist_path = dir.join("history.csv");
     let mut history = match std::fs::read_to_string(&hist_path) {
@@ -239,6 +239,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         }
         let generation = progress.generation() as usize;
         let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < 1e-12);
+        let ended_set = progress.set;
         if set_done {
             let set_best = progress.best_f;
             let improved = !progress.previous_set_best.is_finite() || set_best < progress.previous_set_best * (1.0 - st.min_improvement);
@@ -269,7 +270,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         }
         if set_done {
             let s = best_summary.clone().unwrap_or_else(|| score(sc, &progress.best_x).summary.unwrap_or_default());
-            on_set_end(&progress, &s)?;
+            on_set_end(ended_set, &progress, &s)?;
         }
     }
     bar.finish();
