@@ -12,6 +12,14 @@ use crate::optim::protocol::{optimize, Progress, Settings};
 use crate::scenario::{self, Scenario};
 use crate::simulate::{self, Excitation, SimOptions};
 use clap::{Parser, Subcommand};
+
+/// println! without the panic when stdout is closed early (`gaitsim ... | head -1`).
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -389,9 +397,9 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
         Command::Sweep { sweep, dry_run, threads, quiet } => {
             let sw = crate::sweep::load(&sweep)?;
-            println!("sweep {} -> {} ({} cases, {} at a time)", sw.name, sw.out.display(), sw.cases.len(), sw.parallel);
+            outln!("sweep {} -> {} ({} cases, {} at a time)", sw.name, sw.out.display(), sw.cases.len(), sw.parallel);
             for l in crate::sweep::plan(&sw) {
-                println!("  {l}");
+                outln!("  {l}");
             }
             if dry_run {
                 return Ok(());
@@ -399,7 +407,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
             crate::sweep::run(&sw, threads, quiet)?;
             let n = crate::sweep::summarise(&sw)?;
-            println!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
+            outln!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
             Ok(())
         }
         Command::Analyze { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } => {
@@ -413,15 +421,15 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));
                 prepare_out(&out, force)?;
                 let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
-                println!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
+                outln!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
                 for (k, v, u) in &a.spatiotemporal {
-                    println!("{k}: {v:.3} {u}");
+                    outln!("{k}: {v:.3} {u}");
                 }
-                println!("{:<28} {:>8} {:>6}", "curve", "RMSE/SD", "NCC");
+                outln!("{:<28} {:>8} {:>6}", "curve", "RMSE/SD", "NCC");
                 for (k, r, c) in &a.comparison {
-                    println!("{k:<28} {r:>8.2} {c:>6.2}");
+                    outln!("{k:<28} {r:>8.2} {c:>6.2}");
                 }
-                println!("wrote {} files to {}", files.len(), out.display());
+                outln!("wrote {} files to {}", files.len(), out.display());
             } else {
                 let mut items = Vec::new();
                 for r in &compare {
@@ -438,12 +446,12 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 write_atomic(&out.join("report.html"), html.as_bytes())?;
                 let json = serde_json::json!({ "results": items.iter().map(|(l, a)| serde_json::json!({"result": l, "analysis": a.to_json()})).collect::<Vec<_>>() });
                 write_atomic(&out.join("compare.json"), serde_json::to_string_pretty(&json)?.as_bytes())?;
-                println!("{:<34} {}", "measure", compare.join("  "));
+                outln!("{:<34} {}", "measure", compare.join("  "));
                 for (i, (k, _, u)) in items[0].1.discrete.iter().enumerate() {
                     let vals: Vec<String> = items.iter().map(|(_, a)| format!("{:.3}", a.discrete[i].1)).collect();
-                    println!("{:<34} {}", format!("{k} ({u})"), vals.join("  "));
+                    outln!("{:<34} {}", format!("{k} ({u})"), vals.join("  "));
                 }
-                println!("wrote {}", out.display());
+                outln!("wrote {}", out.display());
             }
             Ok(())
         }
@@ -521,30 +529,30 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             })?;
             if let Some(b) = &outcome.best {
                 write_atomic(&dir.join("summary.yaml"), summary_yaml(&sc, b, Some("best.par")).as_bytes())?;
-                println!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
-                println!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
+                outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
+                outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
             }
-            println!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
+            outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
                 outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
-            println!("wrote {}", dir.join("best.par").display());
+            outln!("wrote {}", dir.join("best.par").display());
             Ok(())
         }
         Command::Check { scenario } => {
             let sc = scenario::load(&scenario)?;
             let m = &sc.model;
-            println!("scenario: {} ({})", sc.name, sc.file.display());
-            println!("model: {} ({} dof, {} muscles, {} contact spheres)", m.name, m.ndof(), m.muscles.len(), m.spheres.len());
-            println!("controller: {} laws on {} sensor channels, {}, max delay {} s", sc.controller.laws.len(),
+            outln!("scenario: {} ({})", sc.name, sc.file.display());
+            outln!("model: {} ({} dof, {} muscles, {} contact spheres)", m.name, m.ndof(), m.muscles.len(), m.spheres.len());
+            outln!("controller: {} laws on {} sensor channels, {}, max delay {} s", sc.controller.laws.len(),
                 sc.controller.channels.len(), if sc.controller.symmetric { "symmetric" } else { "per-leg parameters" }, sc.controller.max_delay);
-            println!("legs: foot {} and {}, reference {}, leg length {:.4} m", m.bodies[sc.controller.legs[0].foot_body].name,
+            outln!("legs: foot {} and {}, reference {}, leg length {:.4} m", m.bodies[sc.controller.legs[0].foot_body].name,
                 m.bodies[sc.controller.legs[1].foot_body].name, m.bodies[sc.controller.legs[0].base_body].name, sc.controller.legs[0].length);
-            println!("simulation: {} s, step {} s, control every {} step(s)", sc.simulation.duration, sc.simulation.step, sc.simulation.control_every);
+            outln!("simulation: {} s, step {} s, control every {} step(s)", sc.simulation.duration, sc.simulation.step, sc.simulation.control_every);
             let w = sc.params.params.iter().map(|p| p.name.len()).max().unwrap_or(4).max(4);
-            println!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
+            outln!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
             for p in &sc.params.params {
-                println!("{:<w$}  {:>12.6} {:>12.6} {:>12} {:>12}", p.name, p.mean, p.std, p.min, p.max);
+                outln!("{:<w$}  {:>12.6} {:>12.6} {:>12} {:>12}", p.name, p.mean, p.std, p.min, p.max);
             }
-            println!("parameters: {}", sc.params.len());
+            outln!("parameters: {}", sc.params.len());
             Ok(())
         }
         Command::Evaluate { scenario, par, out, output_interval, force } => {
@@ -570,15 +578,15 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             write_atomic(&traj, table.as_bytes())?;
             write_atomic(&summ, summary_yaml(&sc, &s, par.as_deref()).as_bytes())?;
             match s.fall_time {
-                Some(t) => println!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
-                None => println!("walked the full {:.3} s", s.duration),
+                Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
+                None => outln!("walked the full {:.3} s", s.duration),
             }
-            println!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
+            outln!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
                 wall, s.duration / wall.max(1e-9));
             let t = &s.terms;
-            println!("J {:.4} = cot {:.4} + {} x speed {:.4} + {} x injury {:.4} + {} x head {:.4}", t.total, t.cost_of_transport,
+            outln!("J {:.4} = cot {:.4} + {} x speed {:.4} + {} x injury {:.4} + {} x head {:.4}", t.total, t.cost_of_transport,
                 sc.objective.w_speed, t.speed, sc.objective.w_injury, t.ligament_injury, sc.objective.w_head, t.head_acceleration);
-            println!("wrote {} and {}", traj.display(), summ.display());
+            outln!("wrote {} and {}", traj.display(), summ.display());
             Ok(())
         }
         Command::Simulate { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } => {
@@ -682,7 +690,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             let sc = scenario::load(&path)?;
             let x = scenario_values(&sc, &par)?;
             let one = rollout::rollout(&sc, &x, None);
-            println!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
+            outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
                 sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps);
             for &t in &threads {
                 let t = t.max(1);
@@ -696,7 +704,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 }
                 walls.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
                 let (wall, steps) = walls[walls.len() / 2];
-                println!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
+                outln!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
                     batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, one.duration * batch as f64 / wall / t as f64);
             }
             Ok(())
@@ -758,15 +766,15 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 }
                 grf = grf.max((ga - gb).abs() / (model.total_mass * -model.gravity.y) * 100.0);
             }
-            println!("model: {} ({} dof, {} muscles, {} contact spheres, {} ligaments)", model.name, model.ndof(),
+            outln!("model: {} ({} dof, {} muscles, {} contact spheres, {} ligaments)", model.name, model.ndof(),
                 model.muscles.len(), model.spheres.len(), model.ligaments.len());
-            println!("integrator: {:?}, step: {} s", model.integrator, step);
-            println!("simulated: {:.3} s in {} steps{} (median of {} runs)", s.simulated_time, s.steps,
+            outln!("integrator: {:?}, step: {} s", model.integrator, step);
+            outln!("simulated: {:.3} s in {} steps{} (median of {} runs)", s.simulated_time, s.steps,
                 if s.diverged { " (diverged)" } else { "" }, walls.len());
-            println!("wall: {:.4} s, {:.3} us/step", wall, wall / s.steps.max(1) as f64 * 1e6);
-            println!("error_vs_step/10 over first {window} s: max joint angle {ang:.3} deg, max pelvis translation {lin:.3} mm, max vertical GRF {grf:.2} %BW");
-            println!("rollouts_per_second ({duration} s rollout, 1 thread): {:.2}", 1.0 / wall);
-            println!("real_time_factor: {:.1}", s.simulated_time / wall);
+            outln!("wall: {:.4} s, {:.3} us/step", wall, wall / s.steps.max(1) as f64 * 1e6);
+            outln!("error_vs_step/10 over first {window} s: max joint angle {ang:.3} deg, max pelvis translation {lin:.3} mm, max vertical GRF {grf:.2} %BW");
+            outln!("rollouts_per_second ({duration} s rollout, 1 thread): {:.2}", 1.0 / wall);
+            outln!("real_time_factor: {:.1}", s.simulated_time / wall);
             Ok(())
         }
     }
