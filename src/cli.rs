@@ -461,19 +461,17 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 Some(p) => scenario::load(p)?,
                 None => scenario::load_embedded()?,
             };
-            let o = &sc.optimizer;
-            let st = Settings {
-                runs: count_arg(runs, "--runs")?.or(o.runs).unwrap_or(4),
-                max_generations: count_arg(max_generations, "--max-generations")?.or(o.max_generations).unwrap_or(200),
-                max_sets: count_arg(max_sets, "--max-sets")?.or(o.max_sets).unwrap_or(3),
-                min_improvement: o.min_improvement.unwrap_or(0.05),
-                lambda: count_arg(lambda, "--lambda")?.or(o.lambda),
-                mu: count_arg(mu, "--mu")?.or(o.mu),
-                seed: seed.or(o.seed).unwrap_or(1),
-                threads: count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)),
-                quiet,
-                stop_after: None,
+            let over = scenario::OptimizerSpec {
+                runs: count_arg(runs, "--runs")?,
+                max_generations: count_arg(max_generations, "--max-generations")?,
+                max_sets: count_arg(max_sets, "--max-sets")?,
+                lambda: count_arg(lambda, "--lambda")?,
+                mu: count_arg(mu, "--mu")?,
+                seed,
+                min_improvement: None,
             };
+            let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+            let st = Settings::resolve(&over, &sc.optimizer, threads, quiet);
             if let (Some(l), Some(m)) = (st.lambda, st.mu) {
                 if m > l {
                     return Err(InputError::new("command line", None, "--mu", "mu must not exceed lambda").into());

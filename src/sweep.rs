@@ -55,10 +55,7 @@ pub struct Sweep {
     pub cases: Vec<Case>,
 }
 
-fn rel(base: &Path, p: &str) -> PathBuf {
-    let p = Path::new(p);
-    if p.is_absolute() { p.to_path_buf() } else { base.parent().unwrap_or(Path::new(".")).join(p) }
-}
+use crate::scenario::rel;
 
 pub fn load(path: &str) -> Result<Sweep, InputError> {
     let file = PathBuf::from(path);
@@ -135,19 +132,7 @@ pub fn plan(sw: &Sweep) -> Vec<String> {
 }
 
 fn settings(sw: &Sweep, sc: &scenario::Scenario, threads: usize, quiet: bool) -> Settings {
-    let (a, b) = (&sw.optimize, &sc.optimizer);
-    Settings {
-        runs: a.runs.or(b.runs).unwrap_or(4),
-        max_generations: a.max_generations.or(b.max_generations).unwrap_or(200),
-        max_sets: a.max_sets.or(b.max_sets).unwrap_or(2),
-        min_improvement: a.min_improvement.or(b.min_improvement).unwrap_or(0.05),
-        lambda: a.lambda.or(b.lambda),
-        mu: a.mu.or(b.mu),
-        seed: a.seed.or(b.seed).unwrap_or(1),
-        threads,
-        quiet,
-        stop_after: None,
-    }
+    Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
 }
 
 fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {

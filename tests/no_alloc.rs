@@ -67,7 +67,7 @@ fn closed_loop_steps_do_not_allocate() {
     let mut cs = gaitsim::control::ControllerState::new(m, &sc.controller, sc.simulation.step);
     let mut st = gaitsim::rollout::initial_state(&sc, &x);
     let h = sc.simulation.step;
-    let mut run = |n: usize, st: &mut State, cs: &mut gaitsim::control::ControllerState| {
+    let run = |n: usize, st: &mut State, cs: &mut gaitsim::control::ControllerState| {
         for _ in 0..n {
             gaitsim::dynamics::evaluate(m, st, h, true);
             gaitsim::control::update(m, &sc.controller, &p, cs, st);

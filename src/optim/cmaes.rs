@@ -76,12 +76,16 @@ pub struct Candidate {
     pub x: Vec<f64>,
 }
 
-fn mix(mut z: u64) -> u64 {
-    // splitmix64 finaliser: decorrelates (seed, generation, index) into a stream seed
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+/// splitmix64's output function: decorrelates nearby integers into well-mixed seeds.
+pub fn splitmix_finalise(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^ (z >> 31)
+}
+
+fn mix(z: u64) -> u64 {
+    // (seed, generation, index) -> a stream seed
+    splitmix_finalise(z.wrapping_add(0x9E37_79B9_7F4A_7C15))
 }
 
 impl Cmaes {

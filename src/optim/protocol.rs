@@ -32,6 +32,26 @@ pub struct Settings {
     pub stop_after: Option<u64>,
 }
 
+impl Settings {
+    /// `over` (command line, sweep file) wins over `base` (the scenario's `optimizer:`
+    /// block); then the defaults: 4 runs, 200 generations, 3 sets, 5 %, seed 1, Table 1
+    /// lambda and mu.
+    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Settings {
+        Settings {
+            runs: over.runs.or(base.runs).unwrap_or(4),
+            max_generations: over.max_generations.or(base.max_generations).unwrap_or(200),
+            max_sets: over.max_sets.or(base.max_sets).unwrap_or(3),
+            min_improvement: over.min_improvement.or(base.min_improvement).unwrap_or(0.05),
+            lambda: over.lambda.or(base.lambda),
+            mu: over.mu.or(base.mu),
+            seed: over.seed.or(base.seed).unwrap_or(1),
+            threads,
+            quiet,
+            stop_after: None,
+        }
+    }
+}
+
 /// Result of one candidate rollout as the optimizer sees it.
 #[derive(Debug, Clone)]
 pub struct Score {
@@ -65,10 +85,7 @@ pub struct Progress {
 }
 
 fn mix(a: u64, b: u64) -> u64 {
-    let mut z = a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+    crate::optim::cmaes::splitmix_finalise(a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
 fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64]) -> Vec<Cmaes> {
@@ -203,6 +220,15 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
     let t0 = Instant::now();
     let mut rollouts = 0u64;
     let mut best_summary: Option<RolloutSummary> = None;
+    if !progress.best_f.is_finite() && !progress.finished {
+        // The starting point itself competes: CMA-ES samples around the mean but never
+        // evaluates it, and a short optimization must not return worse than it started.
+        let s0 = score(sc, &progress.best_x);
+        progress.best_f = s0.cost;
+        best_summary = s0.summary;
+        progress.evaluations += 1;
+        rollouts += 1;
+    }
     let mut done_here = 0u64;
     while !progress.finished {
         if st.stop_after.is_some_and(|n| done_here >= n) {

@@ -177,7 +177,8 @@ pub struct Scenario {
     pub sources: Vec<PathBuf>,
 }
 
-fn rel(base: &Path, p: &str) -> PathBuf {
+/// `p` relative to the folder of `base` (absolute paths stay as they are).
+pub fn rel(base: &Path, p: &str) -> PathBuf {
     let p = Path::new(p);
     if p.is_absolute() { p.to_path_buf() } else { base.parent().unwrap_or(Path::new(".")).join(p) }
 }
