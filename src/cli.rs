@@ -170,6 +170,9 @@ pub enum Command {
         /// Print the plan (order, seeds, which results exist) and stop.
         #[arg(long)]
         dry_run: bool,
+        /// Only analyse the finished cases and write the summary (run nothing).
+        #[arg(long, conflicts_with = "dry_run")]
+        summarise_only: bool,
         #[arg(long)]
         threads: Option<usize>,
         #[arg(long)]
@@ -395,7 +398,7 @@ fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {
 
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
-        Command::Sweep { sweep, dry_run, threads, quiet } => {
+        Command::Sweep { sweep, dry_run, summarise_only, threads, quiet } => {
             let sw = crate::sweep::load(&sweep)?;
             outln!("sweep {} -> {} ({} cases, {} at a time)", sw.name, sw.out.display(), sw.cases.len(), sw.parallel);
             for l in crate::sweep::plan(&sw) {
@@ -405,7 +408,9 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 return Ok(());
             }
             let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
-            crate::sweep::run(&sw, threads, quiet)?;
+            if !summarise_only {
+                crate::sweep::run(&sw, threads, quiet)?;
+            }
             let n = crate::sweep::summarise(&sw)?;
             outln!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
             Ok(())

@@ -102,7 +102,7 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
     }).collect();
     Ok(Sweep {
         name: sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("sweep").to_string()),
-        out: rel(&file, &sf.out.value),
+        out: crate::optim::protocol::normalize(&rel(&file, &sf.out.value)),
         optimize: sf.optimize.unwrap_or_default(),
         parallel: sf.parallel.unwrap_or(1).max(1),
         file,

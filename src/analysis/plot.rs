@@ -120,13 +120,24 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
         root.fill(&WHITE).map_err(e)?;
         let zmax = cases.iter().flat_map(|c| c.1.iter().map(|v| v.1.abs())).filter(|v| v.is_finite()).fold(3.0f64, f64::max).min(30.0);
         let n = measures.len() as f64;
-        let mut chart = ChartBuilder::on(&root).caption(title, ("sans-serif", 18)).margin(12).x_label_area_size(150).y_label_area_size(50)
+        let mut chart = ChartBuilder::on(&root).caption(title, ("sans-serif", 18)).margin(12).x_label_area_size(40).y_label_area_size(50)
             .build_cartesian_2d(-0.5..(n - 0.5), -zmax * 1.05..zmax * 1.05).map_err(e)?;
-        let labels: Vec<String> = measures.iter().map(|m| m.replace('_', " ")).collect();
+        let short = |m: &str| -> String {
+            match m {
+                "peak_ankle_plantarflexion_moment" => "peak PF moment".into(),
+                "peak_propulsive_grf" => "peak propulsion".into(),
+                "ankle_dorsiflexion_at_contact" => "DF at contact".into(),
+                "mean_ankle_dorsiflexion_stance" => "mean DF stance".into(),
+                "peak_knee_flexion_stance" => "knee flex stance".into(),
+                "peak_hip_flexion_stance" => "hip flex stance".into(),
+                other => other.replace('_', " "),
+            }
+        };
+        let labels: Vec<String> = measures.iter().map(|m| short(m)).collect();
         chart.configure_mesh().y_desc("Z-score").x_labels(measures.len()).x_label_formatter(&|x| {
             let i = x.round() as i64;
             if (x - i as f64).abs() < 0.01 && i >= 0 && (i as usize) < labels.len() { labels[i as usize].clone() } else { String::new() }
-        }).x_label_style(("sans-serif", 11).into_font().transform(FontTransform::Rotate90)).label_style(("sans-serif", 12)).draw().map_err(e)?;
+        }).x_label_style(("sans-serif", 12)).label_style(("sans-serif", 12)).draw().map_err(e)?;
         for z in [-2.0, 2.0] {
             chart.draw_series(LineSeries::new(vec![(-0.5, z), (n - 0.5, z)], BLACK.mix(0.4).stroke_width(1))).map_err(e)?;
         }
