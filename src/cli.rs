@@ -249,6 +249,20 @@ pub fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec<f64>, 
     }
 }
 
+/// One recorded rollout into `dir`: trajectory.csv (a row every `output_interval` s,
+/// rounded to whole steps) and summary.yaml. Returns the summary and the wall time.
+fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interval: f64, par: Option<&str>) -> std::io::Result<(RolloutSummary, f64)> {
+    let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
+    let mut table = rollout::header(&sc.model);
+    table.push('\n');
+    let t0 = Instant::now();
+    let s = rollout::rollout(sc, x, Some((&mut table, every)));
+    let wall = t0.elapsed().as_secs_f64();
+    write_atomic(&dir.join("trajectory.csv"), table.as_bytes())?;
+    write_atomic(&dir.join("summary.yaml"), summary_yaml(sc, &s, par).as_bytes())?;
+    Ok((s, wall))
+}
+
 /// summary.yaml of a rollout.
 pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> String {
     let mut y = String::new();
@@ -312,11 +326,7 @@ fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> 
 }
 
 /// Value of `key: X` or `key: {value: X` in a summary.yaml (top level or nested).
-pub fn summary_value_public(text: &str, key: &str) -> Option<String> {
-    summary_value(text, key)
-}
-
-fn summary_value(text: &str, key: &str) -> Option<String> {
+pub fn summary_value(text: &str, key: &str) -> Option<String> {
     text.lines().find_map(|l| {
         let l = l.trim();
         let rest = l.strip_prefix(key)?.strip_prefix(':')?.trim();
@@ -327,11 +337,7 @@ fn summary_value(text: &str, key: &str) -> Option<String> {
 
 /// Find the trajectory, the scenario (for the model) and the cost of transport of a result
 /// folder; an optimize folder is evaluated first (into RESULT/evaluate/).
-pub fn resolve_result_public(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
-    resolve_result(dir)
-}
-
-fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
+pub fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
     let d = std::path::Path::new(dir);
     let (eval_dir, sc) = if d.join("trajectory.csv").exists() && d.join("summary.yaml").exists() {
         let text = std::fs::read_to_string(d.join("summary.yaml"))?;
@@ -368,12 +374,7 @@ fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenario, O
             eprintln!("using the existing evaluation in {}", ev.display());
         } else {
             let x = values_from_par("best.par", &entries, &sc.params)?.0;
-            let every = ((0.01 / sc.simulation.step).round() as u64).max(1);
-            let mut table = rollout::header(&sc.model);
-            table.push('\n');
-            let s = rollout::rollout(&sc, &x, Some((&mut table, every)));
-            write_atomic(&ev.join("trajectory.csv"), table.as_bytes())?;
-            write_atomic(&ev.join("summary.yaml"), summary_yaml(&sc, &s, Some("../best.par")).as_bytes())?;
+            evaluate_into(&sc, &x, &ev, 0.01, Some("../best.par"))?;
             eprintln!("evaluated best.par into {}", ev.display());
         }
         (ev, sc)
@@ -569,17 +570,10 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                     return Err(InputError::new("command line", None, "--out", format!("{} exists; pass --force to replace it", f.display())).into());
                 }
             }
-            let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
-            let mut table = rollout::header(&sc.model);
-            table.push('\n');
-            let t0 = Instant::now();
-            let s = rollout::rollout(&sc, &x, Some((&mut table, every)));
-            let wall = t0.elapsed().as_secs_f64();
             if traj.exists() || summ.exists() {
                 eprintln!("replacing existing results in {}", out.display());
             }
-            write_atomic(&traj, table.as_bytes())?;
-            write_atomic(&summ, summary_yaml(&sc, &s, par.as_deref()).as_bytes())?;
+            let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref())?;
             match s.fall_time {
                 Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
                 None => outln!("walked the full {:.3} s", s.duration),

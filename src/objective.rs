@@ -271,14 +271,13 @@ pub fn speed_term(marks: &[(f64, f64)], end: (f64, f64), t_des: f64, vmin: f64, 
 impl Objective {
     /// Combine the accumulated measures into J. `duration` is the time walked (fall or end),
     /// `t_des` the scenario duration, `distance` the forward displacement of the centre of mass.
-    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64, fell: bool) -> Terms {
+    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64) -> Terms {
         let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
         // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
         // backwards cannot make the cost of transport small or negative.
         let d_eff = distance.max(0.1 * duration).max(1e-3);
         let cot = m.metabolic_energy / (model.total_mass * d_eff);
         let (spd, speeds) = speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max);
-        let _ = fell;
         let effort = if duration > 0.0 { m.effort_integral / duration } else { 0.0 };
         let mut t = Terms {
             cost_of_transport: cot,

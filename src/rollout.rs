@@ -177,7 +177,7 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     out.duration = st.time;
     out.speed = if st.time > 0.0 { out.distance / st.time } else { 0.0 };
     out.steps = cs.strikes[0] + cs.strikes[1];
-    out.terms = obj.terms(model, &measures, end, out.duration, sim.duration, out.fell);
+    out.terms = obj.terms(model, &measures, end, out.duration, sim.duration);
     if out.diverged {
         // a diverged state says nothing about effort: score it as a fall at once
         out.terms.total = out.terms.total.max(obj.w_speed);

@@ -219,7 +219,7 @@ pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
             rows.push(vec![c.name.clone(), c.scenario.display().to_string(), st.to_string()]);
             continue;
         }
-        let (tr, sc, cot) = crate::cli::resolve_result_public(&dir.display().to_string())?;
+        let (tr, sc, cot) = crate::cli::resolve_result(&dir.display().to_string())?;
         let a = match analysis::analyse(&tr, &sc.model, &Options::default(), cot) {
             Ok(a) => Some(a),
             Err(e) => {
@@ -228,11 +228,11 @@ pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
             }
         };
         let summary = std::fs::read_to_string(dir.join("summary.yaml")).unwrap_or_default();
-        let get = |k: &str| crate::cli::summary_value_public(&summary, k).unwrap_or_default();
+        let get = |k: &str| crate::cli::summary_value(&summary, k).unwrap_or_default();
         let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), get("J"), get("duration_s"), get("fell")];
         if let Some(a) = &a {
-            if let Some(out) = Some(dir.join("analysis")) {
-                let _ = crate::analysis::output::write_all(&out, a, &sc.model, &tr);
+            if let Err(e) = crate::analysis::output::write_all(&dir.join("analysis"), a, &sc.model, &tr) {
+                eprintln!("{}: analysis files not written: {e}", c.name);
             }
             if measure_names.is_empty() {
                 for (k, _, u) in &a.discrete {

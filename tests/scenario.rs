@@ -5,7 +5,7 @@ mod common;
 
 use gaitsim::io::par::{format_par, parse_par, values_from_par};
 use gaitsim::rollout::{initial_state, rollout, static_ground_force};
-use gaitsim::scenario::{self, param::ParamSet};
+use gaitsim::scenario;
 use std::path::PathBuf;
 
 fn root() -> PathBuf {
@@ -199,5 +199,4 @@ fn rollouts_are_deterministic_and_report_falls() {
     assert_eq!(a.distance.to_bits(), b.distance.to_bits());
     // the untuned controller does not walk 30 s: the fall is detected, not simulated through
     assert!(a.fell && a.fall_time.is_some() && a.duration < 30.0);
-    let _ = ParamSet::default();
 }

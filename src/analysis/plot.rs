@@ -98,15 +98,21 @@ pub fn figure(dir: &Path, stem: &str, title: &str, panels: &[Panel]) -> Result<(
     fonts();
     let rows = panels.len().div_ceil(if panels.len() > 2 { 2 } else { panels.len().max(1) });
     let size = (1100, 60 + 330 * rows as u32);
-    let png = dir.join(format!("{stem}.png"));
-    let svg = dir.join(format!("{stem}.svg"));
-    // write to temporary names, then rename: results are never half written
-    let tmp_png = dir.join(format!(".{stem}.png.tmp.png"));
-    let tmp_svg = dir.join(format!(".{stem}.svg.tmp.svg"));
-    draw(BitMapBackend::new(&tmp_png, size).into_drawing_area(), title, panels)?;
-    draw(SVGBackend::new(&tmp_svg, size).into_drawing_area(), title, panels)?;
-    std::fs::rename(&tmp_png, &png).map_err(|e| e.to_string())?;
-    std::fs::rename(&tmp_svg, &svg).map_err(|e| e.to_string())?;
+    png_and_svg(dir, stem, size, |a| draw(a, title, panels), |a| draw(a, title, panels))
+}
+
+type Area<DB> = DrawingArea<DB, plotters::coord::Shift>;
+
+/// Render a figure as `<stem>.png` and `<stem>.svg`, each under a temporary name first and
+/// then renamed, so results are never half written.
+fn png_and_svg(dir: &Path, stem: &str, size: (u32, u32), png: impl FnOnce(Area<BitMapBackend>) -> Result<(), String>,
+    svg: impl FnOnce(Area<SVGBackend>) -> Result<(), String>) -> Result<(), String> {
+    let tmp_png = dir.join(format!(".{stem}.tmp.png"));
+    let tmp_svg = dir.join(format!(".{stem}.tmp.svg"));
+    png(BitMapBackend::new(&tmp_png, size).into_drawing_area())?;
+    svg(SVGBackend::new(&tmp_svg, size).into_drawing_area())?;
+    std::fs::rename(&tmp_png, dir.join(format!("{stem}.png"))).map_err(|e| e.to_string())?;
+    std::fs::rename(&tmp_svg, dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
     Ok(())
 }
 
@@ -153,12 +159,5 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
         root.present().map_err(e)?;
         Ok(())
     }
-    let size = (1100, 650);
-    let tmp_png = dir.join(format!(".{stem}.tmp.png"));
-    let tmp_svg = dir.join(format!(".{stem}.tmp.svg"));
-    draw_z(BitMapBackend::new(&tmp_png, size).into_drawing_area(), title, measures, cases)?;
-    draw_z(SVGBackend::new(&tmp_svg, size).into_drawing_area(), title, measures, cases)?;
-    std::fs::rename(&tmp_png, dir.join(format!("{stem}.png"))).map_err(|e| e.to_string())?;
-    std::fs::rename(&tmp_svg, dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
-    Ok(())
+    png_and_svg(dir, stem, (1100, 650), |a| draw_z(a, title, measures, cases), |a| draw_z(a, title, measures, cases))
 }

@@ -413,8 +413,6 @@ pub struct ControllerState {
     pub sagittal_pos: [f64; 2],
     /// Number of entries into EarlyStance after the initial state (foot strikes) per leg.
     pub strikes: [u32; 2],
-    /// Time of the last foot strike per leg.
-    pub last_strike: [f64; 2],
     history: Vec<f64>,
     capacity: usize,
     samples: u64,
@@ -431,7 +429,6 @@ impl ControllerState {
             leg_load: [0.0; 2],
             sagittal_pos: [0.0; 2],
             strikes: [0; 2],
-            last_strike: [f64::NAN; 2],
             history: vec![0.0; capacity * c.channels.len()],
             capacity,
             samples: 0,
@@ -444,10 +441,15 @@ impl ControllerState {
     /// between samples; before the first sample, the first sample.
     #[inline]
     pub fn delayed(&self, channel: usize, delay: f64) -> f64 {
+        self.samples_back(channel, delay / self.sample_dt)
+    }
+
+    /// Channel value `back` sample intervals before the latest sample (interpolated).
+    #[inline]
+    fn samples_back(&self, channel: usize, back: f64) -> f64 {
         let latest = self.samples - 1;
         let oldest = self.samples.saturating_sub(self.capacity as u64);
-        let back = (delay / self.sample_dt).max(0.0);
-        let x = latest as f64 - back;
+        let x = latest as f64 - back.max(0.0);
         let at = |j: u64| self.history[channel * self.capacity + (j % self.capacity as u64) as usize];
         if x <= oldest as f64 {
             return at(oldest);
@@ -474,8 +476,9 @@ pub fn update(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut 
             continue;
         }
         let mut u = law.constant;
+        let back = law.delay / cs.sample_dt;
         for t in &law.terms {
-            let x = cs.delayed(t.channel, law.delay);
+            let x = cs.samples_back(t.channel, back);
             u += match t.kind {
                 TermKind::Muscle => {
                     let d = x - t.offset;
@@ -508,7 +511,6 @@ pub fn update_leg_states(model: &Model, c: &GaitController, p: &ControllerParams
     for i in 0..2 {
         if cs.leg_state[i].is_some() && new[i] == Some(GaitState::EarlyStance) && cs.leg_state[i] != new[i] {
             cs.strikes[i] += 1;
-            cs.last_strike[i] = st.time;
         }
     }
     cs.leg_state = new;

@@ -70,7 +70,7 @@ pub struct Cmaes {
     pub best_f: f64,
 }
 
-/// A candidate: the point to evaluate (inside the bounds) and its standard-normal draw.
+/// A candidate: the point to evaluate, clipped to the bounds.
 #[derive(Debug, Clone)]
 pub struct Candidate {
     pub x: Vec<f64>,

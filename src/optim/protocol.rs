@@ -300,7 +300,8 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         }
     }
     bar.finish();
-    let best = Some(score(sc, &progress.best_x).summary.unwrap_or_default());
+    // the best rollout of this call is already known; rerun it only after a resume that found nothing better
+    let best = best_summary.or_else(|| score(sc, &progress.best_x).summary);
     Ok(Outcome { progress, best, wall: t0.elapsed().as_secs_f64(), rollouts })
 }
 

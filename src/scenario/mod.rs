@@ -35,24 +35,31 @@ pub struct ScenarioFile {
 }
 
 /// A section and the file it came from (for relative paths and error messages).
-struct From<T> {
+struct Sourced<T> {
     value: T,
     file: PathBuf,
 }
 
-fn from<T>(value: T, file: &Path) -> From<T> {
-    From { value, file: file.to_path_buf() }
+/// The sections of a scenario after resolving its chain of `base:` files.
+#[derive(Default)]
+struct Sections {
+    model: Option<Sourced<Spanned<String>>>,
+    deficits: Option<Sourced<Vec<DeficitSpec>>>,
+    initial_state: Option<Sourced<InitialStateSpec>>,
+    simulation: Option<Sourced<SimulationSpec>>,
+    controller: Option<Sourced<GaitStateSpec>>,
+    objective: Option<Sourced<ObjectiveSpec>>,
+    optimizer: Option<OptimizerSpec>,
+    /// The files read, base first.
+    files: Vec<PathBuf>,
 }
 
 /// Read a scenario and its chain of bases; later (derived) files win section by section.
-#[allow(clippy::type_complexity)]
-fn read_chain(path: &Path, fs: &dyn Files, depth: usize) -> Result<(
-    Option<From<Spanned<String>>>, Option<From<Vec<DeficitSpec>>>, Option<From<InitialStateSpec>>, Option<From<SimulationSpec>>,
-    Option<From<GaitStateSpec>>, Option<From<ObjectiveSpec>>, Option<OptimizerSpec>, Vec<PathBuf>), InputError> {
+fn read_chain(path: &Path, fs: &dyn Files, depth: usize) -> Result<Sections, InputError> {
     let label = path.display().to_string();
     let text = read_with(fs, path)?;
     let sf: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(&label, &text, &e))?;
-    let (mut model, mut deficits, mut init, mut sim, mut ctrl, mut obj, mut opt, mut files) = match &sf.base {
+    let mut out = match &sf.base {
         Some(b) => {
             if depth >= 4 {
                 return Err(InputError::new(&label, Some(b.referenced.line()), "base", "bases nest too deep (a cycle?)"));
@@ -63,17 +70,22 @@ fn read_chain(path: &Path, fs: &dyn Files, depth: usize) -> Result<(
             }
             read_chain(&bp, fs, depth + 1)?
         }
-        None => (None, None, None, None, None, None, None, Vec::new()),
+        None => Sections::default(),
     };
-    files.push(path.to_path_buf());
-    if let Some(v) = sf.model { model = Some(from(v, path)); }
-    if let Some(v) = sf.deficits { deficits = Some(from(v, path)); }
-    if let Some(v) = sf.initial_state { init = Some(from(v, path)); }
-    if let Some(v) = sf.simulation { sim = Some(from(v, path)); }
-    if let Some(v) = sf.controller { ctrl = Some(from(v, path)); }
-    if let Some(v) = sf.objective { obj = Some(from(v, path)); }
-    if sf.optimizer.is_some() { opt = sf.optimizer; }
-    Ok((model, deficits, init, sim, ctrl, obj, opt, files))
+    out.files.push(path.to_path_buf());
+    fn over<T>(slot: &mut Option<Sourced<T>>, v: Option<T>, file: &Path) {
+        if let Some(value) = v {
+            *slot = Some(Sourced { value, file: file.to_path_buf() });
+        }
+    }
+    over(&mut out.model, sf.model, path);
+    over(&mut out.deficits, sf.deficits, path);
+    over(&mut out.initial_state, sf.initial_state, path);
+    over(&mut out.simulation, sf.simulation, path);
+    over(&mut out.controller, sf.controller, path);
+    over(&mut out.objective, sf.objective, path);
+    if sf.optimizer.is_some() { out.optimizer = sf.optimizer; }
+    Ok(out)
 }
 
 /// CMA-ES and protocol settings; command-line options override them.
@@ -295,7 +307,8 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
     let text = read_with(fs, &file)?;
     let top: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
-    let (model_s, deficits_s, init_s, sim_s, ctrl_s, obj_s, optimizer, chain) = read_chain(&file, fs, 0)?;
+    let Sections { model: model_s, deficits: deficits_s, initial_state: init_s, simulation: sim_s, controller: ctrl_s,
+        objective: obj_s, optimizer, files: chain } = read_chain(&file, fs, 0)?;
     let mut sources = vec![file.clone()];
     sources.extend(chain.into_iter().filter(|p| *p != file));
     let missing = |k: &str| InputError::new(path, None, k, format!("missing field `{k}` (here or in a base scenario)"));
