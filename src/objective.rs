@@ -36,6 +36,9 @@ pub struct CotSpec {
     /// Fraction of slow-twitch fibers by muscle name without side; default 0.5.
     #[serde(default)]
     pub slow_twitch: HashMap<Spanned<String>, f64>,
+    /// Orderly recruitment, slow fibers first (Bhargava et al. 2004, as Uchida et al. 2016,
+    /// OpenSim's UchidaUmbergerMuscleMetabolics and SCONE's Uchida2016 measure); default true.
+    pub bhargava_recruitment: Option<bool>,
 }
 
 #[derive(Debug, Deserialize, Clone)]
@@ -82,6 +85,7 @@ pub struct Objective {
     /// Per muscle: mass (kg) and slow-twitch fraction.
     pub muscle_mass: Vec<f64>,
     pub slow_twitch: Vec<f64>,
+    pub bhargava_recruitment: bool,
 }
 
 /// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.
@@ -129,6 +133,7 @@ impl Objective {
             basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(1.2), "cost_of_transport.basal_rate")?,
             muscle_mass: model.muscles.iter().map(|m| m.max_isometric_force / SPECIFIC_TENSION * MUSCLE_DENSITY * m.optimal_fiber_length).collect(),
             slow_twitch,
+            bhargava_recruitment: cot.as_ref().and_then(|c| c.bhargava_recruitment).unwrap_or(true),
         };
         if !(o.speed_min <= o.speed_max) {
             return Err(bad("speed", "min must not exceed max"));
@@ -138,6 +143,20 @@ impl Objective {
 }
 
 // ---------------------------------------------------------------- metabolics
+
+/// Fraction of the active fibers that are slow-twitch at excitation `u` when slow fibers are
+/// recruited first (Bhargava et al. 2004): at low excitation nearly all active fibers are
+/// slow, at full excitation the muscle's own fraction `slow`.
+#[inline]
+pub fn recruited_slow_fraction(slow: f64, u: f64) -> f64 {
+    if u <= 0.0 {
+        return 1.0;
+    }
+    let h = 0.5 * std::f64::consts::PI * u.min(1.0);
+    let us = slow * h.sin();
+    let uf = (1.0 - slow) * (1.0 - h.cos());
+    us / (us + uf)
+}
 
 /// Metabolic power of one muscle (W): Umberger et al. 2003 as in OpenSim's
 /// Umberger2010MuscleMetabolicsProbe, with the modifications of Uchida et al. 2016
@@ -202,7 +221,9 @@ impl Measures {
             let lopt = m.optimal_fiber_length;
             let a = st.activation[i];
             let f_active = m.max_isometric_force * a * f.active_fl * f.force_velocity;
-            power += umberger_power(obj.muscle_mass[i], obj.slow_twitch[i], st.excitation[i], a, st.fiber_length[i] / lopt,
+            let u = st.excitation[i];
+            let slow = if obj.bhargava_recruitment { recruited_slow_fraction(obj.slow_twitch[i], u) } else { obj.slow_twitch[i] };
+            power += umberger_power(obj.muscle_mass[i], slow, u, a, st.fiber_length[i] / lopt,
                 f.fiber_velocity / lopt, f.active_fl, f_active, f.fiber_velocity, m.params.max_contraction_velocity);
             if obj.w_effort > 0.0 {
                 effort += a.powf(obj.effort_exponent);

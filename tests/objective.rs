@@ -4,7 +4,7 @@
 mod common;
 
 use gaitsim::dynamics::{evaluate, point_acceleration, State};
-use gaitsim::objective::{out_of_range, speed_term, umberger_power};
+use gaitsim::objective::{out_of_range, recruited_slow_fraction, speed_term, umberger_power};
 
 const MASS: f64 = 0.5; // kg
 const VMAX: f64 = 10.0; // l_opt/s
@@ -35,6 +35,28 @@ fn metabolic_power_limits() {
     // on the descending limb the maintenance heat scales with 0.4 + 0.6 f_iso
     let p = umberger_power(MASS, 0.5, 1.0, 1.0, 1.3, 0.0, 0.5, 500.0, 0.0, VMAX);
     assert!((p - am * (0.4 + 0.6 * 0.5) * MASS).abs() < 1e-9);
+}
+
+#[test]
+fn slow_fibers_are_recruited_first() {
+    // Bhargava 2004: only slow fibers at vanishing excitation, the muscle's own mix at full
+    assert_eq!(recruited_slow_fraction(0.3, 0.0), 1.0);
+    assert!((recruited_slow_fraction(0.3, 1e-6) - 1.0).abs() < 1e-5);
+    assert!((recruited_slow_fraction(0.3, 1.0) - 0.3).abs() < 1e-12);
+    // u = 0.5, half slow: sin(pi/4) / (sin(pi/4) + 1 - cos(pi/4)) = 1/sqrt(2)
+    assert!((recruited_slow_fraction(0.5, 0.5) - 0.5f64.sqrt()).abs() < 1e-12);
+    let mut last = 1.0;
+    for k in 1..=100 {
+        let r = recruited_slow_fraction(0.5, k as f64 / 100.0);
+        assert!(r <= last + 1e-15 && r >= 0.5 - 1e-12, "not monotonic at {k}: {r}");
+        last = r;
+    }
+    // so a weakly excited muscle costs less to keep active than with a fixed 50 % mix
+    let u = 0.05;
+    let recruited = umberger_power(MASS, recruited_slow_fraction(0.5, u), u, u, 1.0, 0.0, 1.0, 10.0, 0.0, VMAX);
+    let fixed = umberger_power(MASS, 0.5, u, u, 1.0, 0.0, 1.0, 10.0, 0.0, VMAX);
+    let ratio = (128.0 * (1.0 - recruited_slow_fraction(0.5, u)) + 25.0) / (128.0 * 0.5 + 25.0);
+    assert!((recruited / fixed - ratio).abs() < 1e-9, "{recruited} {fixed} {ratio}");
 }
 
 #[test]

@@ -15,6 +15,10 @@ MUSCLES = {"sol": ["soleus"], "gas": ["gastroc"], "pf": ["soleus", "gastroc"]}
 # Protocol for the sweeps: the paper's 20 runs x 3000 generations do not fit 2 cores;
 # see results/ong2019/README.md
 PROTOCOL = "optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
+# The deficit cases are 30 s rollouts at self-selected speed (3x the prescribed speeds' 10 s),
+# so 18 of them get 2 runs per set, two cases at a time (one core each: no generation barrier
+# shared between cases, so rollouts that fall early do not leave a core idle).
+DEFICIT_PROTOCOL = "optimize: {runs: 2, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
 
 
 def write(path, text):
@@ -59,7 +63,7 @@ def main():
     s = ("# Ong et al. 2019 deficits at self-selected speed: the healthy self-selected result seeds\n"
          "# each mild case, mild seeds moderate, moderate seeds severe.\n"
          "#   gaitsim sweep scenarios/ong2019/deficits.yaml [--dry-run]\n"
-         "name: ong2019_deficits\nout: ../../results/ong2019/deficits\n" + PROTOCOL + "\nparallel: 1\ncases:\n")
+         "name: ong2019_deficits\nout: ../../results/ong2019/deficits\n" + DEFICIT_PROTOCOL + "\nparallel: 2\ncases:\n")
     for key in MUSCLES:
         for kind, levels in LEVELS.items():
             prev = None

@@ -3,8 +3,8 @@
 #   gaitsim sweep scenarios/ong2019/deficits.yaml [--dry-run]
 name: ong2019_deficits
 out: ../../results/ong2019/deficits
-optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}
-parallel: 1
+optimize: {runs: 2, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}
+parallel: 2
 cases:
   - {name: sol_weak_mild, scenario: deficits/sol_weak_mild.yaml, init: ../../results/ong2019/healthy_self_selected/best.par}
   - {name: sol_weak_moderate, scenario: deficits/sol_weak_moderate.yaml, seed_from: sol_weak_mild}
