@@ -152,9 +152,9 @@ pub fn recruited_slow_fraction(slow: f64, u: f64) -> f64 {
     if u <= 0.0 {
         return 1.0;
     }
-    let h = 0.5 * std::f64::consts::PI * u.min(1.0);
-    let us = slow * h.sin();
-    let uf = (1.0 - slow) * (1.0 - h.cos());
+    let (sin, cos) = (0.5 * std::f64::consts::PI * u.min(1.0)).sin_cos();
+    let us = slow * sin;
+    let uf = (1.0 - slow) * (1.0 - cos);
     us / (us + uf)
 }
 
