@@ -11,7 +11,9 @@ SPEEDS = ["0.50", "0.75", "1.00", "1.25", "1.50", "1.75", "2.00"]
 # Ong 2019: weakness F_max x 0.25/0.125/0.0625, contracture l_opt x 0.85/0.70/0.55
 LEVELS = {"weak": [("mild", 0.25), ("moderate", 0.125), ("severe", 0.0625)],
           "contract": [("mild", 0.85), ("moderate", 0.70), ("severe", 0.55)]}
-MUSCLES = {"sol": ["soleus"], "gas": ["gastroc"], "pf": ["soleus", "gastroc"]}
+# pf first: the sweep runs cases in this order, and the combined deficits carry the paper's
+# main findings, so a sweep cut short has those
+MUSCLES = {"pf": ["soleus", "gastroc"], "sol": ["soleus"], "gas": ["gastroc"]}
 # Protocol for the sweeps: the paper's 20 runs x 3000 generations do not fit 2 cores;
 # see results/ong2019/README.md
 PROTOCOL = "optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
