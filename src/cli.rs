@@ -24,7 +24,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Parser)]
-#[command(name = "gaitsim", version, about = "Predictive gait simulation: planar musculoskeletal model, reflex control, CMA-ES")]
+#[command(name = "gaitsim", version = crate::VERSION, about = "Predictive gait simulation: planar musculoskeletal model, reflex control, CMA-ES")]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -266,6 +266,7 @@ fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interva
 /// summary.yaml of a rollout.
 pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> String {
     let mut y = String::new();
+    y.push_str(&format!("gaitsim: {}\n", crate::VERSION));
     y.push_str(&format!("scenario: {}\n", sc.name));
     y.push_str(&format!("scenario_file: {}\n", sc.file.display()));
     y.push_str(&format!("model: {}\n", sc.model.name));

@@ -16,3 +16,6 @@ pub mod simulate;
 pub mod sweep;
 pub mod analysis;
 pub mod cli;
+
+/// Crate version and the git commit it was built from; written into every summary.yaml.
+pub const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (git ", env!("GAITSIM_COMMIT"), ")");
