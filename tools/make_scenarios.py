@@ -17,9 +17,10 @@ MUSCLES = {"pf": ["soleus", "gastroc"], "sol": ["soleus"], "gas": ["gastroc"]}
 # Protocol for the sweeps: the paper's 20 runs x 3000 generations do not fit 2 cores;
 # see results/ong2019/README.md
 PROTOCOL = "optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
+# Both sweeps optimize two independent cases at a time, one core each: no generation barrier
+# is shared between cases, so rollouts that fall early do not leave a core idle.
 # The deficit cases are 30 s rollouts at self-selected speed (3x the prescribed speeds' 10 s),
-# so 18 of them get 2 runs per set, two cases at a time (one core each: no generation barrier
-# shared between cases, so rollouts that fall early do not leave a core idle).
+# so 18 of them get 2 runs per set.
 DEFICIT_PROTOCOL = "optimize: {runs: 2, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
 
 
@@ -55,7 +56,7 @@ def main():
              ("speed_1.75", "speed_1.50"), ("speed_0.50", "speed_0.75"), ("speed_2.00", "speed_1.75")]
     s = ("# Ong et al. 2019 prescribed speeds and self-selected speed from three seeds.\n"
          "#   gaitsim sweep scenarios/ong2019/speeds.yaml [--dry-run]\n"
-         "name: ong2019_speeds\nout: ../../results/ong2019/speeds\n" + PROTOCOL + "\nparallel: 1\ncases:\n")
+         "name: ong2019_speeds\nout: ../../results/ong2019/speeds\n" + PROTOCOL + "\nparallel: 2\ncases:\n")
     for name, seed in order:
         src = "init: init/healthy.par" if seed is None else f"seed_from: {seed}"
         s += f"  - {{name: {name}, scenario: {name}.yaml, {src}}}\n"

@@ -3,7 +3,7 @@
 name: ong2019_speeds
 out: ../../results/ong2019/speeds
 optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}
-parallel: 1
+parallel: 2
 cases:
   - {name: speed_1.25, scenario: speed_1.25.yaml, init: init/healthy.par}
   - {name: speed_1.00, scenario: speed_1.00.yaml, seed_from: speed_1.25}
