@@ -126,8 +126,10 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
         root.fill(&WHITE).map_err(e)?;
         let zmax = cases.iter().flat_map(|c| c.1.iter().map(|v| v.1.abs())).filter(|v| v.is_finite()).fold(3.0f64, f64::max).min(30.0);
         let n = measures.len() as f64;
+        // the legend gets its own column instead of covering the last measure
+        let legend_room = 1.6;
         let mut chart = ChartBuilder::on(&root).caption(title, ("sans-serif", 18)).margin(12).x_label_area_size(40).y_label_area_size(50)
-            .build_cartesian_2d(-0.5..(n - 0.5), -zmax * 1.05..zmax * 1.05).map_err(e)?;
+            .build_cartesian_2d(-0.5..(n - 0.5 + legend_room), -zmax * 1.05..zmax * 1.05).map_err(e)?;
         let short = |m: &str| -> String {
             match m {
                 "peak_ankle_plantarflexion_moment" => "peak PF moment".into(),
@@ -140,7 +142,7 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
             }
         };
         let labels: Vec<String> = measures.iter().map(|m| short(m)).collect();
-        chart.configure_mesh().y_desc("Z-score").x_labels(measures.len()).x_label_formatter(&|x| {
+        chart.configure_mesh().y_desc("Z-score").x_labels(measures.len() + 2).x_label_formatter(&|x| {
             let i = x.round() as i64;
             if (x - i as f64).abs() < 0.01 && i >= 0 && (i as usize) < labels.len() { labels[i as usize].clone() } else { String::new() }
         }).x_label_style(("sans-serif", 12)).label_style(("sans-serif", 12)).draw().map_err(e)?;
@@ -149,13 +151,22 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
         }
         let k = cases.len().max(1) as f64;
         for (ci, (name, vals)) in cases.iter().enumerate() {
+            // colours repeat after COLORS.len() cases, so each repeat gets its own marker
             let c = COLORS[ci % COLORS.len()];
             let off = (ci as f64 - (k - 1.0) / 2.0) * 0.6 / k;
             let pts: Vec<(f64, f64)> = vals.iter().enumerate().filter(|(_, v)| v.1.is_finite()).map(|(i, v)| (i as f64 + off, v.1.clamp(-zmax, zmax))).collect();
-            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 5, c.filled()))).map_err(e)?
-                .label(name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
+            let style = c.filled();
+            match (ci / COLORS.len()) % 3 {
+                0 => chart.draw_series(pts.iter().map(|p| Circle::new(*p, 5, style))).map_err(e)?
+                    .label(name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 5, style)),
+                1 => chart.draw_series(pts.iter().map(|p| TriangleMarker::new(*p, 7, style))).map_err(e)?
+                    .label(name.clone()).legend(move |(x, y)| TriangleMarker::new((x + 8, y), 7, style)),
+                _ => chart.draw_series(pts.iter().map(|p| Cross::new(*p, 5, c.stroke_width(3)))).map_err(e)?
+                    .label(name.clone()).legend(move |(x, y)| Cross::new((x + 8, y), 5, c.stroke_width(3))),
+            };
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK.mix(0.3)).label_font(("sans-serif", 11)).draw().map_err(e)?;
+        chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.8))
+            .border_style(BLACK.mix(0.3)).label_font(("sans-serif", 11)).draw().map_err(e)?;
         root.present().map_err(e)?;
         Ok(())
     }
