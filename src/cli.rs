@@ -263,6 +263,28 @@ fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interva
     Ok((s, wall))
 }
 
+/// Run the optimization protocol into `dir` and keep its files current: `set<N>.par` and
+/// summary.yaml whenever a set ends, and summary.yaml of the best rollout at the end when no
+/// set ended with the run finished (resuming an optimization that had already finished).
+pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progress: Progress) -> std::io::Result<crate::optim::protocol::Outcome> {
+    let mut summary_is_final = false;
+    let outcome = optimize(sc, st, dir, progress, |set, p, s| {
+        write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
+        write_atomic(&dir.join("summary.yaml"), summary_yaml(sc, s, Some("best.par")).as_bytes())?;
+        summary_is_final = p.finished;
+        Ok(())
+    })?;
+    if let (false, Some(b)) = (summary_is_final, &outcome.best) {
+        write_atomic(&dir.join("summary.yaml"), summary_yaml(sc, b, Some("best.par")).as_bytes())?;
+    }
+    Ok(outcome)
+}
+
+/// `--threads`, by default every core.
+fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
+    Ok(count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)))
+}
+
 /// summary.yaml of a rollout.
 pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> String {
     let mut y = String::new();
@@ -409,7 +431,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             if dry_run {
                 return Ok(());
             }
-            let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+            let threads = thread_count(threads)?;
             if !summarise_only {
                 crate::sweep::run(&sw, threads, quiet)?;
             }
@@ -477,13 +499,8 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 seed,
                 min_improvement: None,
             };
-            let threads = count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
-            let st = Settings::resolve(&over, &sc.optimizer, threads, quiet);
-            if let (Some(l), Some(m)) = (st.lambda, st.mu) {
-                if m > l {
-                    return Err(InputError::new("command line", None, "--mu", "mu must not exceed lambda").into());
-                }
-            }
+            let threads = thread_count(threads)?;
+            let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| InputError::new("command line", None, "--mu", e))?;
             let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
             let (dir, progress) = match &resume {
                 Some(d) => {
@@ -526,14 +543,8 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             };
             eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
                 sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
-            let scp = sc.clone();
-            let d2 = dir.clone();
-            let outcome = optimize(&sc, &st, &dir, progress, |set, _, s| {
-                write_atomic(&d2.join(format!("set{set}.par")), std::fs::read(d2.join("best.par"))?.as_slice())?;
-                write_atomic(&d2.join("summary.yaml"), summary_yaml(&scp, s, Some("best.par")).as_bytes())
-            })?;
+            let outcome = optimize_into(&sc, &st, &dir, progress)?;
             if let Some(b) = &outcome.best {
-                write_atomic(&dir.join("summary.yaml"), summary_yaml(&sc, b, Some("best.par")).as_bytes())?;
                 outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
                 outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
             }

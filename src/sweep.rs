@@ -6,8 +6,8 @@ use crate::analysis::{self, Options};
 use crate::error::{yaml_error, InputError};
 use crate::io::par::{read_par, values_from_par};
 use crate::io::write_atomic;
-use crate::optim::protocol::{copy_inputs, optimize, Progress, Settings};
-use crate::scenario::{self, OptimizerSpec};
+use crate::optim::protocol::{copy_inputs, Progress, Settings};
+use crate::scenario::{self, rel, OptimizerSpec};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::collections::HashMap;
@@ -55,7 +55,6 @@ pub struct Sweep {
     pub cases: Vec<Case>,
 }
 
-use crate::scenario::rel;
 
 pub fn load(path: &str) -> Result<Sweep, InputError> {
     let file = PathBuf::from(path);
@@ -131,15 +130,12 @@ pub fn plan(sw: &Sweep) -> Vec<String> {
     }).collect()
 }
 
-fn settings(sw: &Sweep, sc: &scenario::Scenario, threads: usize, quiet: bool) -> Settings {
-    Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
-}
-
 fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let c = &sw.cases[k];
     let dir = sw.out.join(&c.name);
     let sc = scenario::load(&c.scenario.display().to_string()).map_err(|e| e.to_string())?;
-    let st = settings(sw, &sc, threads, quiet);
+    let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
+        .map_err(|e| format!("{}: optimize: {e}", sw.file.display()))?;
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let progress = match status(&dir) {
         "interrupted" => Progress::from_text(&std::fs::read_to_string(dir.join("checkpoint.txt"))?, &names)?,
@@ -165,14 +161,8 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
         }
     };
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
-    let scp = sc.clone();
-    let d2 = dir.clone();
-    let out = optimize(&sc, &st, &dir, progress, |set, _, s| {
-        write_atomic(&d2.join(format!("set{set}.par")), std::fs::read(d2.join("best.par"))?.as_slice())?;
-        write_atomic(&d2.join("summary.yaml"), crate::cli::summary_yaml(&scp, s, Some("best.par")).as_bytes())
-    })?;
+    let out = crate::cli::optimize_into(&sc, &st, &dir, progress)?;
     if let Some(b) = &out.best {
-        write_atomic(&dir.join("summary.yaml"), crate::cli::summary_yaml(&sc, b, Some("best.par")).as_bytes())?;
         eprintln!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
             if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall);
     }

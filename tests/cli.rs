@@ -159,3 +159,9 @@ ankle_angle_r.offset -0.0089391041\nhip_flexion_l.offset 0.049424631\nknee_angle
     let (ok, _, err) = gaitsim_out(&["analyze", short.to_str().unwrap()]);
     assert!(!ok && err.contains("cycle") && !err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn mu_larger_than_lambda_is_refused() {
+    let (ok, err) = gaitsim(&["optimize", "scenarios/smoke.yaml", "--lambda", "4", "--mu", "6", "--out", "/nonexistent/never-written"]);
+    assert!(!ok && err.contains("--mu") && err.contains("must not exceed lambda"), "{err}");
+}

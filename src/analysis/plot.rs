@@ -120,7 +120,7 @@ fn png_and_svg(dir: &Path, stem: &str, size: (u32, u32), png: impl FnOnce(Area<B
 /// the +-2 SD lines. Writes `<stem>.png` and `<stem>.svg`.
 pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String> {
     fonts();
-    fn draw_z<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String>
+    fn draw_z<DB: DrawingBackend>(root: Area<DB>, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String>
     where DB::ErrorType: 'static {
         let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
         root.fill(&WHITE).map_err(e)?;

@@ -35,9 +35,9 @@ pub struct Settings {
 impl Settings {
     /// `over` (command line, sweep file) wins over `base` (the scenario's `optimizer:`
     /// block); then the defaults: 4 runs, 200 generations, 3 sets, 5 %, seed 1, Table 1
-    /// lambda and mu.
-    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Settings {
-        Settings {
+    /// lambda and mu. Refuses mu > lambda.
+    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Result<Settings, String> {
+        let st = Settings {
             runs: over.runs.or(base.runs).unwrap_or(4),
             max_generations: over.max_generations.or(base.max_generations).unwrap_or(200),
             max_sets: over.max_sets.or(base.max_sets).unwrap_or(3),
@@ -48,6 +48,10 @@ impl Settings {
             threads,
             quiet,
             stop_after: None,
+        };
+        match (st.lambda, st.mu) {
+            (Some(l), Some(m)) if m > l => Err(format!("mu ({m}) must not exceed lambda ({l})")),
+            _ => Ok(st),
         }
     }
 }

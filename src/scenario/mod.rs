@@ -50,6 +50,8 @@ struct Sections {
     controller: Option<Sourced<GaitStateSpec>>,
     objective: Option<Sourced<ObjectiveSpec>>,
     optimizer: Option<OptimizerSpec>,
+    /// The scenario's own name (never inherited from a base).
+    name: Option<String>,
     /// The files read, base first.
     files: Vec<PathBuf>,
 }
@@ -85,6 +87,7 @@ fn read_chain(path: &Path, fs: &dyn Files, depth: usize) -> Result<Sections, Inp
     over(&mut out.controller, sf.controller, path);
     over(&mut out.objective, sf.objective, path);
     if sf.optimizer.is_some() { out.optimizer = sf.optimizer; }
+    if depth == 0 { out.name = sf.name; }
     Ok(out)
 }
 
@@ -305,10 +308,8 @@ pub fn load_embedded() -> Result<Scenario, InputError> {
 
 pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
-    let text = read_with(fs, &file)?;
-    let top: ScenarioFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
     let Sections { model: model_s, deficits: deficits_s, initial_state: init_s, simulation: sim_s, controller: ctrl_s,
-        objective: obj_s, optimizer, files: chain } = read_chain(&file, fs, 0)?;
+        objective: obj_s, optimizer, name, files: chain } = read_chain(&file, fs, 0)?;
     let mut sources = vec![file.clone()];
     sources.extend(chain.into_iter().filter(|p| *p != file));
     let missing = |k: &str| InputError::new(path, None, k, format!("missing field `{k}` (here or in a base scenario)"));
@@ -449,7 +450,7 @@ pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
         None => Objective::compile(&model, path, &ObjectiveSpec::default())?,
     };
 
-    let name = top.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
+    let name = name.unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string());
     let step = model.step;
     Ok(Scenario {
         name,
