@@ -105,10 +105,17 @@ pub enum Command {
     Optimize {
         /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
         scenario: Option<String>,
-        /// Initial guess: a .par file's best values (default: the scenario's means; for the
+        /// Initial guess: a .par file (default: the scenario's init_file or means; for the
         /// built-in scenario, the built-in scenarios/ong2019/init/healthy.par).
         #[arg(long)]
         init: Option<String>,
+        /// Initial width of a seeded run: `file` (the .par's std column, as SCONE) or
+        /// `scenario` (the declared std). Default: the scenario's optimizer.init_std, else file.
+        #[arg(long, value_parser = ["file", "scenario"])]
+        init_std: Option<String>,
+        /// Initial mean of a seeded run: the .par's `mean` column (as SCONE) or `best`.
+        #[arg(long, value_parser = ["mean", "best"])]
+        init_mean: Option<String>,
         /// Parallel optimizations per set.
         #[arg(long)]
         runs: Option<usize>,
@@ -257,6 +264,17 @@ pub fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec<f64>, 
             Ok(x)
         }
     }
+}
+
+/// The starting distribution of an optimization seeded from the .par at `p`.
+fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<crate::io::par::Seed, InputError> {
+    let (seed, missing) = crate::io::par::read_seed(p, &sc.params, &st.seeding)?;
+    eprintln!("{p}: {} of {} parameters set (mean from the {} column, width from the {})", sc.params.len() - missing.len(), sc.params.len(),
+        st.seeding.mean.name(), if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" });
+    if !missing.is_empty() {
+        eprintln!("note: not in {p}, declared mean and std used: {}", missing.join(", "));
+    }
+    Ok(seed)
 }
 
 /// One recorded rollout into `dir`: trajectory.csv (a row every `output_interval` s,
@@ -494,7 +512,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             }
             Ok(())
         }
-        Command::Optimize { scenario, init, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } => {
+        Command::Optimize { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } => {
             let embedded = scenario.is_none();
             let sc = match &scenario {
                 Some(p) => scenario::load(p)?,
@@ -507,8 +525,9 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                 lambda: count_arg(lambda, "--lambda")?,
                 mu: count_arg(mu, "--mu")?,
                 seed,
-                min_improvement: None,
-                init_file: None,
+                init_std: init_std.as_deref().and_then(crate::io::par::InitStd::parse),
+                init_mean: init_mean.as_deref().and_then(crate::io::par::InitMean::parse),
+                ..Default::default()
             };
             let threads = thread_count(threads)?;
             let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| InputError::new("command line", None, "--mu", e))?;
@@ -533,17 +552,16 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                             "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
                     }
                     std::fs::create_dir_all(&dir)?;
-                    let x0 = match (&init, embedded) {
-                        (Some(p), _) => scenario_values(&sc, &Some(p.clone()))?,
+                    let seed = match (&init, embedded) {
+                        (Some(p), _) => scenario_seed(&sc, p, &st)?,
                         (None, true) => {
                             let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
-                            let e = crate::io::par::parse_par(scenario::EMBEDDED_INIT_PAR, text)?;
-                            crate::io::par::values_from_par(scenario::EMBEDDED_INIT_PAR, &e, &sc.params)?.0
+                            crate::io::par::seed_from_text(scenario::EMBEDDED_INIT_PAR, text, &sc.params, &st.seeding)?.0
                         }
                         (None, false) => match &sc.optimizer.init_file {
                             // the scenario's own initial guess (SCONE's init_file), relative to it
-                            Some(f) => scenario_values(&sc, &Some(scenario::rel(&sc.file, f).display().to_string()))?,
-                            None => sc.params.means(),
+                            Some(f) => scenario_seed(&sc, &scenario::rel(&sc.file, f).display().to_string(), &st)?,
+                            None => crate::io::par::Seed::declared(&sc.params),
                         },
                     };
                     if embedded {
@@ -553,7 +571,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
                     } else {
                         crate::optim::protocol::copy_inputs(&sc, &dir)?;
                     }
-                    (dir, Progress::start(&sc, &st, &x0))
+                    (dir, Progress::start(&sc, &st, &seed))
                 }
             };
             eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",

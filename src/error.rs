@@ -52,8 +52,9 @@ fn key_before(text: &str, line: u64, col: u64) -> Option<String> {
 }
 
 fn extract_field(msg: &str) -> Option<String> {
-    // serde's messages quote the field in backticks: "unknown field `foo`", "missing field `bar`".
-    let start = msg.find('`')?;
+    // serde's messages quote the field in backticks: "unknown field `foo`", "missing field
+    // `bar`"; other backticks quote values ("unknown variant `x`"), whose key precedes them.
+    let start = msg.find("field `")? + "field ".len();
     let rest = &msg[start + 1..];
     let end = rest.find('`')?;
     Some(rest[..end].to_string())

@@ -4,7 +4,7 @@
 
 use crate::analysis::{self, Options};
 use crate::error::{yaml_error, InputError};
-use crate::io::par::{read_par, values_from_par};
+use crate::io::par::{read_seed, Seed};
 use crate::io::write_atomic;
 use crate::optim::protocol::{copy_inputs, Progress, Settings};
 use crate::scenario::{self, rel, OptimizerSpec};
@@ -145,19 +145,15 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
                 (None, Some(p)) => Some(p.clone()),
                 _ => None,
             };
-            let x0 = match init {
-                Some(p) => {
-                    let ps = p.display().to_string();
-                    let e = read_par(&ps).map_err(|e| e.to_string())?;
-                    values_from_par(&ps, &e, &sc.params).map_err(|e| e.to_string())?.0
-                }
-                None => sc.params.means(),
+            let seed = match init {
+                Some(p) => read_seed(&p.display().to_string(), &sc.params, &st.seeding).map_err(|e| e.to_string())?.0,
+                None => Seed::declared(&sc.params),
             };
             std::fs::create_dir_all(&dir)?;
             copy_inputs(&sc, &dir)?;
-            // the initial guess, for provenance (which case seeded this one, with what)
-            crate::io::par::write_par(&dir.join("init.par"), &sc.params, &x0, &x0, &sc.params.stds())?;
-            Progress::start(&sc, &st, &x0)
+            // the starting distribution, for provenance (which case seeded this one, with what)
+            crate::io::par::write_par(&dir.join("init.par"), &sc.params, &seed.mean, &seed.mean, &seed.std)?;
+            Progress::start(&sc, &st, &seed)
         }
     };
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);

@@ -2,6 +2,7 @@
 //! an optimization stopped after a checkpoint and resumed ends exactly where an
 //! uninterrupted one does.
 
+use gaitsim::io::par::{RestartStd, Seed, SeedOptions};
 use gaitsim::optim::protocol::{optimize, Progress, Settings};
 use gaitsim::scenario;
 use std::path::PathBuf;
@@ -14,7 +15,7 @@ fn smoke() -> scenario::Scenario {
 
 fn settings(threads: usize) -> Settings {
     Settings { runs: 2, max_generations: 3, max_sets: 2, min_improvement: 0.05, lambda: Some(8), mu: Some(4), seed: 11,
-        threads, quiet: true, stop_after: None }
+        threads, quiet: true, stop_after: None, seeding: SeedOptions::default(), restart_std: RestartStd::Scenario }
 }
 
 fn dir(tag: &str) -> PathBuf {
@@ -27,7 +28,7 @@ fn dir(tag: &str) -> PathBuf {
 #[test]
 fn same_seed_same_result_at_any_thread_count() {
     let sc = smoke();
-    let x0 = sc.params.means();
+    let x0 = Seed::declared(&sc.params);
     let mut out = Vec::new();
     for threads in [1, 2] {
         let d = dir(&format!("t{threads}"));
@@ -49,7 +50,7 @@ fn same_seed_same_result_at_any_thread_count() {
 #[test]
 fn resume_continues_exactly() {
     let sc = smoke();
-    let x0 = sc.params.means();
+    let x0 = Seed::declared(&sc.params);
     let st = settings(2);
     let full = dir("full");
     let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_, _, _| Ok(())).unwrap();

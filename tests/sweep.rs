@@ -70,8 +70,13 @@ fn sweeps_run_in_order_skip_finished_cases_and_summarise() {
     let best = |f: &str| -> Vec<String> {
         std::fs::read_to_string(dir.join(f)).unwrap().lines().map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" ")).collect()
     };
-    assert_eq!(best("out/b/init.par"), best("out/a/best.par"));
-    assert_eq!(best("out/c/init.par"), best("out/b/best.par"));
+    // SCONE's seeding: b starts at the mean and width a ended with (best.par's mean and std columns)
+    let column = |f: &str, k: usize| -> Vec<String> {
+        std::fs::read_to_string(dir.join(f)).unwrap().lines().map(|l| { let c: Vec<&str> = l.split_whitespace().collect(); format!("{} {}", c[0], c[k]) }).collect()
+    };
+    assert_eq!(column("out/b/init.par", 1), column("out/a/best.par", 2));
+    assert_eq!(column("out/b/init.par", 3), column("out/a/best.par", 3));
+    assert_eq!(column("out/c/init.par", 1), column("out/b/best.par", 2));
     assert!(best("out/a/init.par").contains(&"S00110.soleus.KF 2.5".to_string()), "a starts from its init file");
     let soleus = |f: &str| -> f64 {
         let l = best(f).into_iter().find(|l| l.starts_with("S00110.soleus.KF")).unwrap();

@@ -122,6 +122,7 @@ fn optimizer(opt: &PNode, s: &mut Scenario) -> R<()> {
     let mut use_init = true;
     let mut init: Option<&PNode> = None;
     let mut objective = None;
+    let (mut use_std, mut factor) = (true, None);
     for c in &opt.children {
         let line = |t: String| (c.clone(), t);
         match c.key.as_str() {
@@ -141,10 +142,26 @@ fn optimizer(opt: &PNode, s: &mut Scenario) -> R<()> {
             "random_seed" => s.optimizer.push(line(format!("seed: {}", number(c)? as u64))),
             "init_file" => init = Some(c),
             "use_init_file" => use_init = flag(c)?,
+            // SCONE's seeding keys (Optimizer.cpp): the file's std (x factor + offset), mean column
+            "use_init_file_std" => {
+                use_std = flag(c)?;
+                s.optimizer.push(line(format!("init_std: {}", if use_std { "file" } else { "scenario" })));
+            }
+            "init_file_std_factor" => {
+                factor = Some(c);
+                s.optimizer.push(line(format!("init_std_factor: {}", num(number(c)?))));
+            }
+            "init_file_std_offset" => s.optimizer.push(line(format!("init_std_offset: {}", num(number(c)?)))),
+            "use_init_file_best_as_mean" => s.optimizer.push(line(format!("init_mean: {}", if flag(c)? { "best" } else { "mean" }))),
             "SimulationObjective" => objective = Some(c),
             "thread_priority" | "min_improvement_factor_for_file_output" | "output_objective_result_files"
             | "max_threads" => {}
             _ => return Err(unsupported(c, "CmaOptimizer")),
+        }
+    }
+    if let (false, Some(f)) = (use_std, factor) {
+        if number(f)? != 1.0 {
+            return Err(f.err("init_file_std_factor with use_init_file_std = 0 (SCONE: std = factor x |mean|) is not supported"));
         }
     }
     if let (Some(i), true) = (init, use_init) {

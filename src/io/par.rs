@@ -87,3 +87,152 @@ pub fn format_par(set: &ParamSet, best: &[f64], mean: &[f64], std: &[f64]) -> St
 pub fn write_par(path: &Path, set: &ParamSet, best: &[f64], mean: &[f64], std: &[f64]) -> std::io::Result<()> {
     write_atomic(path, format_par(set, best, mean, std).as_bytes())
 }
+
+/// Which column of a seeding `.par` becomes the initial mean. SCONE takes the `mean`
+/// column unless `use_init_file_best_as_mean` (spot objective_info.cpp import_mean_std).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitMean {
+    Best,
+    Mean,
+}
+
+/// Where the initial per-parameter width of a seeded optimization comes from: the
+/// scenario's declared std, or the seeding file's std column (SCONE's default,
+/// `use_init_file_std = 1`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitStd {
+    Scenario,
+    File,
+}
+
+/// Width of a set after the first, which restarts at the previous set's best
+/// (docs/optimization.md, "Seeding and restarting").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RestartStd {
+    Scenario,
+    Previous,
+}
+
+impl RestartStd {
+    pub fn parse(s: &str) -> Option<RestartStd> {
+        match s {
+            "scenario" => Some(RestartStd::Scenario),
+            "previous" => Some(RestartStd::Previous),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            RestartStd::Scenario => "scenario",
+            RestartStd::Previous => "previous",
+        }
+    }
+}
+
+/// How an optimization seeded from a `.par` starts (SCONE's init_file keys).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeedOptions {
+    pub mean: InitMean,
+    pub std: InitStd,
+    /// File std x factor + offset (SCONE's init_file_std_factor, init_file_std_offset).
+    pub std_factor: f64,
+    pub std_offset: f64,
+}
+
+impl Default for SeedOptions {
+    /// SCONE's defaults: the mean column, the file's std x 1 + 0.
+    fn default() -> Self {
+        SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 }
+    }
+}
+
+impl InitMean {
+    pub fn parse(s: &str) -> Option<InitMean> {
+        match s {
+            "best" => Some(InitMean::Best),
+            "mean" => Some(InitMean::Mean),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            InitMean::Best => "best",
+            InitMean::Mean => "mean",
+        }
+    }
+}
+
+impl InitStd {
+    pub fn parse(s: &str) -> Option<InitStd> {
+        match s {
+            "scenario" => Some(InitStd::Scenario),
+            "file" => Some(InitStd::File),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            InitStd::Scenario => "scenario",
+            InitStd::File => "file",
+        }
+    }
+}
+
+/// The starting distribution of an optimization: a mean and a per-parameter std.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Seed {
+    pub mean: Vec<f64>,
+    pub std: Vec<f64>,
+}
+
+impl Seed {
+    /// The scenario's declared means and stds (an unseeded optimization).
+    pub fn declared(set: &ParamSet) -> Seed {
+        Seed { mean: set.means(), std: set.stds() }
+    }
+}
+
+/// The starting distribution from a seeding file, after SCONE's import_mean_std: each
+/// named parameter starts at the chosen column (`best` where a file has no mean column)
+/// and, with `InitStd::File`, at std x factor + offset; parameters the file lacks, or
+/// lines without a std column, keep the scenario's mean or std. A resulting std of 0 or
+/// less is an error naming the line (SCONE would lock the parameter; gaitsim declares
+/// fixed values in the scenario instead).
+pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
+    let (best, missing) = values_from_par(path, entries, set)?;
+    let mut seed = Seed { mean: best, std: set.stds() };
+    for e in entries {
+        let Some(i) = set.index_of(&e.name) else { continue };
+        let p = &set.params[i];
+        if let (InitMean::Mean, Some(m)) = (opt.mean, e.mean) {
+            if m < p.min || m > p.max {
+                return Err(InputError::new(path, Some(e.line), e.name.clone(),
+                    format!("mean {m} lies outside the declared range [{}, {}]", p.min, p.max)));
+            }
+            seed.mean[i] = m;
+        }
+        if let (InitStd::File, Some(s)) = (opt.std, e.std) {
+            let s = s * opt.std_factor + opt.std_offset;
+            if !(s > 0.0) {
+                return Err(InputError::new(path, Some(e.line), e.name.clone(), format!(
+                    "initial std {s} (file std x {} + {}) must be > 0; use --init-std scenario, or fix the parameter in the scenario",
+                    opt.std_factor, opt.std_offset)));
+            }
+            seed.std[i] = s;
+        }
+    }
+    Ok((seed, missing))
+}
+
+/// `seed_from_par` on a file's text (`label` names it in errors).
+pub fn seed_from_text(label: &str, text: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
+    seed_from_par(label, &parse_par(label, text)?, set, opt)
+}
+
+/// `seed_from_par` on a file.
+pub fn read_seed(path: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
+    seed_from_par(path, &read_par(path)?, set, opt)
+}

@@ -187,6 +187,11 @@ impl Cmaes {
         self.decompose();
     }
 
+    /// Current standard deviation of each parameter, sigma * sqrt(C_ii) (a .par's std column).
+    pub fn stds(&self) -> Vec<f64> {
+        (0..self.mean.len()).map(|i| self.sigma * self.cov[(i, i)].sqrt()).collect()
+    }
+
     /// Largest standard deviation along any axis (sigma * max D).
     pub fn max_std(&self) -> f64 {
         self.sigma * self.d.max()

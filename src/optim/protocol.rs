@@ -6,7 +6,7 @@
 //! Everything needed to continue is checkpointed after every generation (atomically), so an
 //! interrupted optimization resumes with at most the running generation lost.
 
-use crate::io::par::format_par;
+use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
 use crate::io::write_atomic;
 use crate::objective::Terms;
 use crate::optim::cmaes::Cmaes;
@@ -30,6 +30,10 @@ pub struct Settings {
     /// Return after this many generations in this call, as if the process were stopped
     /// right after a checkpoint (tests of resuming use it).
     pub stop_after: Option<u64>,
+    /// How a run seeded from a `.par` takes its mean and width.
+    pub seeding: SeedOptions,
+    /// Width of the second and later sets.
+    pub restart_std: RestartStd,
 }
 
 impl Settings {
@@ -48,7 +52,20 @@ impl Settings {
             threads,
             quiet,
             stop_after: None,
+            seeding: SeedOptions {
+                mean: over.init_mean.or(base.init_mean).unwrap_or(SeedOptions::default().mean),
+                std: over.init_std.or(base.init_std).unwrap_or(SeedOptions::default().std),
+                std_factor: over.init_std_factor.or(base.init_std_factor).unwrap_or(1.0),
+                std_offset: over.init_std_offset.or(base.init_std_offset).unwrap_or(0.0),
+            },
+            restart_std: over.restart_std.or(base.restart_std).unwrap_or(DEFAULT_RESTART_STD),
         };
+        if !(st.seeding.std_factor.is_finite() && st.seeding.std_factor > 0.0) {
+            return Err(format!("init_std_factor must be a positive number, not {}", st.seeding.std_factor));
+        }
+        if !st.seeding.std_offset.is_finite() {
+            return Err(format!("init_std_offset must be finite, not {}", st.seeding.std_offset));
+        }
         match (st.lambda, st.mu) {
             (Some(l), Some(m)) if m > l => Err(format!("mu ({m}) must not exceed lambda ({l})")),
             _ => Ok(st),
@@ -92,21 +109,25 @@ fn mix(a: u64, b: u64) -> u64 {
     crate::optim::cmaes::splitmix_finalise(a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
-fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64]) -> Vec<Cmaes> {
+/// Width of later sets unless a scenario says otherwise (measured: docs/optimization.md).
+pub const DEFAULT_RESTART_STD: RestartStd = RestartStd::Scenario;
+
+/// The runs of one set, all starting from `mean` with per-parameter width `std`.
+fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64], std: &[f64]) -> Vec<Cmaes> {
     let lower: Vec<f64> = sc.params.params.iter().map(|p| p.min).collect();
     let upper: Vec<f64> = sc.params.params.iter().map(|p| p.max).collect();
-    let std = sc.params.stds();
     let mean: Vec<f64> = mean.iter().enumerate().map(|(i, v)| v.clamp(lower[i], upper[i])).collect();
-    (0..st.runs).map(|r| Cmaes::new(&mean, &std, &lower, &upper, st.lambda, st.mu, mix(st.seed, (set * 1000 + r) as u64 + 1))).collect()
+    (0..st.runs).map(|r| Cmaes::new(&mean, std, &lower, &upper, st.lambda, st.mu, mix(st.seed, (set * 1000 + r) as u64 + 1))).collect()
 }
 
 impl Progress {
-    pub fn start(sc: &Scenario, st: &Settings, init: &[f64]) -> Progress {
+    /// A new optimization from `seed`; its mean is also the first point evaluated.
+    pub fn start(sc: &Scenario, st: &Settings, seed: &Seed) -> Progress {
         Progress {
             set: 1,
-            runs: new_set(sc, st, 1, init),
+            runs: new_set(sc, st, 1, &seed.mean, &seed.std),
             previous_set_best: f64::INFINITY,
-            best_x: init.to_vec(),
+            best_x: seed.mean.clone(),
             best_f: f64::INFINITY,
             best_run: 0,
             evaluations: 0,
@@ -278,15 +299,18 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
             } else {
                 progress.previous_set_best = set_best;
                 progress.set += 1;
-                progress.runs = new_set(sc, st, progress.set, &progress.best_x);
+                let std = match st.restart_std {
+                    RestartStd::Scenario => sc.params.stds(),
+                    RestartStd::Previous => progress.runs[progress.best_run.min(progress.runs.len() - 1)].stds(),
+                };
+                progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
             }
         }
         // checkpoint first, then the files that can be rebuilt from it
         write_atomic(&dir.join("checkpoint.txt"), progress.to_text(&names).as_bytes())?;
         write_atomic(&hist_path, history.as_bytes())?;
         let r = &progress.runs[progress.best_run.min(progress.runs.len() - 1)];
-        let run_std: Vec<f64> = (0..names.len()).map(|i| r.sigma * r.cov[(i, i)].sqrt()).collect();
-        write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &run_std).as_bytes())?;
+        write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())?;
         let msg = match &best_summary {
             Some(b) => format!("set {} generation {generation}: best J {:.3} (cot {:.3}, spd {:.4}, inj {:.1}, head {:.2}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
                 progress.set, progress.best_f, b.terms.cost_of_transport, b.terms.speed, b.terms.ligament_injury, b.terms.head_acceleration,

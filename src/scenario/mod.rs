@@ -122,6 +122,18 @@ pub struct OptimizerSpec {
     /// Initial guess (.par, relative to the scenario file) when no `--init` is given
     /// (SCONE's init_file with use_init_file).
     pub init_file: Option<String>,
+    /// Initial width of a run seeded from a `.par`: `file` (its std column, SCONE's
+    /// use_init_file_std) or `scenario` (the declared std).
+    pub init_std: Option<crate::io::par::InitStd>,
+    /// File std x init_std_factor + init_std_offset (SCONE's init_file_std_factor/offset).
+    pub init_std_factor: Option<f64>,
+    pub init_std_offset: Option<f64>,
+    /// Seeding column: `mean` (SCONE's default) or `best` (use_init_file_best_as_mean).
+    pub init_mean: Option<crate::io::par::InitMean>,
+    /// Width of the second and later sets, which restart from the previous set's best:
+    /// `scenario` (the declared std) or `previous` (the std the previous set's best run
+    /// ended with, as a SCONE run seeded from that set's .par would start).
+    pub restart_std: Option<crate::io::par::RestartStd>,
 }
 
 /// Scale factors on one muscle's parameters (1 = unchanged).

@@ -1,0 +1,158 @@
+//! Seeding an optimization from a .par as SCONE does (spot's import_mean_std): the file's
+//! std column is the initial width, its mean column the initial mean, and the options that
+//! change this reach the optimizer from the command line, a scenario, a sweep file and a
+//! SCONE file.
+
+use gaitsim::io::par::{format_par, seed_from_text, InitMean, InitStd, RestartStd, Seed, SeedOptions};
+use gaitsim::optim::protocol::{Progress, Settings};
+use gaitsim::scenario::{self, Disk, Files, OptimizerSpec};
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn smoke() -> scenario::Scenario {
+    scenario::load(&root().join("scenarios/smoke.yaml").display().to_string()).unwrap()
+}
+
+/// A seed file: best, mean and std differing per parameter and from the scenario's.
+fn seed_file(sc: &scenario::Scenario) -> (String, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let p = &sc.params.params;
+    let width = |i: usize| (p[i].max - p[i].min).min(1e3);
+    let best: Vec<f64> = (0..p.len()).map(|i| p[i].min + 0.45 * width(i)).collect();
+    let mean: Vec<f64> = (0..p.len()).map(|i| p[i].min + 0.55 * width(i)).collect();
+    // small against the range, so clipping at the bounds does not bias the sample
+    let std: Vec<f64> = (0..p.len()).map(|i| width(i) * (0.002 + 0.0001 * i as f64)).collect();
+    (format_par(&sc.params, &best, &mean, &std), best, mean, std)
+}
+
+fn settings(seeding: SeedOptions, lambda: usize) -> Settings {
+    Settings { runs: 1, max_generations: 1, max_sets: 1, min_improvement: 0.05, lambda: Some(lambda), mu: Some(lambda / 2), seed: 3,
+        threads: 1, quiet: true, stop_after: None, seeding, restart_std: RestartStd::Scenario }
+}
+
+/// Per-parameter standard deviation of the first generation's candidates.
+fn first_generation_std(sc: &scenario::Scenario, st: &Settings, seed: &Seed) -> Vec<f64> {
+    let p = Progress::start(sc, st, seed);
+    let ask = p.runs[0].ask();
+    let n = ask.len() as f64;
+    (0..sc.params.len()).map(|i| {
+        let m = ask.iter().map(|c| c.x[i]).sum::<f64>() / n;
+        (ask.iter().map(|c| (c.x[i] - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    }).collect()
+}
+
+#[test]
+fn a_seeded_run_samples_its_first_generation_at_the_files_width() {
+    let sc = smoke();
+    let (text, best, mean, std) = seed_file(&sc);
+    let opt = SeedOptions::default();
+    let (seed, missing) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
+    assert!(missing.is_empty());
+    assert_eq!(seed.mean, mean, "SCONE's default mean is the mean column");
+    assert_eq!(seed.std, std);
+    // 4000 candidates: the sample std is within ~1 % (3 sigma ~ 3.4 %) of the distribution's
+    let st = settings(opt, 4000);
+    let sample = first_generation_std(&sc, &st, &seed);
+    for i in 0..std.len() {
+        let r = sample[i] / std[i];
+        assert!((r - 1.0).abs() < 0.05, "{}: sampled std {} against the file's {}", sc.params.params[i].name, sample[i], std[i]);
+    }
+    // the run's own record of its width (the std column of its best.par) is the file's
+    let p = Progress::start(&sc, &st, &seed);
+    for (a, b) in p.runs[0].stds().iter().zip(&std) {
+        assert!((a / b - 1.0).abs() < 1e-12);
+    }
+    assert_eq!(p.best_x, mean, "the seed's mean is the first point evaluated");
+    // the other column and the scenario's width, on request
+    let other = SeedOptions { mean: InitMean::Best, std: InitStd::Scenario, ..opt };
+    let (seed, _) = seed_from_text("seed.par", &text, &sc.params, &other).unwrap();
+    assert_eq!(seed.mean, best);
+    assert_eq!(seed.std, sc.params.stds());
+    let sample = first_generation_std(&sc, &settings(other, 4000), &seed);
+    let declared = sc.params.stds();
+    let wide = (0..declared.len()).filter(|&i| declared[i] < 0.05 * (sc.params.params[i].max - sc.params.params[i].min)).count();
+    assert!(wide > 10);
+    for i in (0..declared.len()).filter(|&i| declared[i] < 0.05 * (sc.params.params[i].max - sc.params.params[i].min)) {
+        assert!((sample[i] / declared[i] - 1.0).abs() < 0.05, "{}", sc.params.params[i].name);
+    }
+    // factor and offset
+    let scaled = SeedOptions { std_factor: 2.0, std_offset: 1e-3, ..opt };
+    let (seed, _) = seed_from_text("seed.par", &text, &sc.params, &scaled).unwrap();
+    for (a, b) in seed.std.iter().zip(&std) {
+        assert!((a - (2.0 * b + 1e-3)).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn seed_files_without_a_width_keep_the_scenarios_and_a_zero_width_is_refused() {
+    let sc = smoke();
+    let p0 = &sc.params.params[0];
+    let p1 = &sc.params.params[1];
+    let v = (p0.min + p0.max) / 2.0;
+    // line 1: best only; line 2: all columns, std 0
+    let text = format!("{} {v}\n{} {} {} 0\n", p0.name, p1.name, p1.mean, p1.mean);
+    let opt = SeedOptions::default();
+    let err = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap_err().to_string();
+    assert!(err.contains("seed.par:2") && err.contains(&p1.name) && err.contains("> 0"), "{err}");
+    let text = format!("{} {v}\n", p0.name);
+    let (seed, missing) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
+    assert_eq!(missing.len(), sc.params.len() - 1);
+    assert_eq!(seed.mean[0], v, "no mean column: the best column");
+    assert_eq!(seed.std, sc.params.stds(), "no std column, or not in the file: the scenario's std");
+    assert_eq!(seed.mean[1..], sc.params.means()[1..]);
+}
+
+/// `Files` that replaces one file's text (the test's variant of a shipped file).
+struct Overlay<'a> {
+    path: &'a Path,
+    text: String,
+}
+
+impl Files for Overlay<'_> {
+    fn read(&self, path: &Path) -> std::io::Result<String> {
+        if path == self.path { Ok(self.text.clone()) } else { Disk.read(path) }
+    }
+}
+
+#[test]
+fn seeding_options_round_trip_through_scenario_sweep_and_scone_files() {
+    // our scenario file
+    let smoke = root().join("scenarios/smoke.yaml");
+    let text = std::fs::read_to_string(&smoke).unwrap()
+        + "  init_std: scenario\n  init_std_factor: 1.5\n  init_std_offset: 0.002\n  init_mean: best\n  restart_std: previous\n";
+    let sc = scenario::load_from(&smoke.display().to_string(), &Overlay { path: &smoke, text }).unwrap();
+    let o = &sc.optimizer;
+    assert_eq!((o.init_std, o.init_std_factor, o.init_std_offset, o.init_mean, o.restart_std),
+        (Some(InitStd::Scenario), Some(1.5), Some(0.002), Some(InitMean::Best), Some(RestartStd::Previous)));
+    let st = Settings::resolve(&OptimizerSpec::default(), o, 1, true).unwrap();
+    assert_eq!(st.seeding, SeedOptions { mean: InitMean::Best, std: InitStd::Scenario, std_factor: 1.5, std_offset: 0.002 });
+    assert_eq!(st.restart_std, RestartStd::Previous);
+    // a bad value names the file and line
+    let text = std::fs::read_to_string(&smoke).unwrap() + "  init_std: wide\n";
+    let err = scenario::load_from(&smoke.display().to_string(), &Overlay { path: &smoke, text }).unwrap_err().to_string();
+    assert!(err.contains("smoke.yaml:31") && err.contains("init_std"), "{err}");
+    // a sweep file's optimize block overrides the scenario's
+    let dir = std::env::temp_dir().join(format!("gaitsim-seeding-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let sweep = dir.join("sweep.yaml");
+    std::fs::write(&sweep, format!("out: out\noptimize: {{init_std: file, init_std_factor: 3, init_mean: mean, restart_std: scenario}}\n\
+cases:\n  - {{name: a, scenario: {}}}\n", smoke.display())).unwrap();
+    let sw = gaitsim::sweep::load(sweep.to_str().unwrap()).unwrap();
+    let st = Settings::resolve(&sw.optimize, o, 1, true).unwrap();
+    assert_eq!(st.seeding, SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 3.0, std_offset: 0.002 });
+    assert_eq!(st.restart_std, RestartStd::Scenario);
+    // SCONE's keys in a .scone file
+    let scone = root().join("scenarios/ong2019/published/Unimpaired_model.scone");
+    let text = std::fs::read_to_string(&scone).unwrap().replace("use_init_file = 1",
+        "use_init_file = 1\n\tuse_init_file_std = 0\n\tinit_file_std_offset = 0.003\n\tuse_init_file_best_as_mean = 1");
+    let sc = scenario::load_from(&scone.display().to_string(), &Overlay { path: &scone, text }).unwrap();
+    let st = Settings::resolve(&OptimizerSpec::default(), &sc.optimizer, 1, true).unwrap();
+    assert_eq!(st.seeding, SeedOptions { mean: InitMean::Best, std: InitStd::Scenario, std_factor: 1.0, std_offset: 0.003 });
+    // the published file itself: SCONE's defaults
+    let sc = scenario::load(&scone.display().to_string()).unwrap();
+    let st = Settings::resolve(&OptimizerSpec::default(), &sc.optimizer, 1, true).unwrap();
+    assert_eq!(st.seeding, SeedOptions::default());
+    assert_eq!(st.seeding, SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 });
+}
