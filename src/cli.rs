@@ -239,7 +239,7 @@ fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
     Ok(v)
 }
 
-fn check_overwrite(path: &PathBuf, force: bool) -> Result<(), InputError> {
+fn check_overwrite(path: &std::path::Path, force: bool) -> Result<(), InputError> {
     if path.exists() && !force {
         return Err(InputError::new("command line", None, "--out",
             format!("{} exists; pass --force to replace it", path.display())));
@@ -410,13 +410,11 @@ pub fn resolve_result(dir: &str) -> Result<(crate::analysis::Trajectory, Scenari
             for q in items {
                 if q.is_dir() {
                     stack.push(q);
-                } else if q.extension().is_some_and(|e| e == "yaml") {
-                    if let Ok(sc) = scenario::load(&q.display().to_string()) {
-                        if values_from_par("best.par", &entries, &sc.params).is_ok() && sc.params.len() == entries.len() {
+                } else if q.extension().is_some_and(|e| e == "yaml")
+                    && let Ok(sc) = scenario::load(&q.display().to_string())
+                        && values_from_par("best.par", &entries, &sc.params).is_ok() && sc.params.len() == entries.len() {
                             found = Some(sc);
                         }
-                    }
-                }
             }
         }
         let sc = found.ok_or_else(|| InputError::new(&d.display().to_string(), None, "inputs", "no scenario in inputs/ matches best.par"))?;

@@ -243,6 +243,9 @@ fn point_active(st: &State, p: &PathPoint) -> bool {
     }
 }
 
+/// A path point's motion under a coordinate: (coordinate, d position / d coordinate).
+type PointMotion = Option<(usize, Vector2<f64>)>;
+
 /// Stage 2: musculotendon lengths, lengthening speeds and dl/dq from the path geometry.
 /// dl/dq is exact (sum over segments of the unit vector times the relative point
 /// Jacobian), so moment arms need no finite differences.
@@ -250,7 +253,7 @@ pub fn muscle_geometry(model: &Model, st: &mut State) {
     for (mi, m) in model.muscles.iter().enumerate() {
         let mut length = 0.0;
         let mut dl = VecN::zeros();
-        let mut prev: Option<(usize, Vector2<f64>, Option<(usize, Vector2<f64>)>)> = None;
+        let mut prev: Option<(usize, Vector2<f64>, PointMotion)> = None;
         for (pi, p) in m.path.iter().enumerate() {
             if !point_active(st, p) {
                 continue;

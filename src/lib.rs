@@ -1,6 +1,9 @@
 //! gaitsim: predictive gait simulation with a planar musculoskeletal model, reflex control
 //! and CMA-ES. See docs/architecture.md for where things live and how data flows.
 
+// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod contact;
 pub mod control;
 pub mod dynamics;

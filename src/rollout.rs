@@ -70,7 +70,11 @@ pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
 /// SCONE's InitializeController: fibers balanced at `INITIAL_EQUILIBRATION_ACTIVATION`, the
 /// controller's first output computed from that state, activations set to it and the fibers
 /// balanced again; the sensor histories then start afresh.
-fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: &mut State) {
+/// Returns the controller state holding that first sample: SCONE records no other at t = 0,
+/// so until t > delay the delayed sensors read the state at the first equilibrium, and
+/// the first control step reuses it (Model_Simbody.cpp, InitializeController and
+/// SetStateValues, scone 8ea2a91c 2018).
+fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: &mut State) -> ControllerState {
     let model: &Model = &sc.model;
     st.activation.iter_mut().for_each(|a| *a = INITIAL_EQUILIBRATION_ACTIVATION);
     dynamics::equilibrate_fibers(model, st);
@@ -81,6 +85,7 @@ fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: 
         *a = u.clamp(m.params.minimum_activation, 1.0);
     }
     dynamics::equilibrate_fibers(model, st);
+    cs
 }
 
 /// SCONE's Model::initial_equilibration_activation default (scone-core Model.cpp).
@@ -192,10 +197,10 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     let sim = &sc.simulation;
     let cp = sc.controller.params(x);
     let mut st = initial_state(sc, x);
-    if sc.initial.scone_init {
-        scone_initial_activations(sc, &cp, &mut st);
-    }
-    let mut cs = ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64);
+    let scone = sc.initial.scone_init;
+    let mut cs = if scone { scone_initial_activations(sc, &cp, &mut st) } else {
+        ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64)
+    };
     let com0 = center_of_mass(model, &st);
     let fall_y = sim.fall_height * com0.y;
     let nsteps = (sim.duration / sim.step).round() as u64;
@@ -209,14 +214,15 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     for k in 0..=nsteps {
         // One evaluation serves the sensors, the output row and (semi-implicit) the step.
         dynamics::evaluate(model, &mut st, if semi { sim.step } else { 0.0 }, semi);
-        if k % sim.control_every == 0 {
+        if k == 0 && scone {
+            control::update_from_history(model, &sc.controller, &cp, &mut cs, &mut st);
+        } else if k % sim.control_every == 0 {
             control::update(model, &sc.controller, &cp, &mut cs, &mut st);
         }
-        if let Some((t, every)) = table.as_mut() {
-            if k % *every == 0 || k == nsteps {
+        if let Some((t, every)) = table.as_mut()
+            && (k % *every == 0 || k == nsteps) {
                 row(model, &st, &cs, t);
             }
-        }
         let com = center_of_mass(model, &st);
         if st.diverged || !com.y.is_finite() || com.y < fall_y {
             out.fell = true;

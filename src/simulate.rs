@@ -251,9 +251,8 @@ pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, m
         if k == nsteps {
             // Final row: evaluate forces at the final state without stepping.
             dynamics::evaluate(model, st, 0.0, false);
-            if let Some(t) = table.as_deref_mut() {
-                if k % every == 0 { row(model, st, t); }
-            }
+            if let Some(t) = table.as_deref_mut()
+                && k % every == 0 { row(model, st, t); }
             break;
         }
         let record = table.is_some() && k % every == 0;

@@ -139,6 +139,9 @@ pub struct Cycle {
     pub next: f64,
 }
 
+/// Mean and SD of one curve: right leg, left leg, both legs pooled.
+pub type CurveStats = [(Vec<f64>, Vec<f64>); 3];
+
 #[derive(Debug, Clone, Default)]
 pub struct LegEvents {
     pub strikes: Vec<f64>,
@@ -228,8 +231,8 @@ pub struct Analysis {
     pub leg_length: f64,
     pub events: [LegEvents; 2],
     /// Per curve: per leg (r, l) and both legs pooled; mean and SD at 101 and at 51 points.
-    pub curves: HashMap<String, [(Vec<f64>, Vec<f64>); 3]>,
-    pub curves51: HashMap<String, [(Vec<f64>, Vec<f64>); 3]>,
+    pub curves: HashMap<String, CurveStats>,
+    pub curves51: HashMap<String, CurveStats>,
     pub spatiotemporal: Vec<(String, f64, &'static str)>,
     pub discrete: Vec<(String, f64, &'static str)>,
     pub reference: Option<Group>,

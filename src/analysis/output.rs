@@ -22,8 +22,7 @@ pub fn curves_csv(a: &Analysis, n: usize) -> String {
     for i in 0..n {
         let _ = write!(s, "{}", 100.0 * i as f64 / (n - 1) as f64);
         for name in CURVE_NAMES {
-            for k in 0..3 {
-                let (m, sd) = &store[name][k];
+            for (m, sd) in &store[name] {
                 let _ = write!(s, ",{},{}", m[i], sd[i]);
             }
         }
@@ -81,9 +80,9 @@ fn f(v: f64, d: usize) -> String {
 pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animation: Option<&str>) -> Result<String, String> {
     let mut h = String::new();
     let _ = write!(h, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;margin:24px;max-width:1150px}}table{{border-collapse:collapse;margin:8px 0 20px}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}td:first-child{{text-align:left}}.fig svg{{max-width:100%;height:auto}}</style></head><body>\n", esc(title));
-    let _ = write!(h, "<h1>{}</h1>\n", esc(title));
+    let _ = writeln!(h, "<h1>{}</h1>", esc(title));
     for (label, a) in list {
-        let _ = write!(h, "<p><b>{}</b>: {} (model {}, leg length {:.3} m, dimensionless speed {:.3}; reference: {})</p>\n", esc(label), esc(&a.source),
+        let _ = writeln!(h, "<p><b>{}</b>: {} (model {}, leg length {:.3} m, dimensionless speed {:.3}; reference: {})</p>", esc(label), esc(&a.source),
             esc(&a.model), a.leg_length, a.dimensionless_speed, a.reference.as_ref().map(|g| format!("Schwartz et al. 2008, {}", g.name)).unwrap_or("none".into()));
     }
     // spatio-temporal
@@ -109,7 +108,7 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
             let _ = write!(h, "<td>{}</td><td>{}</td>", f(v, 3), f(z, 2));
         }
         let (m, s) = list[0].1.discrete_z.get(name).map(|z| (z.0, z.1)).unwrap_or((f64::NAN, f64::NAN));
-        let _ = write!(h, "<td>{}</td><td>{}</td></tr>\n", f(m, 3), f(s, 3));
+        let _ = writeln!(h, "<td>{}</td><td>{}</td></tr>", f(m, 3), f(s, 3));
     }
     h.push_str("</table>\n<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
     for (label, _) in list { let _ = write!(h, "<th>{} RMSE (SD)</th><th>{} NCC</th>", esc(label), esc(label)); }
@@ -126,11 +125,11 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
     for (stem, title, _) in GROUPS {
         let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
         let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
-        let _ = write!(h, "<h2>{title}</h2><div class=\"fig\">{body}</div>\n");
+        let _ = writeln!(h, "<h2>{title}</h2><div class=\"fig\">{body}</div>");
     }
     if let Some(anim) = animation {
         let body = anim.find("<svg").map(|i| &anim[i..]).unwrap_or(anim);
-        let _ = write!(h, "<h2>Motion</h2><div class=\"fig\">{body}</div>\n");
+        let _ = writeln!(h, "<h2>Motion</h2><div class=\"fig\">{body}</div>");
     }
     h.push_str("<p>Conventions: angles in degrees with flexion, dorsiflexion and anterior pelvic tilt positive; internal moments (sum of muscle and ligament torques at the joint) in N m/kg with hip and knee extensor and ankle plantarflexor positive; ground reaction in body weights, forward and upward positive. Cycles start at foot strike (vertical ground reaction rising through the threshold); the first steps are skipped.</p>\n</body></html>\n");
     Ok(h)
@@ -200,7 +199,7 @@ pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result
         x += 0.5 * scale;
     }
     let tv: Vec<String> = ticks.iter().map(|v| format!("{v:.1} 0")).collect();
-    let _ = write!(s, "<animateTransform attributeName=\"transform\" type=\"translate\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/></g>\n", tv.join(";"));
+    let _ = writeln!(s, "<animateTransform attributeName=\"transform\" type=\"translate\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/></g>", tv.join(";"));
     for (k, series) in xs.iter().enumerate() {
         let color = if k >= lines.len() {
             if sphere_lines[k - lines.len()].4 == 1 { "#c81e1e" } else { "#1e5ac8" }
@@ -231,15 +230,14 @@ pub fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate::error
         names.push(c.name.clone());
         cols.push(if c.rotational { v.iter().map(|x| x.to_degrees()).collect() } else { v.to_vec() });
     }
-    if model.coordinate_index("lumbar_extension").is_none() {
-        if let (Some(torso), Some(pelvis)) = (model.body_index("torso"), model.body_index("pelvis")) {
+    if model.coordinate_index("lumbar_extension").is_none()
+        && let (Some(torso), Some(pelvis)) = (model.body_index("torso"), model.body_index("pelvis")) {
             let (tb, pb) = (&model.bodies[torso], &model.bodies[pelvis]);
             if tb.segment == pb.segment {
                 names.push("lumbar_extension".into());
                 cols.push(vec![(tb.angle - pb.angle).to_degrees(); t.len()]);
             }
         }
-    }
     let mut s = format!("gaitsim\nversion=1\nnRows={}\nnColumns={}\ninDegrees=yes\nendheader\n{}\n", t.len(), names.len(), names.join("\t"));
     for i in 0..t.len() {
         let row: Vec<String> = cols.iter().map(|c| format!("{:.6}", c[i])).collect();

@@ -422,11 +422,10 @@ fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname
         return Err(InputError::new(file, sline, format!("{field}.source"),
             format!("`{src_base}` is neither a muscle nor a coordinate of model {}", model.name)));
     }
-    if let ParamRef::Fixed(d) = delay {
-        if d < 0.0 {
+    if let ParamRef::Fixed(d) = delay
+        && d < 0.0 {
             return Err(InputError::new(file, r.delay.as_ref().map(|v| v.referenced.line()), format!("{field}.delay"), "must be >= 0"));
         }
-    }
     let min_output = value(ctx, "min_control_value", &r.min_control_value, f64::NEG_INFINITY)?;
     let max_output = value(ctx, "max_control_value", &r.max_control_value, f64::INFINITY)?;
     Ok(Law { leg, mask, target, delay, constant, terms, min_output, max_output })
@@ -499,11 +498,22 @@ impl ControllerState {
 /// One controller update at the current state (forces of `st` already evaluated):
 /// sample sensors, advance the leg state machines, set `st.excitation`.
 pub fn update(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
+    sample(model, c, cs, st);
+    update_from_history(model, c, p, cs, st);
+}
+
+/// Record one sample of every sensor channel.
+pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &State) {
     let slot = (cs.samples % cs.capacity as u64) as usize;
     for (i, ch) in c.channels.iter().enumerate() {
         cs.history[i * cs.capacity + slot] = ch.read(model, st);
     }
     cs.samples += 1;
+}
+
+/// Advance the leg state machines and set `st.excitation` from the recorded samples,
+/// without taking a new one (SCONE's first control step after its initialisation).
+pub fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
     cs.sum.iter_mut().for_each(|s| *s = 0.0);
     for law in &p.laws {
@@ -544,9 +554,9 @@ pub fn update_leg_states(model: &Model, c: &GaitController, p: &ControllerParams
     }
     let lengths = [c.legs[0].length, c.legs[1].length];
     let new = next_states(cs.leg_state, cs.leg_load, cs.sagittal_pos, &p.thresholds, lengths);
-    for i in 0..2 {
-        if cs.leg_state[i].is_some() && new[i] == Some(GaitState::EarlyStance) && cs.leg_state[i] != new[i] {
-            cs.strikes[i] += 1;
+    for ((old, new), strikes) in cs.leg_state.iter().zip(new).zip(&mut cs.strikes) {
+        if old.is_some() && new == Some(GaitState::EarlyStance) && *old != new {
+            *strikes += 1;
         }
     }
     cs.leg_state = new;

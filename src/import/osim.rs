@@ -136,24 +136,21 @@ const MODEL_KEYS: &[&str] = &[
 fn write_model(x: &Xml, model: Node, version: Version, y: &mut Yaml) -> R<()> {
     x.only(model, MODEL_KEYS)?;
     for (k, want) in [("length_units", "meters"), ("force_units", "N")] {
-        if let Some(u) = x.text(model, k) {
-            if u != want {
+        if let Some(u) = x.text(model, k)
+            && u != want {
                 return Err(x.err(x.child(model, k).unwrap(), k, format!("`{u}`: only {want} are supported")));
             }
-        }
     }
     for k in ["ConstraintSet", "ControllerSet", "ComponentSet"] {
-        if let Some(s) = x.child(model, k) {
-            if let Some(o) = x.objects(s).first() {
+        if let Some(s) = x.child(model, k)
+            && let Some(o) = x.objects(s).first() {
                 return Err(x.err(*o, k, format!("<{}> in <{k}> is not supported", o.tag_name().name())));
             }
-        }
     }
-    if let Some(c) = x.child(model, "components") {
-        if let Some(o) = x.elements(c).next() {
+    if let Some(c) = x.child(model, "components")
+        && let Some(o) = x.elements(c).next() {
             return Err(x.err(o, "components", format!("<{}> is not supported", o.tag_name().name())));
         }
-    }
     let g = x.vec_n(model, "gravity", 3)?.unwrap_or(vec![0.0, -9.80665, 0.0]);
     if g[2] != 0.0 {
         return Err(x.err(x.child(model, "gravity").unwrap_or(model), "gravity", "gravity must lie in the x-y plane"));
@@ -221,11 +218,10 @@ fn read_body(x: &Xml, b: Node, version: Version) -> R<Body> {
 }
 
 fn check_wraps(x: &Xml, b: Node) -> R<()> {
-    if let Some(w) = x.child(b, "WrapObjectSet") {
-        if let Some(o) = x.objects(w).first() {
+    if let Some(w) = x.child(b, "WrapObjectSet")
+        && let Some(o) = x.objects(w).first() {
             return Err(x.err(*o, "WrapObjectSet", format!("wrapping surface <{}> is not supported", o.tag_name().name())));
         }
-    }
     Ok(())
 }
 

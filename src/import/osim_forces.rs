@@ -103,11 +103,10 @@ pub(super) fn write_contact(x: &Xml, model: Node, version: Version, y: &mut Yaml
     let mut ground: Option<&Geometry> = None;
     for f in &hc {
         let (m, names) = read_hunt_crossley(x, *f)?;
-        if let Some(prev) = &material {
-            if (prev.stiffness, prev.dissipation, prev.friction, prev.transition) != (m.stiffness, m.dissipation, m.friction, m.transition) {
+        if let Some(prev) = &material
+            && (prev.stiffness, prev.dissipation, prev.friction, prev.transition) != (m.stiffness, m.dissipation, m.friction, m.transition) {
                 return Err(x.err(*f, "contact_parameters", "all HuntCrossleyForces must share one set of contact parameters"));
             }
-        }
         for n in names {
             let g = geometry.iter().find(|g| g.name == n).ok_or_else(|| x.err(*f, "geometry", format!("unknown contact geometry `{n}`")))?;
             if g.radius.is_some() { spheres.push(g) } else { ground = Some(g) }

@@ -99,12 +99,11 @@ fn write_muscle(x: &Xml, m: Node, kind: &str, y: &mut Yaml) -> R<()> {
         }
     }
     check_controls(x, m, &name)?;
-    if let Some(p) = x.num(m, "maximum_pennation_angle")? {
-        if (p - 0.1f64.acos()).abs() > 1e-6 {
+    if let Some(p) = x.num(m, "maximum_pennation_angle")?
+        && (p - 0.1f64.acos()).abs() > 1e-6 {
             return Err(x.err(x.child(m, "maximum_pennation_angle").unwrap_or(m), "maximum_pennation_angle",
                 format!("muscle `{name}`: only OpenSim's default acos(0.1) is supported")));
         }
-    }
     y.line(src, format!("  - name: {}  # <{}> line {}", quoted(&name), m.tag_name().name(), x.line(m)));
     for (k, ours) in [("max_isometric_force", "max_isometric_force"), ("optimal_fiber_length", "optimal_fiber_length"),
         ("tendon_slack_length", "tendon_slack_length"), ("pennation_angle_at_optimal", "pennation_angle")] {
@@ -124,17 +123,15 @@ fn write_muscle(x: &Xml, m: Node, kind: &str, y: &mut Yaml) -> R<()> {
 }
 
 fn check_controls(x: &Xml, m: Node, name: &str) -> R<()> {
-    if let Some(v) = x.num(m, "min_control")? {
-        if !(0.0..=0.01).contains(&v) {
+    if let Some(v) = x.num(m, "min_control")?
+        && !(0.0..=0.01).contains(&v) {
             return Err(x.err(x.child(m, "min_control").unwrap_or(m), "min_control",
                 format!("muscle `{name}`: min_control must be within [0, 0.01] (the controller's excitation floor)")));
         }
-    }
-    if let Some(v) = x.num(m, "max_control")? {
-        if v != 1.0 {
+    if let Some(v) = x.num(m, "max_control")?
+        && v != 1.0 {
             return Err(x.err(x.child(m, "max_control").unwrap_or(m), "max_control", format!("muscle `{name}`: max_control must be 1")));
         }
-    }
     Ok(())
 }
 
@@ -142,22 +139,20 @@ fn check_controls(x: &Xml, m: Node, name: &str) -> R<()> {
 fn millard_curves(x: &Xml, m: Node, y: &mut Yaml) -> R<()> {
     for (curve, ours) in [("TendonForceLengthCurve", "tendon_strain_at_max_force"),
         ("FiberForceLengthCurve", "passive_strain_at_max_force")] {
-        if let Some(c) = x.child(m, curve) {
-            if let Some(v) = x.num(c, "strain_at_one_norm_force")? {
+        if let Some(c) = x.child(m, curve)
+            && let Some(v) = x.num(c, "strain_at_one_norm_force")? {
                 y.line(Some(x.line(c)), format!("    {ours}: {}", num(v)));
             }
-        }
     }
     Ok(())
 }
 
 fn write_path(x: &Xml, path: Node, name: &str, y: &mut Yaml) -> R<()> {
     x.only(path, &["PathPointSet", "PathWrapSet"])?;
-    if let Some(w) = x.child(path, "PathWrapSet") {
-        if let Some(o) = x.objects(w).first() {
+    if let Some(w) = x.child(path, "PathWrapSet")
+        && let Some(o) = x.objects(w).first() {
             return Err(x.err(*o, "PathWrapSet", format!("muscle `{name}`: path wrapping is not supported")));
         }
-    }
     let set = x.child(path, "PathPointSet").ok_or_else(|| x.err(path, "PathPointSet", format!("muscle `{name}` has no path points")))?;
     y.line(None, "    path:");
     for p in x.objects(set) {

@@ -76,8 +76,8 @@ fn number(n: &PNode) -> R<f64> {
 
 fn flag(n: &PNode) -> R<bool> {
     match number(n)? {
-        v if v == 0.0 => Ok(false),
-        v if v == 1.0 => Ok(true),
+        0.0 => Ok(false),
+        1.0 => Ok(true),
         _ => Err(n.err("expected 0 or 1")),
     }
 }
@@ -159,11 +159,10 @@ fn optimizer(opt: &PNode, s: &mut Scenario) -> R<()> {
             _ => return Err(unsupported(c, "CmaOptimizer")),
         }
     }
-    if let (false, Some(f)) = (use_std, factor) {
-        if number(f)? != 1.0 {
+    if let (false, Some(f)) = (use_std, factor)
+        && number(f)? != 1.0 {
             return Err(f.err("init_file_std_factor with use_init_file_std = 0 (SCONE: std = factor x |mean|) is not supported"));
         }
-    }
     if let (Some(i), true) = (init, use_init) {
         s.optimizer.push((i.clone(), format!("init_file: {}", quoted(&i.value))));
     }

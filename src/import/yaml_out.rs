@@ -50,11 +50,10 @@ impl Yaml {
         }
         let src = e.line.and_then(|l| self.source.get(l.saturating_sub(1) as usize).copied().flatten());
         e.line = src.map(|(_, l)| l);
-        if let Some((fi, _)) = src {
-            if fi > 0 {
+        if let Some((fi, _)) = src
+            && fi > 0 {
                 e.file = self.files[fi].clone();
             }
-        }
         e
     }
 }

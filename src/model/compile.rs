@@ -152,16 +152,14 @@ fn apply_params(file: &str, base: &mut MuscleParams, p: &MuscleParamsFile, prefi
     set!(force_velocity_flen, positive);
     set!(force_velocity_extrapolation, positive);
     set!(fiber_damping, non_negative);
-    if let Some(v) = &p.force_velocity_flen {
-        if v.value <= 1.0 {
+    if let Some(v) = &p.force_velocity_flen
+        && v.value <= 1.0 {
             return Err(InputError::new(file, line(v), format!("{prefix}force_velocity_flen"), "must be greater than 1"));
         }
-    }
-    if let Some(v) = &p.minimum_activation {
-        if v.value >= 1.0 {
+    if let Some(v) = &p.minimum_activation
+        && v.value >= 1.0 {
             return Err(InputError::new(file, line(v), format!("{prefix}minimum_activation"), "must be below 1"));
         }
-    }
     Ok(())
 }
 

@@ -37,6 +37,8 @@ pub struct Coordinate {
     pub rotational: bool,
 }
 
+// Built once per model and shared; the size of the spline variant does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Mobilizer {
     /// Planar root: rotation, x, y, all in ground.
@@ -85,6 +87,7 @@ pub struct BodyFrame {
     pub parent: Option<usize>,
 }
 
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum PathPointKind {
     Fixed,

@@ -188,7 +188,12 @@ impl Progress {
 
 pub const HISTORY_HEADER: &str = "set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,cost_of_transport,speed,ligament_injury,head_acceleration,effort";
 
-fn history_row(set: usize, run: usize, generation: u64, evals: u64, best: f64, median: f64, sigma: f64, s: Option<&RolloutSummary>) -> String {
+/// Where a history row belongs: set, run, generation, evaluations so far.
+struct RowKey(usize, usize, u64, u64);
+
+/// One history.csv row: the generation's best and median J, the run's sigma, and the
+/// generation's best rollout.
+fn history_row(RowKey(set, run, generation, evals): RowKey, [best, median, sigma]: [f64; 3], s: Option<&RolloutSummary>) -> String {
     let t = s.map(|s| s.terms.clone()).unwrap_or_default();
     let (d, v) = s.map(|s| (s.duration, s.speed)).unwrap_or((0.0, 0.0));
     format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v},{},{},{},{},{}\n", t.cost_of_transport, t.speed,
@@ -284,7 +289,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
             }
             let run = &mut progress.runs[r];
             let sigma = run.sigma;
-            history.push_str(&history_row(progress.set, r, run.generation + 1, progress.evaluations, costs[kbest], sorted[sorted.len() / 2], sigma,
+            history.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
                 s[kbest].summary.as_ref()));
             run.tell(a, &costs);
         }
@@ -319,7 +324,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         };
         bar.set_message(msg.clone());
         bar.inc(1);
-        if st.quiet && generation % 10 == 0 {
+        if st.quiet && generation.is_multiple_of(10) {
             eprintln!("{msg}");
         }
         if set_done {

@@ -313,11 +313,10 @@ pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -
             return Err(InputError::new(file, line, format!("deficits[{i}]"), "no factor given (max_isometric_force, optimal_fiber_length, tendon_slack_length)"));
         }
         for (k, f) in factors {
-            if let Some(f) = f {
-                if !(f.value > 0.0 && f.value.is_finite()) {
+            if let Some(f) = f
+                && !(f.value > 0.0 && f.value.is_finite()) {
                     return Err(InputError::new(file, Some(f.referenced.line()), format!("deficits[{i}].{k}"), "factor must be positive"));
                 }
-            }
         }
         for n in names {
             let mi = model.muscle_index(&n).ok_or_else(|| InputError::new(file, line, format!("deficits[{i}].muscle"),

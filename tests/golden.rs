@@ -1,0 +1,49 @@
+//! Behaviour is pinned: the same seed gives a bit-identical best.par and history.csv to the
+//! recorded ones, for the smoke scenario and for two generations of the built-in scenario
+//! (the README's main job, shortened). A refactoring must keep them; a deliberate change of
+//! the physics, controller, objective or optimizer regenerates them, and says so in its commit:
+//!
+//!     gaitsim optimize scenarios/smoke.yaml --quiet --out DIR1
+//!     gaitsim optimize --runs 2 --max-generations 2 --max-sets 1 --quiet --out DIR2
+//!     cp DIR1/{best.par,history.csv} tests/data/golden/smoke/
+//!     cp DIR2/{best.par,history.csv} tests/data/golden/healthy_2gen/
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn optimize(args: &[&str], tag: &str) -> PathBuf {
+    let out = std::env::temp_dir().join(format!("gaitsim-golden-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(root()).args(args)
+        .args(["--quiet", "--threads", "2", "--out", out.to_str().unwrap()]).output().expect("binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+fn same_files(got: &Path, want: &str) {
+    for f in ["best.par", "history.csv"] {
+        let a = std::fs::read_to_string(got.join(f)).unwrap();
+        let b = std::fs::read_to_string(root().join("tests/data/golden").join(want).join(f)).unwrap();
+        if a != b {
+            let line = a.lines().zip(b.lines()).position(|(x, y)| x != y).unwrap_or(a.lines().count().min(b.lines().count()));
+            panic!("{want}/{f} differs from the recorded run at line {}:\n got  {:?}\n want {:?}", line + 1,
+                a.lines().nth(line), b.lines().nth(line));
+        }
+    }
+}
+
+#[test]
+fn smoke_optimization_is_bit_identical_to_the_recorded_run() {
+    let out = optimize(&["optimize", "scenarios/smoke.yaml"], "smoke");
+    same_files(&out, "smoke");
+}
+
+#[test]
+fn main_job_generations_are_bit_identical_to_the_recorded_run() {
+    let out = optimize(&["optimize", "--runs", "2", "--max-generations", "2", "--max-sets", "1"], "main");
+    same_files(&out, "healthy_2gen");
+}
