@@ -136,7 +136,7 @@ def main():
             curves[("pycma", s)] = run_pycma(a, names, mean, std, lo, hi, s, pool)
             print(f"seed {s}: gaitsim {curves[('gaitsim', s)][-1]:.4f}, pycma {curves[('pycma', s)][-1]:.4f}", flush=True)
     print(f"\nbest J by generation ({a.scenario}, init {a.init}, width {a.init_std}, lambda {a.lam}, mu {a.mu})")
-    print("generation " + " ".join(f"{o}_s{s:<3}" for o in ["gaitsim", "pycma"] for s in seeds))
+    print("generation " + " ".join(f"{o + '_s' + str(s):>10}" for o in ["gaitsim", "pycma"] for s in seeds))
     step = max(1, a.generations // 10)
     for g in list(range(step - 1, a.generations, step)):
         print(f"{g + 1:>10} " + " ".join(f"{curves[(o, s)][g]:>10.4f}" for o in ["gaitsim", "pycma"] for s in seeds))

@@ -110,7 +110,7 @@ fn mix(a: u64, b: u64) -> u64 {
 }
 
 /// Width of later sets unless a scenario says otherwise (measured: docs/optimization.md).
-pub const DEFAULT_RESTART_STD: RestartStd = RestartStd::Scenario;
+pub const DEFAULT_RESTART_STD: RestartStd = RestartStd::Previous;
 
 /// The runs of one set, all starting from `mean` with per-parameter width `std`.
 fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64], std: &[f64]) -> Vec<Cmaes> {
