@@ -5,6 +5,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod contact;
+pub mod convert;
 pub mod control;
 pub mod dynamics;
 pub mod error;
@@ -14,9 +15,12 @@ pub mod model;
 pub mod muscle;
 pub mod objective;
 pub mod optim;
+pub mod param;
+pub mod results;
 pub mod rollout;
 pub mod scenario;
 pub mod simulate;
+pub mod spline;
 pub mod sweep;
 pub mod analysis;
 pub mod cli;

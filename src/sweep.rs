@@ -101,7 +101,7 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
     }).collect();
     Ok(Sweep {
         name: sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("sweep").to_string()),
-        out: crate::optim::protocol::normalize(&rel(&file, &sf.out.value)),
+        out: crate::io::normalize_path(&rel(&file, &sf.out.value)),
         optimize: sf.optimize.unwrap_or_default(),
         parallel: sf.parallel.unwrap_or(1).max(1),
         file,
@@ -157,7 +157,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
         }
     };
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
-    let out = crate::cli::optimize_into(&sc, &st, &dir, progress)?;
+    let out = crate::results::optimize_into(&sc, &st, &dir, progress)?;
     if let Some(b) = &out.best {
         eprintln!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
             if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall);
@@ -205,7 +205,7 @@ pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
             rows.push(vec![c.name.clone(), c.scenario.display().to_string(), st.to_string()]);
             continue;
         }
-        let (tr, sc, cot) = crate::cli::resolve_result(&dir.display().to_string())?;
+        let (tr, sc, cot) = crate::results::resolve_result(&dir.display().to_string())?;
         let a = match analysis::analyse(&tr, &sc.model, &Options::default(), cot) {
             Ok(a) => Some(a),
             Err(e) => {
@@ -214,7 +214,7 @@ pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
             }
         };
         let summary = std::fs::read_to_string(dir.join("summary.yaml")).unwrap_or_default();
-        let get = |k: &str| crate::cli::summary_value(&summary, k).unwrap_or_default();
+        let get = |k: &str| crate::results::summary_value(&summary, k).unwrap_or_default();
         let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), get("J"), get("duration_s"), get("fell")];
         if let Some(a) = &a {
             if let Err(e) = crate::analysis::output::write_all(&dir.join("analysis"), a, &sc.model, &tr) {

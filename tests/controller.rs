@@ -5,7 +5,7 @@ mod common;
 
 use gaitsim::control::{self, next_states, ControllerState, GaitController, GaitState, Thresholds};
 use gaitsim::dynamics::State;
-use gaitsim::scenario::param::ParamSet;
+use gaitsim::param::ParamSet;
 
 use GaitState::*;
 

@@ -141,7 +141,7 @@ fn published_scone_has_the_published_90_parameters() {
 fn scone_convert_round_trip_is_bit_identical() {
     let dir = std::env::temp_dir().join(format!("gaitsim-convert-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    gaitsim::import::convert::convert(&root(SCONE), &dir, false).expect("convert");
+    gaitsim::convert::convert(&root(SCONE), &dir, false).expect("convert");
     let a = gaitsim::scenario::load(&root(SCONE)).unwrap();
     let b = gaitsim::scenario::load(&dir.join("Unimpaired_model.yaml").display().to_string()).unwrap();
     let text = std::fs::read_to_string(root(PAR)).unwrap();
@@ -154,7 +154,7 @@ fn scone_convert_round_trip_is_bit_identical() {
     assert_eq!(ra.terms.total.to_bits(), rb.terms.total.to_bits());
     assert_eq!(ra.distance.to_bits(), rb.distance.to_bits());
     // converting again refuses to overwrite
-    assert!(gaitsim::import::convert::convert(&root(SCONE), &dir, false).is_err());
+    assert!(gaitsim::convert::convert(&root(SCONE), &dir, false).is_err());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

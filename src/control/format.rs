@@ -1,8 +1,8 @@
 //! The controller block of a scenario file, as written. Names and defaults follow SCONE's
 //! GaitStateController, MuscleReflex and DofReflex so SCONE users can read it directly.
 
-use crate::scenario::ordered::OrderedMap;
-use crate::scenario::param::ParamValue;
+use crate::io::ordered::OrderedMap;
+use crate::param::ParamValue;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 

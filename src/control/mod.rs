@@ -15,7 +15,7 @@ pub mod format;
 use crate::dynamics::{body_point, State};
 use crate::error::InputError;
 use crate::model::Model;
-use crate::scenario::param::{parse_decl, ParamRef, ParamSet, ParamValue};
+use crate::param::{parse_decl, ParamRef, ParamSet, ParamValue};
 use format::{ClipSpec, GaitStateSpec, ReflexSpec, Value};
 use nalgebra::Vector2;
 use std::collections::HashMap;

@@ -3,7 +3,6 @@
 //! formats, remembering the source line of every YAML line, so the rest of gaitsim compiles
 //! one format and errors still point into the file the user wrote.
 
-pub mod convert;
 pub mod osim;
 pub mod ptree;
 pub mod scone;

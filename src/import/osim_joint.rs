@@ -9,7 +9,7 @@ use super::osim::{Axis, Coord, Func, Joint};
 use super::xml::{Xml, R};
 use super::yaml_out::{num, nums, quoted, Yaml};
 use crate::error::InputError;
-use crate::model::Spline;
+use crate::spline::Spline;
 
 const X: [f64; 3] = [1.0, 0.0, 0.0];
 const Y: [f64; 3] = [0.0, 1.0, 0.0];

@@ -3,7 +3,7 @@
 
 use crate::error::InputError;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Write `contents` to `path` atomically: readers see the old file or the new one, never
 /// half of one.
@@ -67,4 +67,22 @@ pub fn push_num(out: &mut String, x: f64) {
     let _ = write!(out, "{}", x);
 }
 
+pub mod ordered;
 pub mod par;
+
+/// Lexical normalisation (`a/b/../c` -> `a/c`), no file-system access.
+pub fn normalize_path(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            std::path::Component::ParentDir => {
+                if !out.pop() {
+                    out.push("..");
+                }
+            }
+            std::path::Component::CurDir => {}
+            other => out.push(other.as_os_str()),
+        }
+    }
+    out
+}

@@ -4,7 +4,7 @@
 
 use crate::error::InputError;
 use crate::io::write_atomic;
-use crate::scenario::param::ParamSet;
+use crate::param::ParamSet;
 use std::path::Path;
 
 #[derive(Debug, Clone, PartialEq)]

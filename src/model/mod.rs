@@ -4,10 +4,9 @@
 
 pub mod compile;
 pub mod format;
-pub mod spline;
 
 use nalgebra::{SMatrix, SVector, Vector2};
-pub use spline::Spline;
+pub use crate::spline::Spline;
 
 /// Upper bound on generalized coordinates; fixed-size vectors keep the step loop on the stack.
 pub const MAX_DOF: usize = 12;

@@ -342,7 +342,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
 /// so the copied scenario loads from there as it is.
 pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
     let abs: Vec<PathBuf> = sc.sources.iter().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())).collect();
-    let norm: Vec<PathBuf> = abs.iter().map(|p| normalize(p)).collect();
+    let norm: Vec<PathBuf> = abs.iter().map(|p| crate::io::normalize_path(p)).collect();
     let mut root = norm[0].parent().map(Path::to_path_buf).unwrap_or_default();
     for p in &norm[1..] {
         while !p.starts_with(&root) {
@@ -359,23 +359,6 @@ pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
         write_atomic(&dst, &data)?;
     }
     Ok(inputs.join(norm[0].strip_prefix(&root).unwrap_or(&norm[0])))
-}
-
-/// Lexical normalisation (`a/b/../c` -> `a/c`), no file-system access.
-pub fn normalize(p: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for c in p.components() {
-        match c {
-            std::path::Component::ParentDir => {
-                if !out.pop() {
-                    out.push("..");
-                }
-            }
-            std::path::Component::CurDir => {}
-            other => out.push(other.as_os_str()),
-        }
-    }
-    out
 }
 
 pub fn terms_line(t: &Terms) -> String {

@@ -2,8 +2,6 @@
 //! controller and the simulation settings (SCONE's single-file setup). `load` compiles it
 //! into an immutable `Scenario` whose free parameters form one ordered vector.
 
-pub mod ordered;
-pub mod param;
 
 use crate::control::format::GaitStateSpec;
 use crate::control::GaitController;
@@ -11,7 +9,7 @@ use crate::objective::{Objective, ObjectiveSpec};
 use crate::error::{yaml_error, InputError};
 use crate::model::compile::compile_model_any;
 use crate::model::{Integrator, Model};
-use param::{parse_decl, ParamRef, ParamSet, ParamValue};
+use crate::param::{parse_decl, ParamRef, ParamSet, ParamValue};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::path::{Path, PathBuf};
@@ -275,7 +273,7 @@ pub fn embedded_files() -> &'static [(&'static str, &'static str)] {
 
 impl Embedded {
     pub fn get(path: &Path) -> Option<&'static str> {
-        let p = crate::optim::protocol::normalize(path);
+        let p = crate::io::normalize_path(path);
         EMBEDDED_FILES.iter().find(|(k, _)| Path::new(k) == p).map(|(_, v)| *v)
     }
 }
@@ -435,9 +433,9 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
             sources.push(ip);
         }
         let exclude: Vec<&str> = is.offset_exclude.as_deref().unwrap_or("").split(';').map(str::trim).filter(|s| !s.is_empty()).collect();
-        let decl = |v: &Spanned<ParamValue>, field: &str| -> Result<param::Decl, InputError> {
+        let decl = |v: &Spanned<ParamValue>, field: &str| -> Result<crate::param::Decl, InputError> {
             match &v.value {
-                ParamValue::Number(x) => Ok(param::Decl::Fixed(*x)),
+                ParamValue::Number(x) => Ok(crate::param::Decl::Fixed(*x)),
                 ParamValue::Text(t) => parse_decl(t, 0.1).map_err(|e| InputError::new(path, Some(v.referenced.line()), field, e)),
             }
         };

@@ -34,7 +34,7 @@ pub fn convert(file: &str, out: &Path, force: bool) -> R<Vec<PathBuf>> {
     let mut written = Vec::new();
     if is_osim(file) {
         let text = read(src)?;
-        let yaml = super::osim_to_yaml(&text, file)?;
+        let yaml = crate::import::osim_to_yaml(&text, file)?;
         crate::model::compile::compile_model_str(&yaml.text, file).map_err(|e| yaml.remap(e, file))?;
         write(&out.join(format!("{}.yaml", stem(src))), &yaml.text, force, &mut written)?;
         return Ok(written);
@@ -48,14 +48,14 @@ pub fn convert(file: &str, out: &Path, force: bool) -> R<Vec<PathBuf>> {
         .map_err(|e| crate::error::yaml_error(file, &yaml.text, &e))?;
     let mut text = yaml.text.clone();
     let relink = |key: &str, orig: &str, new_name: String, text: &mut String| {
-        *text = text.replacen(&format!("{key}: {}", super::yaml_out::quoted(orig)),
-            &format!("{key}: {}", super::yaml_out::quoted(&new_name)), 1);
+        *text = text.replacen(&format!("{key}: {}", crate::import::yaml_out::quoted(orig)),
+            &format!("{key}: {}", crate::import::yaml_out::quoted(&new_name)), 1);
     };
     if let Some(m) = &sf.model {
         let mp = scenario::rel(src, &m.value);
         let name = format!("{}.yaml", stem(&mp));
         let mtext = read(&mp)?;
-        let body = if is_osim(&mp.display().to_string()) { super::osim_to_yaml(&mtext, &mp.display().to_string())?.text } else { mtext };
+        let body = if is_osim(&mp.display().to_string()) { crate::import::osim_to_yaml(&mtext, &mp.display().to_string())?.text } else { mtext };
         write(&out.join(&name), &body, force, &mut written)?;
         relink("model", &m.value, name, &mut text);
     }

@@ -1,0 +1,78 @@
+//! `gaitsim analyze`: Gait analysis of a result against normative data (Schwartz et al. 2008).
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// An evaluate folder (trajectory.csv, summary.yaml) or an optimize folder (best.par, inputs/).
+    #[arg(required_unless_present = "compare")]
+    pub result: Option<String>,
+    /// Overlay several results in the same plots, with a table of differences.
+    #[arg(long, num_args = 2.., conflicts_with = "result")]
+    pub compare: Vec<String>,
+    /// Normative group (VerySlow, Slow, Free, Fast, VeryFast); default: nearest in dimensionless speed.
+    #[arg(long)]
+    pub reference: Option<String>,
+    /// Output folder (default: RESULT/analysis, or compare/ for --compare).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Vertical ground reaction threshold for contact, in body weights.
+    #[arg(long, default_value_t = 0.02)]
+    pub grf_threshold: f64,
+    /// Degrees added to hip flexion (Ong et al. 2019 used 11.6 for the pelvis definition).
+    #[arg(long, default_value_t = 0.0)]
+    pub hip_offset: f64,
+    /// Steps skipped at the start.
+    #[arg(long, default_value_t = 2)]
+    pub skip_steps: usize,
+    /// Replace an existing analysis folder.
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } = a;
+    if !(grf_threshold > 0.0 && grf_threshold < 1.0) {
+        return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());
+    }
+    let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
+    if let Some(r) = result {
+        let (tr, sc, cot) = resolve_result(&r)?;
+        let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
+        let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));
+        prepare_out(&out, force)?;
+        let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
+        outln!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
+        for (k, v, u) in &a.spatiotemporal {
+            outln!("{k}: {v:.3} {u}");
+        }
+        outln!("{:<28} {:>8} {:>6}", "curve", "RMSE/SD", "NCC");
+        for (k, r, c) in &a.comparison {
+            outln!("{k:<28} {r:>8.2} {c:>6.2}");
+        }
+        outln!("wrote {} files to {}", files.len(), out.display());
+    } else {
+        let mut items = Vec::new();
+        for r in &compare {
+            let (tr, sc, cot) = resolve_result(r)?;
+            let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
+            items.push((r.clone(), a));
+        }
+        let out = out.unwrap_or_else(|| PathBuf::from("compare"));
+        prepare_out(&out, force)?;
+        std::fs::create_dir_all(&out)?;
+        let list: Vec<(&str, &crate::analysis::Analysis)> = items.iter().map(|(l, a)| (l.as_str(), a)).collect();
+        crate::analysis::output::figures(&out, &list)?;
+        let html = crate::analysis::output::report_html(&out, "Gait comparison", &list, None)?;
+        write_atomic(&out.join("report.html"), html.as_bytes())?;
+        let json = serde_json::json!({ "results": items.iter().map(|(l, a)| serde_json::json!({"result": l, "analysis": a.to_json()})).collect::<Vec<_>>() });
+        write_atomic(&out.join("compare.json"), serde_json::to_string_pretty(&json)?.as_bytes())?;
+        outln!("{:<34} {}", "measure", compare.join("  "));
+        for (i, (k, _, u)) in items[0].1.discrete.iter().enumerate() {
+            let vals: Vec<String> = items.iter().map(|(_, a)| format!("{:.3}", a.discrete[i].1)).collect();
+            outln!("{:<34} {}", format!("{k} ({u})"), vals.join("  "));
+        }
+        outln!("wrote {}", out.display());
+    }
+    Ok(())
+}

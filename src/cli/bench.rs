@@ -1,0 +1,133 @@
+//! `gaitsim bench`: Single-threaded rollout speed of the full model.
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[arg(long)]
+    pub model: Option<String>,
+    #[arg(long, default_value_t = 10.0)]
+    pub duration: f64,
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Integrator override: semi_implicit_euler or rk4.
+    #[arg(long)]
+    pub integrator: Option<String>,
+    /// Timed repetitions; the median is reported.
+    #[arg(long, default_value_t = 5)]
+    pub repeats: usize,
+    /// Closed-loop mode: time rollouts of this scenario (controller, objective) instead.
+    #[arg(long, conflicts_with = "model")]
+    pub scenario: Option<String>,
+    /// Parameters for the closed-loop rollouts (default: the scenario's means).
+    #[arg(long, requires = "scenario")]
+    pub par: Option<String>,
+    /// Thread counts to time in closed-loop mode.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    pub threads: Vec<usize>,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    match a.scenario.clone() {
+        Some(path) => closed_loop(path, a),
+        None => open_loop(a),
+    }
+}
+
+fn closed_loop(path: String, a: Args) -> CmdResult {
+    let Args { par, threads, repeats, .. } = a;
+    // Closed-loop rollouts as the optimizer runs them: a batch of 16 identical
+    // rollouts per thread count; rollouts/s is what one generation sees.
+    use rayon::prelude::*;
+    let sc = scenario::load(&path)?;
+    let x = scenario_values(&sc, &par)?;
+    let one = rollout::rollout(&sc, &x, None);
+    outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
+        sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps);
+    for &t in &threads {
+        let t = t.max(1);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
+        let batch = 16 * t;
+        let mut walls = Vec::new();
+        for _ in 0..repeats.max(1) {
+            let t0 = Instant::now();
+            let n: u64 = pool.install(|| (0..batch).into_par_iter().map(|_| rollout::rollout(&sc, &x, None).integration_steps).sum());
+            walls.push((t0.elapsed().as_secs_f64(), n));
+        }
+        walls.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        let (wall, steps) = walls[walls.len() / 2];
+        outln!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
+            batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, one.duration * batch as f64 / wall / t as f64);
+    }
+    Ok(())
+}
+
+fn open_loop(a: Args) -> CmdResult {
+    let Args { model, duration, step, integrator, repeats, .. } = a;
+    let mut model = model_arg(&model)?;
+    if let Some(i) = integrator {
+        model.integrator = parse_integrator(&i)?;
+    }
+    let duration = positive_arg(duration, "--duration")?;
+    let step = positive_arg(step.unwrap_or(model.step), "--step")?;
+    let exc = Excitation::Demo;
+    let fresh = || {
+        let mut st = State::new(&model);
+        crate::simulate::place_on_ground(&model, &mut st);
+        st
+    };
+    let mut walls = Vec::new();
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let mut st = fresh();
+        let t0 = Instant::now();
+        let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval: duration }, None);
+        walls.push(t0.elapsed().as_secs_f64());
+        last = Some(s);
+    }
+    walls.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let wall = walls[walls.len() / 2];
+    let s = last.unwrap();
+    // Integration error: the same start and excitation at step/10, compared every 10 ms
+    // over the first second (before the open-loop model has fallen).
+    let window = duration.min(1.0);
+    let trace = |h: f64| -> Vec<(State, f64)> {
+        let mut st = fresh();
+        let mut out = Vec::new();
+        let n = (window / h).round() as usize;
+        let every = ((0.01 / h).round() as usize).max(1);
+        let mut exc_buf = vec![0.0; model.muscles.len()];
+        for k in 0..=n {
+            if k % every == 0 {
+                dynamics::evaluate(&model, &mut st, 0.0, false);
+                let g = st.grf[0].y + st.grf[1].y;
+                out.push((st.clone(), g));
+            }
+            if k == n { break; }
+            exc.eval(&model, st.time, &mut exc_buf);
+            st.excitation.copy_from_slice(&exc_buf);
+            dynamics::step(&model, &mut st, h);
+        }
+        out
+    };
+    let coarse = trace(step);
+    let fine = trace(step / 10.0);
+    let (mut ang, mut lin, mut grf) = (0.0f64, 0.0f64, 0.0f64);
+    for ((a, ga), (b, gb)) in coarse.iter().zip(fine.iter()) {
+        for (i, c) in model.coordinates.iter().enumerate() {
+            let d = (a.q[i] - b.q[i]).abs();
+            if c.rotational { ang = ang.max(d.to_degrees()) } else { lin = lin.max(d * 1000.0) }
+        }
+        grf = grf.max((ga - gb).abs() / (model.total_mass * -model.gravity.y) * 100.0);
+    }
+    outln!("model: {} ({} dof, {} muscles, {} contact spheres, {} ligaments)", model.name, model.ndof(),
+        model.muscles.len(), model.spheres.len(), model.ligaments.len());
+    outln!("integrator: {:?}, step: {} s", model.integrator, step);
+    outln!("simulated: {:.3} s in {} steps{} (median of {} runs)", s.simulated_time, s.steps,
+        if s.diverged { " (diverged)" } else { "" }, walls.len());
+    outln!("wall: {:.4} s, {:.3} us/step", wall, wall / s.steps.max(1) as f64 * 1e6);
+    outln!("error_vs_step/10 over first {window} s: max joint angle {ang:.3} deg, max pelvis translation {lin:.3} mm, max vertical GRF {grf:.2} %BW");
+    outln!("rollouts_per_second ({duration} s rollout, 1 thread): {:.2}", 1.0 / wall);
+    outln!("real_time_factor: {:.1}", s.simulated_time / wall);
+    Ok(())
+}

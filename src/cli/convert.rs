@@ -1,0 +1,22 @@
+//! `gaitsim convert`: Write a SCONE scenario (.scone) or OpenSim model (.osim) in our YAML formats.
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    pub file: String,
+    /// Output folder (created); the scenario, its model and its state and .par files go here.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Replace existing files.
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { file, out, force } = a;
+    for p in crate::convert::convert(&file, &out, force)? {
+        outln!("wrote {}", p.display());
+    }
+    Ok(())
+}

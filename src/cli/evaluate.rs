@@ -1,0 +1,49 @@
+//! `gaitsim evaluate`: One closed-loop rollout of a scenario (parameter means, or a .par file's best values).
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    pub scenario: String,
+    /// SCONE-format parameter file (name best mean std).
+    #[arg(long)]
+    pub par: Option<String>,
+    /// Output folder for trajectory.csv and summary.yaml.
+    #[arg(long, default_value = "evaluate")]
+    pub out: PathBuf,
+    /// Trajectory row interval in seconds (rounded to whole integration steps).
+    #[arg(long, default_value_t = 0.01)]
+    pub output_interval: f64,
+    /// Replace existing output files.
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { scenario, par, out, output_interval, force } = a;
+    let sc = scenario::load(&scenario)?;
+    let output_interval = positive_arg(output_interval, "--output-interval")?;
+    let x = scenario_values(&sc, &par)?;
+    let traj = out.join("trajectory.csv");
+    let summ = out.join("summary.yaml");
+    for f in [&traj, &summ] {
+        if f.exists() && !force {
+            return Err(InputError::new("command line", None, "--out", format!("{} exists; pass --force to replace it", f.display())).into());
+        }
+    }
+    if traj.exists() || summ.exists() {
+        eprintln!("replacing existing results in {}", out.display());
+    }
+    let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref())?;
+    match s.fall_time {
+        Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
+        None => outln!("walked the full {:.3} s", s.duration),
+    }
+    outln!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
+        wall, s.duration / wall.max(1e-9));
+    let t = &s.terms;
+    outln!("J {:.4} = cot {:.4} + {} x speed {:.4} + {} x injury {:.4} + {} x head {:.4}", t.total, t.cost_of_transport,
+        sc.objective.w_speed, t.speed, sc.objective.w_injury, t.ligament_injury, sc.objective.w_head, t.head_acceleration);
+    outln!("wrote {} and {}", traj.display(), summ.display());
+    Ok(())
+}

@@ -1,0 +1,65 @@
+//! `gaitsim geometry`: Muscle lengths and moment arms at given poses.
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[arg(long)]
+    pub model: Option<String>,
+    /// CSV with one row per pose and a column per coordinate (rad, m).
+    #[arg(long)]
+    pub poses: String,
+    #[arg(long)]
+    pub out: PathBuf,
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { model, poses, out, force } = a;
+    let model = model_arg(&model)?;
+    check_overwrite(&out, force)?;
+    let t = read_numeric_csv(&poses)?;
+    let mut idx = Vec::new();
+    for c in &t.columns {
+        let i = model.coordinate_index(c).ok_or_else(|| InputError::new(&poses, Some(1), c.clone(),
+            format!("`{c}` is not a coordinate of model {}", model.name)))?;
+        idx.push(i);
+    }
+    let mut header: Vec<String> = t.columns.clone();
+    for m in &model.muscles {
+        header.push(format!("{}.length", m.name));
+        for &j in &m.crossed {
+            header.push(format!("{}.moment_arm.{}", m.name, model.coordinates[j].name));
+        }
+    }
+    let mut text = header.join(",");
+    text.push('\n');
+    let mut st = State::new(&model);
+    for r in &t.rows {
+        st.q = model.default_q();
+        for (k, &i) in idx.iter().enumerate() {
+            st.q[i] = r[k];
+        }
+        dynamics::kinematics(&model, &mut st);
+        dynamics::muscle_geometry(&model, &mut st);
+        let mut first = true;
+        for v in r {
+            if !first { text.push(','); }
+            first = false;
+            push_num(&mut text, *v);
+        }
+        for (mi, m) in model.muscles.iter().enumerate() {
+            text.push(',');
+            push_num(&mut text, st.mtu_length[mi]);
+            for &j in &m.crossed {
+                text.push(',');
+                push_num(&mut text, -st.dl_dq[mi][j]);
+            }
+        }
+        text.push('\n');
+    }
+    write_atomic(&out, text.as_bytes())?;
+    eprintln!("wrote {} poses to {}", t.rows.len(), out.display());
+    Ok(())
+}

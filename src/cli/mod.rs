@@ -1,0 +1,163 @@
+//! Command-line interface. Every command returns a Result; main prints the error and
+//! exits non-zero, so bad input never panics.
+
+use crate::dynamics::{self, State};
+use crate::error::InputError;
+use crate::io::{push_num, read_numeric_csv, write_atomic};
+use crate::model::compile::{embedded_default_model, load_model};
+use crate::model::Model;
+use crate::io::par::{read_par, values_from_par};
+use crate::rollout;
+use crate::simulate::{Excitation, SimOptions};
+use crate::optim::protocol::{Progress, Settings};
+use crate::results::{evaluate_into, optimize_into, resolve_result, timestamp};
+use crate::scenario::{self, Scenario};
+use clap::{Parser, Subcommand};
+
+/// println! without the panic when stdout is closed early (`gaitsim ... | head -1`).
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(name = "gaitsim", version = crate::VERSION, about = "Predictive gait simulation: planar musculoskeletal model, reflex control, CMA-ES")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+mod simulate;
+mod geometry;
+mod bench;
+mod optimize;
+mod analyze;
+mod sweep;
+mod check;
+mod convert;
+mod evaluate;
+
+/// What every command returns; main prints the error and exits non-zero.
+pub type CmdResult = Result<(), Box<dyn std::error::Error>>;
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Open-loop forward simulation of a model under given excitations.
+    Simulate(simulate::Args),
+    /// Muscle lengths and moment arms at given poses.
+    Geometry(geometry::Args),
+    /// Single-threaded rollout speed of the full model.
+    Bench(bench::Args),
+    /// Optimize a scenario's free parameters with CMA-ES (sets of parallel runs).
+    Optimize(optimize::Args),
+    /// Gait analysis of a result against normative data (Schwartz et al. 2008).
+    Analyze(analyze::Args),
+    /// Run a sweep of optimizations (cases seeded from each other), then summarise them.
+    Sweep(sweep::Args),
+    /// Validate a scenario and the model it names; list its free parameters.
+    Check(check::Args),
+    /// Write a SCONE scenario (.scone) or OpenSim model (.osim) in our YAML formats.
+    Convert(convert::Args),
+    /// One closed-loop rollout of a scenario (parameter means, or a .par file's best values).
+    Evaluate(evaluate::Args),
+}
+
+pub(crate) fn model_arg(m: &Option<String>) -> Result<Model, InputError> {
+    match m {
+        Some(p) => load_model(p),
+        None => Ok(embedded_default_model()),
+    }
+}
+
+pub(crate) fn parse_integrator(s: &str) -> Result<crate::model::Integrator, InputError> {
+    match s {
+        "semi_implicit_euler" => Ok(crate::model::Integrator::SemiImplicitEuler),
+        "rk4" => Ok(crate::model::Integrator::Rk4),
+        _ => Err(InputError::new("command line", None, "--integrator", format!("unknown integrator `{s}` (semi_implicit_euler or rk4)"))),
+    }
+}
+
+pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
+    if !(v.is_finite() && v > 0.0) {
+        return Err(InputError::new("command line", None, name, format!("must be a positive number, got {v}")));
+    }
+    Ok(v)
+}
+
+pub(crate) fn check_overwrite(path: &std::path::Path, force: bool) -> Result<(), InputError> {
+    if path.exists() && !force {
+        return Err(InputError::new("command line", None, "--out",
+            format!("{} exists; pass --force to replace it", path.display())));
+    }
+    if path.exists() {
+        eprintln!("replacing existing {}", path.display());
+    }
+    Ok(())
+}
+
+/// Parameter vector of a scenario: declared means, or a .par file's best values.
+pub(crate) fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec<f64>, InputError> {
+    match par {
+        None => Ok(sc.params.means()),
+        Some(p) => {
+            let entries = read_par(p)?;
+            let (x, missing) = values_from_par(p, &entries, &sc.params)?;
+            eprintln!("{p}: {} of {} parameters set", sc.params.len() - missing.len(), sc.params.len());
+            if !missing.is_empty() {
+                eprintln!("note: not in {p}, declared mean used: {}", missing.join(", "));
+            }
+            Ok(x)
+        }
+    }
+}
+
+/// The starting distribution of an optimization seeded from the .par at `p`.
+pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<crate::io::par::Seed, InputError> {
+    let (seed, missing) = crate::io::par::read_seed(p, &sc.params, &st.seeding)?;
+    eprintln!("{p}: {} of {} parameters set (mean from the {} column, width from the {})", sc.params.len() - missing.len(), sc.params.len(),
+        st.seeding.mean.name(), if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" });
+    if !missing.is_empty() {
+        eprintln!("note: not in {p}, declared mean and std used: {}", missing.join(", "));
+    }
+    Ok(seed)
+}
+
+/// `--threads`, by default every core.
+pub(crate) fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
+    Ok(count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)))
+}
+
+pub(crate) fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> {
+    match v {
+        Some(0) => Err(InputError::new("command line", None, name, "must be at least 1")),
+        v => Ok(v),
+    }
+}
+
+pub(crate) fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {
+    if out.join("analysis.json").exists() || out.join("compare.json").exists() {
+        if !force {
+            return Err(InputError::new("command line", None, "--out", format!("{} already holds an analysis; pass --force to replace it", out.display())));
+        }
+        eprintln!("replacing the analysis in {}", out.display());
+    }
+    Ok(())
+}
+
+pub fn run(cli: Cli) -> CmdResult {
+    match cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Geometry(a) => geometry::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::Analyze(a) => analyze::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Check(a) => check::run(a),
+        Command::Convert(a) => convert::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
+    }
+}

@@ -1,0 +1,123 @@
+//! `gaitsim optimize`: Optimize a scenario's free parameters with CMA-ES (sets of parallel runs).
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
+    pub scenario: Option<String>,
+    /// Initial guess: a .par file (default: the scenario's init_file or means; for the
+    /// built-in scenario, the built-in scenarios/ong2019/init/healthy.par).
+    #[arg(long)]
+    pub init: Option<String>,
+    /// Initial width of a seeded run: `file` (the .par's std column, as SCONE) or
+    /// `scenario` (the declared std). Default: the scenario's optimizer.init_std, else file.
+    #[arg(long, value_parser = ["file", "scenario"])]
+    pub init_std: Option<String>,
+    /// Initial mean of a seeded run: the .par's `mean` column (as SCONE) or `best`.
+    #[arg(long, value_parser = ["mean", "best"])]
+    pub init_mean: Option<String>,
+    /// Parallel optimizations per set.
+    #[arg(long)]
+    pub runs: Option<usize>,
+    /// Generations per set.
+    #[arg(long)]
+    pub max_generations: Option<usize>,
+    /// Maximum number of sets.
+    #[arg(long)]
+    pub max_sets: Option<usize>,
+    #[arg(long)]
+    pub lambda: Option<usize>,
+    #[arg(long)]
+    pub mu: Option<usize>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Result folder (default: results/<scenario name>/<date-time>-s<seed>); must not exist.
+    #[arg(long, conflicts_with = "resume")]
+    pub out: Option<PathBuf>,
+    /// Continue the optimization in this result folder from its last checkpoint.
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+    /// No progress bar; a line every 10 generations.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } = a;
+    let embedded = scenario.is_none();
+    let sc = match &scenario {
+        Some(p) => scenario::load(p)?,
+        None => scenario::load_embedded()?,
+    };
+    let over = scenario::OptimizerSpec {
+        runs: count_arg(runs, "--runs")?,
+        max_generations: count_arg(max_generations, "--max-generations")?,
+        max_sets: count_arg(max_sets, "--max-sets")?,
+        lambda: count_arg(lambda, "--lambda")?,
+        mu: count_arg(mu, "--mu")?,
+        seed,
+        init_std: init_std.as_deref().and_then(crate::io::par::InitStd::parse),
+        init_mean: init_mean.as_deref().and_then(crate::io::par::InitMean::parse),
+        ..Default::default()
+    };
+    let threads = thread_count(threads)?;
+    let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| InputError::new("command line", None, "--mu", e))?;
+    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let (dir, progress) = match &resume {
+        Some(d) => {
+            let ck = d.join("checkpoint.txt");
+            let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
+                format!("no checkpoint to resume from: {e}")))?;
+            let p = Progress::from_text(&text, &names).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume", e))?;
+            if p.finished {
+                eprintln!("{}: this optimization already finished (set {}, best J {:.4})", d.display(), p.set, p.best_f);
+            } else {
+                eprintln!("resuming {} at set {} generation {} (best J {:.4})", d.display(), p.set, p.generation(), p.best_f);
+            }
+            (d.clone(), p)
+        }
+        None => {
+            let dir = out.clone().unwrap_or_else(|| PathBuf::from("results").join(&sc.name).join(format!("{}-s{}", timestamp(), st.seed)));
+            if dir.exists() && std::fs::read_dir(&dir).map(|mut r| r.next().is_some()).unwrap_or(true) {
+                return Err(InputError::new("command line", None, "--out", format!(
+                    "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
+            }
+            std::fs::create_dir_all(&dir)?;
+            let seed = match (&init, embedded) {
+                (Some(p), _) => scenario_seed(&sc, p, &st)?,
+                (None, true) => {
+                    let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
+                    crate::io::par::seed_from_text(scenario::EMBEDDED_INIT_PAR, text, &sc.params, &st.seeding)?.0
+                }
+                (None, false) => match &sc.optimizer.init_file {
+                    // the scenario's own initial guess (SCONE's init_file), relative to it
+                    Some(f) => scenario_seed(&sc, &scenario::rel(&sc.file, f).display().to_string(), &st)?,
+                    None => crate::io::par::Seed::declared(&sc.params),
+                },
+            };
+            if embedded {
+                for (k, v) in scenario::embedded_files() {
+                    write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
+                }
+            } else {
+                crate::optim::protocol::copy_inputs(&sc, &dir)?;
+            }
+            (dir, Progress::start(&sc, &st, &seed))
+        }
+    };
+    eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
+        sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
+    let outcome = optimize_into(&sc, &st, &dir, progress)?;
+    if let Some(b) = &outcome.best {
+        outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
+        outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
+    }
+    outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
+        outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
+    outln!("wrote {}", dir.join("best.par").display());
+    Ok(())
+}

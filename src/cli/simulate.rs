@@ -1,0 +1,86 @@
+//! `gaitsim simulate`: Open-loop forward simulation of a model under given excitations.
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Model file (default: the embedded models/ong2019.yaml).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Simulated time in seconds.
+    #[arg(long, default_value_t = 1.0)]
+    pub duration: f64,
+    /// Constant excitation for every muscle (default: a demo pattern).
+    #[arg(long, conflicts_with = "excitation_csv")]
+    pub excitation: Option<f64>,
+    /// CSV with a `time` column and one column per muscle.
+    #[arg(long)]
+    pub excitation_csv: Option<String>,
+    /// Initial state YAML (coordinates, speeds, activations by name).
+    #[arg(long)]
+    pub init: Option<String>,
+    /// Comma-separated coordinates held at their initial value.
+    #[arg(long, value_delimiter = ',')]
+    pub lock: Vec<String>,
+    /// Integration step (default: the model's).
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Output row interval in seconds.
+    #[arg(long, default_value_t = 0.001)]
+    pub output_interval: f64,
+    /// Output CSV.
+    #[arg(long, default_value = "run.csv")]
+    pub out: PathBuf,
+    /// Replace an existing output file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
+    let model = model_arg(&model)?;
+    let duration = positive_arg(duration, "--duration")?;
+    let step = positive_arg(step.unwrap_or(model.step), "--step")?;
+    let output_interval = positive_arg(output_interval, "--output-interval")?;
+    // Rows must fall on steps: use the largest step <= the requested one that divides
+    // the output interval (a 2 ms model step with 1 ms output runs at 1 ms).
+    let substeps = (output_interval / step - 1e-9).ceil().max(1.0);
+    let effective = output_interval / substeps;
+    if (effective - step).abs() > 1e-12 * step {
+        eprintln!("note: integration step {step} s reduced to {effective} s so rows fall every {output_interval} s");
+    }
+    let step = effective;
+    check_overwrite(&out, force)?;
+    let exc = match (excitation, excitation_csv) {
+        (Some(v), _) => {
+            if !(0.0..=1.0).contains(&v) {
+                return Err(InputError::new("command line", None, "--excitation", "must be within [0, 1]").into());
+            }
+            Excitation::Constant(v)
+        }
+        (None, Some(p)) => Excitation::from_csv(&model, &p)?,
+        (None, None) => Excitation::Demo,
+    };
+    let mut st = match &init {
+        Some(p) => crate::simulate::load_init(&model, p)?,
+        None => {
+            let mut st = State::new(&model);
+            crate::simulate::place_on_ground(&model, &mut st);
+            st
+        }
+    };
+    for name in &lock {
+        let i = model.coordinate_index(name).ok_or_else(|| InputError::new("command line", None, "--lock",
+            format!("unknown coordinate `{name}` in model {}", model.name)))?;
+        st.locked[i] = true;
+        st.u[i] = 0.0;
+    }
+    let mut table = crate::simulate::header(&model);
+    table.push('\n');
+    let t0 = Instant::now();
+    let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval }, Some(&mut table));
+    write_atomic(&out, table.as_bytes())?;
+    eprintln!("simulated {:.3} s in {} steps of {} s ({:.2} s wall){}; wrote {}", s.simulated_time, s.steps, step,
+        t0.elapsed().as_secs_f64(), if s.diverged { "; SIMULATION DIVERGED and was stopped" } else { "" }, out.display());
+    Ok(())
+}

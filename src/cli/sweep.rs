@@ -1,0 +1,37 @@
+//! `gaitsim sweep`: Run a sweep of optimizations (cases seeded from each other), then summarise them.
+
+use super::*;
+
+#[derive(clap::Args)]
+pub struct Args {
+    pub sweep: String,
+    /// Print the plan (order, seeds, which results exist) and stop.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// Only analyse the finished cases and write the summary (run nothing).
+    #[arg(long, conflicts_with = "dry_run")]
+    pub summarise_only: bool,
+    #[arg(long)]
+    pub threads: Option<usize>,
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+pub fn run(a: Args) -> CmdResult {
+    let Args { sweep, dry_run, summarise_only, threads, quiet } = a;
+    let sw = crate::sweep::load(&sweep)?;
+    outln!("sweep {} -> {} ({} cases, {} at a time)", sw.name, sw.out.display(), sw.cases.len(), sw.parallel);
+    for l in crate::sweep::plan(&sw) {
+        outln!("  {l}");
+    }
+    if dry_run {
+        return Ok(());
+    }
+    let threads = thread_count(threads)?;
+    if !summarise_only {
+        crate::sweep::run(&sw, threads, quiet)?;
+    }
+    let n = crate::sweep::summarise(&sw)?;
+    outln!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
+    Ok(())
+}
