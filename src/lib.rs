@@ -7,7 +7,7 @@
 pub mod contact;
 pub mod convert;
 pub mod control;
-pub mod dynamics;
+pub mod engine;
 pub mod error;
 pub mod import;
 pub mod io;

@@ -2,7 +2,7 @@
 //! during a rollout. J = w_cot J_cot + w_spd J_spd + w_inj J_inj + w_head J_head (+ effort).
 //! Constants and choices are in docs/objective.md.
 
-use crate::dynamics::{point_acceleration, State};
+use crate::engine::{point_acceleration, State};
 use crate::error::InputError;
 use crate::model::Model;
 use serde::Deserialize;

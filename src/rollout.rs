@@ -4,9 +4,10 @@
 
 use crate::contact::hunt_crossley;
 use crate::control::{self, ControllerState};
-use crate::dynamics::{self, center_of_mass, State};
+use crate::engine::{self, center_of_mass, State};
 use crate::io::push_num;
-use crate::model::{Integrator, Model};
+use crate::model::Model;
+use nalgebra::Vector2;
 use crate::scenario::{Scenario, StateVar};
 use crate::objective::{Measures, Terms};
 use crate::simulate;
@@ -23,9 +24,9 @@ pub fn moving_ground_force(model: &Model, st: &mut State) -> f64 {
 }
 
 fn ground_force(model: &Model, st: &mut State, with_velocity: bool) -> f64 {
-    dynamics::kinematics(model, st);
+    engine::kinematics(model, st);
     model.spheres.iter().map(|s| {
-        let Some((depth, p)) = dynamics::sphere_contact(model, st, s) else { return 0.0 };
+        let Some((depth, p)) = engine::sphere_contact(model, st, s) else { return 0.0 };
         let rate = if with_velocity { -st.seg[s.segment].point_velocity(&p).y } else { 0.0 };
         hunt_crossley(s.stiffness, s.material.dissipation, depth, rate).0
     }).sum()
@@ -77,14 +78,14 @@ pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
 fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: &mut State) -> ControllerState {
     let model: &Model = &sc.model;
     st.activation.iter_mut().for_each(|a| *a = INITIAL_EQUILIBRATION_ACTIVATION);
-    dynamics::equilibrate_fibers(model, st);
+    engine::equilibrate_fibers(model, st);
     let mut cs = ControllerState::new(model, &sc.controller, sc.simulation.step * sc.simulation.control_every as f64);
-    dynamics::evaluate(model, st, 0.0, false);
+    engine::forward(model, st);
     control::update(model, &sc.controller, cp, &mut cs, st);
     for (a, (u, m)) in st.activation.iter_mut().zip(st.excitation.iter().zip(&model.muscles)) {
         *a = u.clamp(m.params.minimum_activation, 1.0);
     }
-    dynamics::equilibrate_fibers(model, st);
+    engine::equilibrate_fibers(model, st);
     cs
 }
 
@@ -136,7 +137,7 @@ pub fn initial_state(sc: &Scenario, x: &[f64]) -> State {
     if let Some(load) = init.ground_load {
         if init.scone_init { set_ground_load_scone(model, &mut st, load) } else { set_ground_load(model, &mut st, load) }
     }
-    dynamics::equilibrate_fibers(model, &mut st);
+    engine::equilibrate_fibers(model, &mut st);
     st
 }
 
@@ -190,71 +191,106 @@ fn row(model: &Model, st: &State, cs: &ControllerState, out: &mut String) {
     out.push('\n');
 }
 
+/// One closed-loop rollout in progress: everything it needs is allocated in `new`, so
+/// `step` (the loop body every command and test runs) does not allocate.
+pub struct Rollout<'a> {
+    sc: &'a Scenario,
+    cp: control::ControllerParams,
+    pub st: State,
+    pub cs: ControllerState,
+    measures: Measures,
+    /// Index of the next integration step; the rollout ends after step `nsteps`.
+    k: u64,
+    nsteps: u64,
+    com0: Vector2<f64>,
+    fall_y: f64,
+    strikes_seen: u32,
+    /// (time, centre-of-mass x) at the last state reached.
+    end: (f64, f64),
+    out: RolloutSummary,
+}
+
+impl<'a> Rollout<'a> {
+    /// The initial state for `x` (SCONE's initialisation when the scenario asks for it).
+    pub fn new(sc: &'a Scenario, x: &[f64]) -> Rollout<'a> {
+        let model: &Model = &sc.model;
+        let sim = &sc.simulation;
+        let cp = sc.controller.params(x);
+        let mut st = initial_state(sc, x);
+        let cs = if sc.initial.scone_init { scone_initial_activations(sc, &cp, &mut st) } else {
+            ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64)
+        };
+        let com0 = center_of_mass(model, &st);
+        let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
+        measures.strikes.push((0.0, com0.x));
+        Rollout { sc, cp, st, cs, measures, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
+            strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() } }
+    }
+
+    /// One integration step: evaluate, control, record, check for a fall, measure, advance.
+    /// With `table`, a row is appended every `every` steps. Returns false once the rollout
+    /// has ended (fell, diverged or reached its duration).
+    pub fn step(&mut self, table: Option<(&mut String, u64)>) -> bool {
+        let (sc, model, sim) = (self.sc, &*self.sc.model, &self.sc.simulation);
+        let (st, cs, k) = (&mut self.st, &mut self.cs, self.k);
+        if k > self.nsteps || self.out.fell {
+            return false;
+        }
+        // One evaluation serves the sensors, the output row and (semi-implicit) the step.
+        engine::prepare(model, st, sim.step);
+        if k == 0 && sc.initial.scone_init {
+            control::update_from_history(model, &sc.controller, &self.cp, cs, st);
+        } else if k % sim.control_every == 0 {
+            control::update(model, &sc.controller, &self.cp, cs, st);
+        }
+        if let Some((t, every)) = table
+            && (k % every == 0 || k == self.nsteps) {
+                row(model, st, cs, t);
+            }
+        let com = center_of_mass(model, st);
+        if st.diverged || !com.y.is_finite() || com.y < self.fall_y {
+            self.out.fell = true;
+            self.out.diverged = st.diverged || !com.y.is_finite();
+            self.out.fall_time = Some(st.time);
+            return false;
+        }
+        self.out.distance = com.x - self.com0.x;
+        self.end = (st.time, com.x);
+        let strikes = cs.strikes[0] + cs.strikes[1];
+        if strikes != self.strikes_seen {
+            self.strikes_seen = strikes;
+            self.measures.strikes.push((st.time, com.x));
+        }
+        self.k += 1;
+        if k == self.nsteps {
+            return false;
+        }
+        self.measures.accumulate(model, &sc.objective, st, sim.step);
+        engine::advance(model, st, sim.step);
+        self.out.integration_steps += 1;
+        true
+    }
+
+    /// Duration, distance, steps and the objective terms of the rollout so far.
+    pub fn summary(self) -> RolloutSummary {
+        let (model, obj) = (&*self.sc.model, &self.sc.objective);
+        let mut out = self.out;
+        out.duration = self.st.time;
+        out.speed = if self.st.time > 0.0 { out.distance / self.st.time } else { 0.0 };
+        out.steps = self.cs.strikes[0] + self.cs.strikes[1];
+        out.terms = obj.terms(model, &self.measures, self.end, out.duration, self.sc.simulation.duration);
+        if out.diverged {
+            // a diverged state says nothing about effort: score it as a fall at once
+            out.terms.total = out.terms.total.max(obj.w_speed);
+        }
+        out
+    }
+}
+
 /// Run the scenario with parameters `x`. With `table`, a trajectory row is appended every
 /// `every` integration steps (rows are states at their time, forces included).
 pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) -> RolloutSummary {
-    let model: &Model = &sc.model;
-    let sim = &sc.simulation;
-    let cp = sc.controller.params(x);
-    let mut st = initial_state(sc, x);
-    let scone = sc.initial.scone_init;
-    let mut cs = if scone { scone_initial_activations(sc, &cp, &mut st) } else {
-        ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64)
-    };
-    let com0 = center_of_mass(model, &st);
-    let fall_y = sim.fall_height * com0.y;
-    let nsteps = (sim.duration / sim.step).round() as u64;
-    let mut out = RolloutSummary { initial_com_height: com0.y, ..Default::default() };
-    let semi = model.integrator == Integrator::SemiImplicitEuler;
-    let obj = &sc.objective;
-    let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
-    measures.strikes.push((0.0, com0.x));
-    let mut strikes_seen = 0;
-    let mut end = (0.0, com0.x);
-    for k in 0..=nsteps {
-        // One evaluation serves the sensors, the output row and (semi-implicit) the step.
-        dynamics::evaluate(model, &mut st, if semi { sim.step } else { 0.0 }, semi);
-        if k == 0 && scone {
-            control::update_from_history(model, &sc.controller, &cp, &mut cs, &mut st);
-        } else if k % sim.control_every == 0 {
-            control::update(model, &sc.controller, &cp, &mut cs, &mut st);
-        }
-        if let Some((t, every)) = table.as_mut()
-            && (k % *every == 0 || k == nsteps) {
-                row(model, &st, &cs, t);
-            }
-        let com = center_of_mass(model, &st);
-        if st.diverged || !com.y.is_finite() || com.y < fall_y {
-            out.fell = true;
-            out.diverged = st.diverged || !com.y.is_finite();
-            out.fall_time = Some(st.time);
-            break;
-        }
-        out.distance = com.x - com0.x;
-        end = (st.time, com.x);
-        let strikes = cs.strikes[0] + cs.strikes[1];
-        if strikes != strikes_seen {
-            strikes_seen = strikes;
-            measures.strikes.push((st.time, com.x));
-        }
-        if k == nsteps {
-            break;
-        }
-        measures.accumulate(model, obj, &st, sim.step);
-        if semi {
-            dynamics::advance_semi_implicit(model, &mut st, sim.step);
-        } else {
-            dynamics::step(model, &mut st, sim.step);
-        }
-        out.integration_steps += 1;
-    }
-    out.duration = st.time;
-    out.speed = if st.time > 0.0 { out.distance / st.time } else { 0.0 };
-    out.steps = cs.strikes[0] + cs.strikes[1];
-    out.terms = obj.terms(model, &measures, end, out.duration, sim.duration);
-    if out.diverged {
-        // a diverged state says nothing about effort: score it as a fall at once
-        out.terms.total = out.terms.total.max(obj.w_speed);
-    }
-    out
+    let mut r = Rollout::new(sc, x);
+    while r.step(table.as_mut().map(|(t, e)| (&mut **t, *e))) {}
+    r.summary()
 }

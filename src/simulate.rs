@@ -1,9 +1,9 @@
 //! Open-loop forward simulation: initial state, excitation sources, output table.
 
-use crate::dynamics::{self, center_of_mass, State};
+use crate::engine::{self, center_of_mass, State};
 use crate::error::InputError;
 use crate::io::{push_num, read_numeric_csv};
-use crate::model::{Integrator, Model};
+use crate::model::Model;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::collections::HashMap;
@@ -130,7 +130,7 @@ pub fn load_init_str(model: &Model, path: &str, text: &str) -> Result<State, Inp
         }
         st.activation[i] = v.max(model.muscles[i].params.minimum_activation);
     }
-    dynamics::equilibrate_fibers(model, &mut st);
+    engine::equilibrate_fibers(model, &mut st);
     Ok(st)
 }
 
@@ -153,7 +153,7 @@ fn load_init_sto(model: &Model, path: &str, text: &str) -> Result<State, InputEr
             return Err(InputError::new(path, Some(*line), name.as_str(), format!("`{name}` is not a coordinate, speed or activation of model {}", model.name)));
         }
     }
-    dynamics::equilibrate_fibers(model, &mut st);
+    engine::equilibrate_fibers(model, &mut st);
     Ok(st)
 }
 
@@ -163,12 +163,12 @@ pub fn place_on_ground(model: &Model, st: &mut State) {
     if model.spheres.is_empty() {
         return;
     }
-    dynamics::kinematics(model, st);
+    engine::kinematics(model, st);
     let lowest = model.spheres.iter()
         .map(|s| st.seg[s.segment].point(&s.pos).y - s.radius)
         .fold(f64::INFINITY, f64::min);
     st.q[ty] -= lowest - model.ground_height;
-    dynamics::equilibrate_fibers(model, st);
+    engine::equilibrate_fibers(model, st);
 }
 
 pub struct SimOptions {
@@ -250,24 +250,19 @@ pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, m
         st.excitation.copy_from_slice(&exc_buf);
         if k == nsteps {
             // Final row: evaluate forces at the final state without stepping.
-            dynamics::evaluate(model, st, 0.0, false);
+            engine::forward(model, st);
             if let Some(t) = table.as_deref_mut()
                 && k % every == 0 { row(model, st, t); }
             break;
         }
-        let record = table.is_some() && k % every == 0;
-        if record && model.integrator == Integrator::SemiImplicitEuler {
+        if table.is_some() && k % every == 0 {
             // The step's own evaluation describes the state at this row's time: record it,
             // then advance, so output costs no second evaluation.
-            dynamics::evaluate(model, st, opts.step, true);
+            engine::prepare(model, st, opts.step);
             if let Some(t) = table.as_deref_mut() { row(model, st, t); }
-            dynamics::advance_semi_implicit(model, st, opts.step);
+            engine::advance(model, st, opts.step);
         } else {
-            if record {
-                dynamics::evaluate(model, st, 0.0, false);
-                if let Some(t) = table.as_deref_mut() { row(model, st, t); }
-            }
-            dynamics::step(model, st, opts.step);
+            engine::step(model, st, opts.step);
         }
         steps += 1;
         if st.diverged {

@@ -4,7 +4,7 @@
 mod common;
 
 use gaitsim::control::{self, next_states, ControllerState, GaitController, GaitState, Thresholds};
-use gaitsim::dynamics::State;
+use gaitsim::engine::State;
 use gaitsim::param::ParamSet;
 
 use GaitState::*;
@@ -183,8 +183,8 @@ fn leg_length_follows_scone() {
     let st = State::new(&model);
     let femur = model.body_index("femur_r").unwrap();
     let calcn = model.body_index("calcn_r").unwrap();
-    let direct = (gaitsim::dynamics::body_point(&model, &st, calcn, nalgebra::Vector2::zeros())
-        - gaitsim::dynamics::body_point(&model, &st, femur, nalgebra::Vector2::zeros())).norm();
+    let direct = (gaitsim::engine::body_point(&model, &st, calcn, nalgebra::Vector2::zeros())
+        - gaitsim::engine::body_point(&model, &st, femur, nalgebra::Vector2::zeros())).norm();
     let knee = (0.0040f64.powi(2) + 0.3960f64.powi(2)).sqrt();
     let expected = knee + 0.43 + (0.04877f64.powi(2) + 0.04195f64.powi(2)).sqrt();
     for leg in &c.legs {

@@ -3,13 +3,13 @@
 
 mod common;
 use common::*;
-use gaitsim::dynamics::{self, mechanical_energy, State};
+use gaitsim::engine::{self, mechanical_energy, State};
 use gaitsim::model::{Integrator, Model};
 
 fn run(model: &Model, st: &mut State, duration: f64, dt: f64) {
     let n = (duration / dt).round() as usize;
     for _ in 0..n {
-        dynamics::step(model, st, dt);
+        engine::step(model, st, dt);
         assert!(!st.diverged, "diverged at t = {}", st.time);
     }
 }
@@ -50,7 +50,7 @@ fn small_pendulum_period_matches_analytic() {
     let mut prev = st.q[0];
     let mut crossing = None;
     while st.time < period {
-        dynamics::step(&m, &mut st, dt);
+        engine::step(&m, &mut st, dt);
         if prev > 0.0 && st.q[0] <= 0.0 {
             let frac = prev / (prev - st.q[0]);
             crossing = Some(st.time - dt + frac * dt);
@@ -96,7 +96,7 @@ fn pendulum_chain_conserves_energy_with_semi_implicit_euler_bounded() {
         let (k0, p0) = mechanical_energy(&m, &mut st);
         let mut worst: f64 = 0.0;
         for _ in 0..(3.0 / dt) as usize {
-            dynamics::step(&m, &mut st, dt);
+            engine::step(&m, &mut st, dt);
             let (k, p) = mechanical_energy(&m, &mut st);
             worst = worst.max(((k + p) - (k0 + p0)).abs());
         }
@@ -114,7 +114,7 @@ fn final_state(m: &Model, dt: f64, t: f64) -> gaitsim::model::VecN {
     st.q[2] = 0.3;
     let n = (t / dt).round() as usize;
     for _ in 0..n {
-        dynamics::step(m, &mut st, dt);
+        engine::step(m, &mut st, dt);
     }
     st.q
 }
@@ -151,7 +151,7 @@ fn left_and_right_stay_identical_from_symmetric_start() {
     let dt = m.step;
     let mut moved = 0.0f64;
     for _ in 0..500 {
-        dynamics::step(&m, &mut st, dt);
+        engine::step(&m, &mut st, dt);
         for c in ["hip_flexion", "knee_angle", "ankle_angle"] {
             let r = st.q[m.coordinate_index(&format!("{c}_r")).unwrap()];
             let l = st.q[m.coordinate_index(&format!("{c}_l")).unwrap()];
@@ -190,7 +190,7 @@ fn standing_model_carries_its_weight_on_the_feet() {
         st.locked[m.coordinate_index(name).unwrap()] = true;
     }
     run(&m, &mut st, 2.0, m.step);
-    dynamics::evaluate(&m, &mut st, 0.0, false);
+    engine::forward(&m, &mut st);
     let weight = m.total_mass * -m.gravity.y;
     let total = st.grf[0].y + st.grf[1].y;
     assert!((total - weight).abs() / weight < 1e-3, "GRF {total} vs weight {weight}");

@@ -2,7 +2,7 @@
 
 mod common;
 use common::model;
-use gaitsim::dynamics::{kinematics, muscle_geometry, State};
+use gaitsim::engine::{kinematics, muscle_geometry, State};
 
 fn check_model(name: &str) {
     let m = model(name);

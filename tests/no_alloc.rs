@@ -1,6 +1,6 @@
 //! The step loop must not allocate: count heap allocations with a wrapping allocator.
 
-use gaitsim::dynamics::{step, State};
+use gaitsim::engine::{step, State};
 use gaitsim::model::compile::load_model;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -60,24 +60,23 @@ fn stepping_does_not_allocate() {
 
 #[test]
 fn closed_loop_steps_do_not_allocate() {
-    let sc = gaitsim::scenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
-    let m = &sc.model;
-    let x = sc.params.means();
-    let p = sc.controller.params(&x);
-    let mut cs = gaitsim::control::ControllerState::new(m, &sc.controller, sc.simulation.step);
-    let mut st = gaitsim::rollout::initial_state(&sc, &x);
-    let h = sc.simulation.step;
-    let run = |n: usize, st: &mut State, cs: &mut gaitsim::control::ControllerState| {
-        for _ in 0..n {
-            gaitsim::dynamics::evaluate(m, st, h, true);
-            gaitsim::control::update(m, &sc.controller, &p, cs, st);
-            gaitsim::dynamics::advance_semi_implicit(m, st, h);
-        }
-    };
-    run(10, &mut st, &mut cs);
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    run(300, &mut st, &mut cs);
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
-    assert_eq!(after - before, 0, "{} allocations in 300 closed-loop steps", after - before);
-    assert!(cs.leg_state.iter().all(|s| s.is_some()));
+    // the rollout loop itself (rollout::Rollout::step, which evaluate, optimize and bench run),
+    // with and without trajectory rows, from SCONE's initialisation and from ours
+    for (file, rows) in [("ong2019/healthy_self_selected.yaml", false), ("ong2019/healthy_self_selected.yaml", true), ("scone/h0918_rs2.yaml", false)] {
+        let sc = gaitsim::scenario::load(&format!("{}/scenarios/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        let x = sc.params.means();
+        let mut r = gaitsim::rollout::Rollout::new(&sc, &x);
+        let mut table = String::with_capacity(1 << 22);
+        let mut run = |n: usize, r: &mut gaitsim::rollout::Rollout| {
+            for _ in 0..n {
+                assert!(r.step(if rows { Some((&mut table, 10)) } else { None }), "{file}: the rollout ended early");
+            }
+        };
+        run(10, &mut r);
+        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        run(300, &mut r);
+        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        assert_eq!(after - before, 0, "{file}: {} allocations in 300 closed-loop steps", after - before);
+        assert!(r.cs.leg_state.iter().all(|s| s.is_some()));
+    }
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use gaitsim::dynamics::{evaluate, point_acceleration, State};
+use gaitsim::engine::{forward, point_acceleration, State};
 use gaitsim::objective::{out_of_range, recruited_slow_fraction, speed_term, umberger_power};
 
 const MASS: f64 = 0.5; // kg
@@ -98,7 +98,7 @@ fn head_acceleration_matches_kinematics() {
     let model = common::passive_skeleton();
     let mut st = State::new(&model);
     st.q[model.coordinate_index("pelvis_ty").unwrap()] = 3.0;
-    evaluate(&model, &mut st, 0.0, false);
+    forward(&model, &mut st);
     let torso = model.segments.iter().position(|s| s.name == "pelvis").unwrap();
     let a = point_acceleration(&model, &st, torso, &nalgebra::Vector2::new(0.0, 0.6));
     assert!((a - model.gravity).norm() < 1e-9, "{a:?}");
@@ -112,17 +112,17 @@ fn head_acceleration_matches_kinematics() {
     }
     let tip = nalgebra::Vector2::new(0.1, -0.5);
     let vel = |st: &mut State| {
-        gaitsim::dynamics::kinematics(&chain, st);
+        gaitsim::engine::kinematics(&chain, st);
         let k = &st.seg[2];
         k.point_velocity(&k.point(&tip))
     };
-    evaluate(&chain, &mut st, 0.0, false);
+    forward(&chain, &mut st);
     let a = point_acceleration(&chain, &st, 2, &tip);
     let h = 1e-5;
     let mut fwd = st.clone();
-    gaitsim::dynamics::step_rk4(&chain, &mut fwd, h);
+    gaitsim::engine::step_rk4(&chain, &mut fwd, h);
     let mut back = st.clone();
-    gaitsim::dynamics::step_rk4(&chain, &mut back, -h);
+    gaitsim::engine::step_rk4(&chain, &mut back, -h);
     let fd = (vel(&mut fwd) - vel(&mut back)) / (2.0 * h);
     assert!((a - fd).norm() < 1e-5 * (1.0 + a.norm()), "{a:?} vs {fd:?}");
 }

@@ -3,7 +3,7 @@
 //! and the SCONE scenario against its published parameter names.
 
 use gaitsim::contact::{friction_force, hunt_crossley};
-use gaitsim::dynamics::{equilibrate_fibers, kinematics, ligament_torque, muscle_geometry, State};
+use gaitsim::engine::{equilibrate_fibers, kinematics, ligament_torque, muscle_geometry, State};
 use gaitsim::model::compile::{compile_model_any, load_model};
 use gaitsim::model::Model;
 use std::collections::HashMap;

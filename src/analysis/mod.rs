@@ -246,12 +246,12 @@ pub struct Analysis {
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
 /// the default standing pose (the model's default pose, lowered onto the ground).
 pub fn leg_length(model: &Model) -> f64 {
-    let mut st = crate::dynamics::State::new(model);
+    let mut st = crate::engine::State::new(model);
     crate::simulate::place_on_ground(model, &mut st);
-    crate::dynamics::kinematics(model, &mut st);
+    crate::engine::kinematics(model, &mut st);
     let femur = model.body_index("femur_r").or_else(|| model.bodies.iter().position(|b| b.name.starts_with("femur")));
     match femur {
-        Some(b) => crate::dynamics::body_point(model, &st, b, nalgebra::Vector2::zeros()).y - model.ground_height,
+        Some(b) => crate::engine::body_point(model, &st, b, nalgebra::Vector2::zeros()).y - model.ground_height,
         None => f64::NAN,
     }
 }

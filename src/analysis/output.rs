@@ -3,7 +3,7 @@
 
 use super::plot::{figure, Panel, Series};
 use super::{curve_unit, Analysis, Trajectory, CURVE_NAMES};
-use crate::dynamics::{body_point, kinematics, State};
+use crate::engine::{body_point, kinematics, State};
 use crate::io::write_atomic;
 use crate::model::Model;
 use nalgebra::Vector2;

@@ -99,14 +99,14 @@ fn open_loop(a: Args) -> CmdResult {
         let mut exc_buf = vec![0.0; model.muscles.len()];
         for k in 0..=n {
             if k % every == 0 {
-                dynamics::evaluate(&model, &mut st, 0.0, false);
+                engine::forward(&model, &mut st);
                 let g = st.grf[0].y + st.grf[1].y;
                 out.push((st.clone(), g));
             }
             if k == n { break; }
             exc.eval(&model, st.time, &mut exc_buf);
             st.excitation.copy_from_slice(&exc_buf);
-            dynamics::step(&model, &mut st, h);
+            engine::step(&model, &mut st, h);
         }
         out
     };

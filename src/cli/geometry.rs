@@ -41,8 +41,8 @@ pub fn run(a: Args) -> CmdResult {
         for (k, &i) in idx.iter().enumerate() {
             st.q[i] = r[k];
         }
-        dynamics::kinematics(&model, &mut st);
-        dynamics::muscle_geometry(&model, &mut st);
+        engine::kinematics(&model, &mut st);
+        engine::muscle_geometry(&model, &mut st);
         let mut first = true;
         for v in r {
             if !first { text.push(','); }

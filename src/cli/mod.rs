@@ -1,7 +1,7 @@
 //! Command-line interface. Every command returns a Result; main prints the error and
 //! exits non-zero, so bad input never panics.
 
-use crate::dynamics::{self, State};
+use crate::engine::{self, State};
 use crate::error::InputError;
 use crate::io::{push_num, read_numeric_csv, write_atomic};
 use crate::model::compile::{embedded_default_model, load_model};

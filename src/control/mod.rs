@@ -12,7 +12,7 @@
 
 pub mod format;
 
-use crate::dynamics::{body_point, State};
+use crate::engine::{body_point, State};
 use crate::error::InputError;
 use crate::model::Model;
 use crate::param::{parse_decl, ParamRef, ParamSet, ParamValue};
@@ -188,7 +188,7 @@ fn grandchild(model: &Model, b: usize) -> Option<usize> {
 /// Leg length after SCONE's Leg::MeasureLength, at the default pose.
 fn leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
     let mut st = State::new(model);
-    crate::dynamics::kinematics(model, &mut st);
+    crate::engine::kinematics(model, &mut st);
     let origin = |b: usize| body_point(model, &st, b, Vector2::zeros());
     let mut d = 0.0;
     let mut b = foot;

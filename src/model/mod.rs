@@ -1,6 +1,6 @@
 //! The compiled, immutable model (MuJoCo's `mjModel`): indices instead of names, splines
 //! precomputed, welded bodies merged into rigid segments. Shared read-only across threads
-//! (`Arc<Model>`); everything that changes during a rollout lives in [`crate::dynamics::State`].
+//! (`Arc<Model>`); everything that changes during a rollout lives in [`crate::engine::State`].
 
 pub mod compile;
 pub mod format;

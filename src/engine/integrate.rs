@@ -1,0 +1,140 @@
+//! The one integrator dispatch: which evaluation a step needs (`prepare`), the update
+//! (`advance`), and both (`step`); semi-implicit Euler (linearly implicit contact and
+//! ligaments, implicit activation, exponential-Euler stiff fibers) and classic RK4, each
+//! followed by the finiteness check that turns a diverged state into a fall.
+
+use super::*;
+
+pub(crate) fn check_finite(model: &Model, st: &mut State) {
+    let n = model.ndof();
+    let bad = (0..n).any(|i| !st.q[i].is_finite() || !st.u[i].is_finite() || st.u[i].abs() > 1e4)
+        || st.fiber_length.iter().any(|l| !l.is_finite())
+        || st.activation.iter().any(|a| !a.is_finite());
+    if bad {
+        st.diverged = true;
+    }
+}
+
+/// Advance one step of `dt` with the model's integrator.
+pub fn step(model: &Model, st: &mut State, dt: f64) {
+    match model.integrator {
+        Integrator::SemiImplicitEuler => step_semi_implicit(model, st, dt),
+        Integrator::Rk4 => {
+            step_rk4(model, st, dt);
+            check_finite(model, st);
+        }
+    }
+}
+
+/// Semi-implicit Euler: u from linearly implicit forces, q from the new u, activation by
+/// implicit Euler, fibers by exponential Euler on their linearisation (stable for stiff
+/// Thelen fibers at low activation). First order; see docs/engine.md for the step-size study.
+pub(crate) fn step_semi_implicit(model: &Model, st: &mut State, dt: f64) {
+    evaluate(model, st, dt, true);
+    advance_semi_implicit(model, st, dt);
+}
+
+/// The update half of `step_semi_implicit`, using the evaluation already in `st`
+/// (`evaluate(model, st, dt, true)`), so output can be read from that same evaluation.
+pub(crate) fn advance_semi_implicit(model: &Model, st: &mut State, dt: f64) {
+    st.u += st.udot * dt;
+    st.q += st.u * dt;
+    for (mi, m) in model.muscles.iter().enumerate() {
+        let a = st.activation[mi];
+        st.activation[mi] = muscle::step_activation(&m.params, st.excitation[mi], a, dt);
+        if !model.rigid_tendon {
+            // Forward Euler while the fiber is soft (most accurate here, see docs/engine.md);
+            // exponential Euler on the linearised ODE l' = v + s (l - l_n) once s dt is large,
+            // which relaxes stiff low-activation Thelen fibers to equilibrium without overshoot.
+            let v = st.fiber[mi].fiber_velocity;
+            let z = dt * st.fiber_slope[mi].min(0.0);
+            let phi1 = if z > -STIFF_FIBER { 1.0 } else { z.exp_m1() / z };
+            let l = st.fiber_length[mi] + dt * v * phi1;
+            st.fiber_length[mi] = l.max(muscle::min_fiber_length(m));
+        }
+    }
+    st.time += dt;
+    check_finite(model, st);
+}
+
+/// |s dt| above which a fiber counts as stiff and gets the exponential update.
+pub(crate) const STIFF_FIBER: f64 = 1.5;
+
+pub(crate) fn activation_rate(m: &Muscle, u: f64, a: f64) -> f64 {
+    let u = u.clamp(m.params.minimum_activation, 1.0);
+    (u - a) / muscle::activation_time_constant(&m.params, u, a)
+}
+
+/// Classic RK4 on (q, u, activation, fiber length); explicit, for reference solutions.
+pub fn step_rk4(model: &Model, st: &mut State, dt: f64) {
+    let nm = model.muscles.len();
+    st.rk_q = st.q;
+    st.rk_u = st.u;
+    st.rk_a.copy_from_slice(&st.activation);
+    st.rk_l.copy_from_slice(&st.fiber_length);
+    st.rk_acc_q = VecN::zeros();
+    st.rk_acc_u = VecN::zeros();
+    for i in 0..nm {
+        st.rk_acc_a[i] = 0.0;
+        st.rk_acc_l[i] = 0.0;
+    }
+    let weights = [1.0, 2.0, 2.0, 1.0];
+    let offsets = [0.5, 0.5, 1.0];
+    for stage in 0..4 {
+        evaluate(model, st, 0.0, false);
+        let w = weights[stage] / 6.0;
+        let qdot = st.u;
+        let udot = st.udot;
+        st.rk_acc_q += qdot * w;
+        st.rk_acc_u += udot * w;
+        for (i, m) in model.muscles.iter().enumerate() {
+            let adot = activation_rate(m, st.excitation[i], st.activation[i]);
+            let ldot = if model.rigid_tendon { 0.0 } else { st.fiber[i].fiber_velocity };
+            st.rk_acc_a[i] += adot * w;
+            st.rk_acc_l[i] += ldot * w;
+            if stage < 3 {
+                st.activation[i] = st.rk_a[i] + offsets[stage] * dt * adot;
+                st.fiber_length[i] = st.rk_l[i] + offsets[stage] * dt * ldot;
+            }
+        }
+        if stage < 3 {
+            st.q = st.rk_q + qdot * (offsets[stage] * dt);
+            st.u = st.rk_u + udot * (offsets[stage] * dt);
+        }
+    }
+    st.q = st.rk_q + st.rk_acc_q * dt;
+    st.u = st.rk_u + st.rk_acc_u * dt;
+    for (i, m) in model.muscles.iter().enumerate() {
+        st.activation[i] = (st.rk_a[i] + st.rk_acc_a[i] * dt).clamp(m.params.minimum_activation, 1.0);
+        st.fiber_length[i] = (st.rk_l[i] + st.rk_acc_l[i] * dt).max(muscle::min_fiber_length(m));
+    }
+    for i in 0..MAX_DOF {
+        if st.locked[i] {
+            st.q[i] = st.rk_q[i];
+            st.u[i] = 0.0;
+        }
+    }
+    st.time += dt;
+}
+
+/// Evaluate the state as the model's integrator needs it before `advance`: semi-implicit
+/// Euler with its linearly implicit forces and fiber slopes over `dt`; RK4 explicitly (for
+/// readouts; its stages evaluate again). Sensors and output rows read this evaluation.
+pub fn prepare(model: &Model, st: &mut State, dt: f64) {
+    match model.integrator {
+        Integrator::SemiImplicitEuler => evaluate(model, st, dt, true),
+        Integrator::Rk4 => evaluate(model, st, 0.0, false),
+    }
+}
+
+/// Complete the step of `dt` from the evaluation `prepare` left in `st`; `prepare` then
+/// `advance` is exactly `step`.
+pub fn advance(model: &Model, st: &mut State, dt: f64) {
+    match model.integrator {
+        Integrator::SemiImplicitEuler => advance_semi_implicit(model, st, dt),
+        Integrator::Rk4 => {
+            step_rk4(model, st, dt);
+            check_finite(model, st);
+        }
+    }
+}

@@ -1,0 +1,217 @@
+//! Reduced-coordinate planar multibody dynamics (after MuJoCo's engine_forward): stages
+//! that are functions of `(&Model, &mut State)` in their own files, `evaluate` running them
+//! in order, and one integrator dispatch (`integrate`).
+//!
+//! Pipeline per evaluation (each a plain function over `Model` and `State`):
+//! kinematics -> muscle paths and moment arms -> fiber equilibrium (tendon forces) ->
+//! contact -> ligaments -> mass matrix and bias -> solve. Controllers set
+//! `State::excitation` before each step. Nothing in here allocates.
+//!
+//! Equations: M(q) u' = Q_muscle + Q_contact + Q_ligament + Q_gravity - C(q, u) with
+//! M = sum_s [ m_s Jc_s^T Jc_s + I_s Jt_s^T Jt_s ] built from analytic segment Jacobians.
+
+use crate::contact::{friction_force, hunt_crossley};
+use crate::model::*;
+use crate::muscle::{self, FiberEval};
+use nalgebra::{Matrix2, Vector2};
+
+mod acceleration;
+mod actuation;
+pub mod integrate;
+mod passive;
+mod position;
+
+pub use acceleration::mass_matrix;
+pub use actuation::equilibrate_fibers;
+pub use integrate::{advance, prepare, step, step_rk4};
+pub use passive::{ligament_torque, sphere_contact};
+pub use position::{kinematics, muscle_geometry};
+pub(crate) use actuation::muscle_forces;
+pub(crate) use passive::{contact_forces, ligament_forces};
+
+#[derive(Debug, Clone, Default)]
+pub struct SegmentKin {
+    pub origin: Vector2<f64>,
+    pub angle: f64,
+    pub rot: Matrix2<f64>,
+    pub jx: VecN,
+    pub jy: VecN,
+    pub jt: VecN,
+    pub vel: Vector2<f64>,
+    pub omega: f64,
+    /// Origin acceleration when all generalized accelerations are zero.
+    pub bias: Vector2<f64>,
+}
+
+impl SegmentKin {
+    /// World position of a point given in the segment frame.
+    #[inline]
+    pub fn point(&self, local: &Vector2<f64>) -> Vector2<f64> {
+        self.origin + self.rot * local
+    }
+    /// World velocity of a material point at world position `p`.
+    #[inline]
+    pub fn point_velocity(&self, p: &Vector2<f64>) -> Vector2<f64> {
+        let r = p - self.origin;
+        self.vel + self.omega * Vector2::new(-r.y, r.x)
+    }
+    /// Column `j` of the Jacobian of a material point at world position `p`.
+    #[inline]
+    pub fn point_jacobian(&self, p: &Vector2<f64>, j: usize) -> Vector2<f64> {
+        let r = p - self.origin;
+        Vector2::new(self.jx[j] - self.jt[j] * r.y, self.jy[j] + self.jt[j] * r.x)
+    }
+}
+
+/// Per-rollout state and preallocated workspace (MuJoCo's `mjData`).
+#[derive(Debug, Clone)]
+pub struct State {
+    pub time: f64,
+    pub q: VecN,
+    pub u: VecN,
+    pub activation: Vec<f64>,
+    pub fiber_length: Vec<f64>,
+    /// Set by the controller before each step, clamped to [minimum_activation, 1].
+    pub excitation: Vec<f64>,
+    pub locked: [bool; MAX_DOF],
+    pub diverged: bool,
+    // --- outputs of the last evaluation ---
+    pub seg: Vec<SegmentKin>,
+    pub mtu_length: Vec<f64>,
+    pub mtu_speed: Vec<f64>,
+    /// d(mtu length)/dq; the moment arm is its negative.
+    pub dl_dq: Vec<VecN>,
+    pub fiber: Vec<FiberEval>,
+    fiber_slope: Vec<f64>,
+    /// Ground reaction per side: [right, left].
+    pub grf: [Vector2<f64>; 2],
+    pub sphere_force: Vec<Vector2<f64>>,
+    pub ligament_torque: VecN,
+    pub muscle_torque: VecN,
+    pub udot: VecN,
+    rhs: VecN,
+    // --- RK4 scratch ---
+    rk_q: VecN,
+    rk_u: VecN,
+    rk_a: Vec<f64>,
+    rk_l: Vec<f64>,
+    rk_acc_q: VecN,
+    rk_acc_u: VecN,
+    rk_acc_a: Vec<f64>,
+    rk_acc_l: Vec<f64>,
+}
+
+impl State {
+    /// Default coordinates, zero speeds, minimum activations and equilibrium fibers.
+    pub fn new(model: &Model) -> State {
+        let nm = model.muscles.len();
+        let mut st = State {
+            time: 0.0,
+            q: model.default_q(),
+            u: VecN::zeros(),
+            activation: model.muscles.iter().map(|m| m.params.minimum_activation).collect(),
+            fiber_length: model.muscles.iter().map(|m| m.optimal_fiber_length).collect(),
+            excitation: model.muscles.iter().map(|m| m.params.minimum_activation).collect(),
+            locked: [false; MAX_DOF],
+            diverged: false,
+            seg: vec![SegmentKin::default(); model.segments.len()],
+            mtu_length: vec![0.0; nm],
+            mtu_speed: vec![0.0; nm],
+            dl_dq: vec![VecN::zeros(); nm],
+            fiber: vec![FiberEval::default(); nm],
+            fiber_slope: vec![0.0; nm],
+            grf: [Vector2::zeros(); 2],
+            sphere_force: vec![Vector2::zeros(); model.spheres.len()],
+            ligament_torque: VecN::zeros(),
+            muscle_torque: VecN::zeros(),
+            udot: VecN::zeros(),
+            rhs: VecN::zeros(),
+            rk_q: VecN::zeros(),
+            rk_u: VecN::zeros(),
+            rk_a: vec![0.0; nm],
+            rk_l: vec![0.0; nm],
+            rk_acc_q: VecN::zeros(),
+            rk_acc_u: VecN::zeros(),
+            rk_acc_a: vec![0.0; nm],
+            rk_acc_l: vec![0.0; nm],
+        };
+        equilibrate_fibers(model, &mut st);
+        st
+    }
+}
+
+#[inline]
+pub(crate) fn rot(a: f64) -> Matrix2<f64> {
+    let (s, c) = a.sin_cos();
+    Matrix2::new(c, -s, s, c)
+}
+
+#[inline]
+pub(crate) fn perp(v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(-v.y, v.x)
+}
+
+/// All stages in order, then the accelerations. `h` > 0 (requested by the semi-implicit
+/// integrator) makes the contact and ligament forces linearly implicit over a step of that
+/// size ((M - h D - h^2 K) u' = f + h K u); h = 0 gives the explicit accelerations.
+/// `fiber_slope` also estimates each fiber's d(velocity)/d(length) for the stiff-fiber update.
+pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64, fiber_slope: bool) {
+    kinematics(model, st);
+    muscle_geometry(model, st);
+    muscle_forces(model, st, fiber_slope);
+    st.rhs = VecN::zeros();
+    let mut a = mass_matrix(model, st);
+    contact_forces(model, st, &mut a, h);
+    ligament_forces(model, st, &mut a, h);
+    st.rhs += st.muscle_torque + st.ligament_torque;
+    acceleration::solve(model, st, &mut a);
+}
+
+/// Forces and explicit accelerations at the current state, for reading them out (sensors,
+/// output rows, analyses); stepping goes through `integrate`.
+pub fn forward(model: &Model, st: &mut State) {
+    evaluate(model, st, 0.0, false);
+}
+
+/// Whole-body centre of mass (after `kinematics`).
+pub fn center_of_mass(model: &Model, st: &State) -> Vector2<f64> {
+    let mut c = Vector2::zeros();
+    for (si, s) in model.segments.iter().enumerate() {
+        c += s.mass * st.seg[si].point(&s.com);
+    }
+    c / model.total_mass
+}
+
+/// Kinetic and gravitational potential energy (J) of the skeleton.
+pub fn mechanical_energy(model: &Model, st: &mut State) -> (f64, f64) {
+    kinematics(model, st);
+    st.rhs = VecN::zeros();
+    let m = mass_matrix(model, st);
+    let ke = 0.5 * st.u.dot(&(m * st.u));
+    let mut pe = 0.0;
+    for (si, s) in model.segments.iter().enumerate() {
+        pe -= s.mass * model.gravity.dot(&st.seg[si].point(&s.com));
+    }
+    (ke, pe)
+}
+
+/// World position of a point on a body of the model file (after `kinematics`).
+pub fn body_point(model: &Model, st: &State, body: usize, local: Vector2<f64>) -> Vector2<f64> {
+    let b = &model.bodies[body];
+    st.seg[b.segment].point(&(b.origin + rot(b.angle) * local))
+}
+
+/// Acceleration of a material point (given in the frame of segment `seg`) from the
+/// accelerations of the last evaluation: a = bias + J u' + alpha x r - omega^2 r.
+pub fn point_acceleration(model: &Model, st: &State, seg: usize, local: &Vector2<f64>) -> Vector2<f64> {
+    let k = &st.seg[seg];
+    let p = k.point(local);
+    let r = p - k.origin;
+    let mut a = k.bias;
+    let mut alpha = 0.0;
+    for &j in &model.segments[seg].dependencies {
+        a += Vector2::new(k.jx[j], k.jy[j]) * st.udot[j];
+        alpha += k.jt[j] * st.udot[j];
+    }
+    a + alpha * perp(r) - k.omega * k.omega * r
+}

@@ -1,0 +1,167 @@
+//! Position stage: segment poses, velocities and Jacobians, then muscle path lengths,
+//! lengthening speeds and exact moment arms. Reads q, u; writes `seg`, `mtu_*`, `dl_dq`.
+
+use super::*;
+
+/// Tolerance of OpenSim's ConditionalPathPoint range test (ConditionalPathPoint.cpp).
+pub(crate) const CONDITIONAL_SLACK: f64 = 1e-5;
+
+/// Stage 1: poses, velocities, Jacobians and bias accelerations of all segments.
+pub fn kinematics(model: &Model, st: &mut State) {
+    let ground = SegmentKin { rot: Matrix2::identity(), ..Default::default() };
+    for (si, s) in model.segments.iter().enumerate() {
+        let k = match &s.mobilizer {
+            Mobilizer::Planar { rotation, tx, ty } => {
+                let mut kin = SegmentKin {
+                    origin: Vector2::new(st.q[*tx], st.q[*ty]),
+                    angle: st.q[*rotation],
+                    rot: rot(st.q[*rotation]),
+                    vel: Vector2::new(st.u[*tx], st.u[*ty]),
+                    omega: st.u[*rotation],
+                    ..Default::default()
+                };
+                kin.jx[*tx] = 1.0;
+                kin.jy[*ty] = 1.0;
+                kin.jt[*rotation] = 1.0;
+                kin
+            }
+            Mobilizer::Revolute { coordinate, offset, frame_angle, translation_x, translation_y, child_offset } => {
+                let c = *coordinate;
+                let qc = st.q[c];
+                let uc = st.u[c];
+                let (tx, tx1, tx2) = translation_x.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
+                let (ty, ty1, ty2) = translation_y.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
+                let rf = rot(*frame_angle);
+                let s0 = offset + rf * Vector2::new(tx, ty);
+                let s1 = rf * Vector2::new(tx1, ty1);
+                let s2 = rf * Vector2::new(tx2, ty2);
+                let p = match s.parent {
+                    Some(pi) => &st.seg[pi],
+                    None => &ground,
+                };
+                let ws = p.rot * s0;
+                let ws1 = p.rot * s1;
+                let ws2 = p.rot * s2;
+                let pws = perp(ws);
+                let mut jx = p.jx + p.jt * pws.x;
+                let mut jy = p.jy + p.jt * pws.y;
+                jx[c] += ws1.x;
+                jy[c] += ws1.y;
+                let vj = p.vel + p.omega * pws + ws1 * uc;
+                let bj = p.bias - p.omega * p.omega * ws + 2.0 * p.omega * perp(ws1) * uc + ws2 * uc * uc;
+                let angle = p.angle + frame_angle + qc;
+                let mut jt = p.jt;
+                jt[c] += 1.0;
+                let omega = p.omega + uc;
+                let r = rot(angle);
+                let rc = -(r * child_offset);
+                let prc = perp(rc);
+                let jw = p.origin + ws;
+                SegmentKin {
+                    origin: jw + rc,
+                    angle,
+                    rot: r,
+                    jx: jx + jt * prc.x,
+                    jy: jy + jt * prc.y,
+                    jt,
+                    vel: vj + omega * prc,
+                    omega,
+                    bias: bj - omega * omega * rc,
+                }
+            }
+        };
+        st.seg[si] = k;
+    }
+}
+
+/// World position of a path point, and the extra velocity/Jacobian of a moving point.
+#[inline]
+pub(crate) fn path_point(st: &State, p: &PathPoint) -> (Vector2<f64>, Option<(usize, Vector2<f64>)>) {
+    let k = &st.seg[p.segment];
+    match &p.kind {
+        PathPointKind::Moving { coordinate, x, y, range } => {
+            // OpenSim's MovingPathPoint: the location follows the coordinate clamped to its
+            // range, while its derivative (which carries the muscle's generalized force) is
+            // the spline's slope at the unclamped value (docs/models.md).
+            let qc = st.q[*coordinate];
+            let ql = qc.clamp(range[0], range[1]);
+            let ((vx, mut dx, _), (vy, mut dy, _)) = (x.eval(ql), y.eval(ql));
+            if ql != qc {
+                dx = x.eval(qc).1;
+                dy = y.eval(qc).1;
+            }
+            let rf = rot(p.frame_angle);
+            let local = p.frame_origin + rf * Vector2::new(vx, vy);
+            let dlocal = k.rot * (rf * Vector2::new(dx, dy));
+            (k.point(&local), Some((*coordinate, dlocal)))
+        }
+        _ => (k.point(&p.pos), None),
+    }
+}
+
+#[inline]
+pub(crate) fn point_active(st: &State, p: &PathPoint) -> bool {
+    match &p.kind {
+        PathPointKind::Conditional { coordinate, range } => {
+            // OpenSim's ConditionalPathPoint::isActive allows 1e-5 beyond the range.
+            let q = st.q[*coordinate];
+            q >= range[0] - CONDITIONAL_SLACK && q <= range[1] + CONDITIONAL_SLACK
+        }
+        _ => true,
+    }
+}
+
+/// A path point's motion under a coordinate: (coordinate, d position / d coordinate).
+pub(crate) type PointMotion = Option<(usize, Vector2<f64>)>;
+
+/// Stage 2: musculotendon lengths, lengthening speeds and dl/dq from the path geometry.
+/// dl/dq is exact (sum over segments of the unit vector times the relative point
+/// Jacobian), so moment arms need no finite differences.
+pub fn muscle_geometry(model: &Model, st: &mut State) {
+    for (mi, m) in model.muscles.iter().enumerate() {
+        let mut length = 0.0;
+        let mut dl = VecN::zeros();
+        let mut prev: Option<(usize, Vector2<f64>, PointMotion)> = None;
+        for (pi, p) in m.path.iter().enumerate() {
+            if !point_active(st, p) {
+                continue;
+            }
+            let (pos, moving) = path_point(st, p);
+            if let Some((ppi, ppos, pmoving)) = prev {
+                let d = pos - ppos;
+                let dz = p.z - m.path[ppi].z;
+                let len = (d.norm_squared() + dz * dz).sqrt();
+                if len > 1e-12 {
+                    // d len / d q = (d_xy / len) . d(d_xy)/dq, since dz is constant.
+                    let e = d / len;
+                    length += len;
+                    let a = &m.path[ppi];
+                    let ka = &st.seg[a.segment];
+                    let kb = &st.seg[p.segment];
+                    // Two points on one segment keep their distance under every coordinate
+                    // except through moving points (handled below).
+                    let crossed: &[usize] = if a.segment == p.segment { &[] } else { &m.crossed };
+                    for &j in crossed {
+                        let jb = kb.point_jacobian(&pos, j);
+                        let ja = ka.point_jacobian(&ppos, j);
+                        dl[j] += e.dot(&(jb - ja));
+                    }
+                    if let Some((c, v)) = moving {
+                        dl[c] += e.dot(&v);
+                    }
+                    if let Some((c, v)) = pmoving {
+                        dl[c] -= e.dot(&v);
+                    }
+                }
+            }
+            prev = Some((pi, pos, moving));
+        }
+        let mut speed = 0.0;
+        for &j in &m.crossed {
+            speed += dl[j] * st.u[j];
+        }
+        st.mtu_length[mi] = length;
+        st.mtu_speed[mi] = speed;
+        st.dl_dq[mi] = dl;
+    }
+}
