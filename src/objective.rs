@@ -121,6 +121,17 @@ pub const SPECIFIC_TENSION: f64 = 0.25e6;
 pub const MUSCLE_DENSITY: f64 = 1059.7;
 
 impl Objective {
+    /// J of a rollout that tells nothing about the gait (non-finite J, or a panic): ten
+    /// times a fall at the start, so it ranks below every rollout that ran.
+    pub fn worst(&self) -> f64 {
+        self.w_speed.max(1.0) * 10.0
+    }
+
+    /// The least J of a diverged rollout: a fall at once (the speed term at its maximum, 1).
+    pub fn diverged_floor(&self) -> f64 {
+        self.w_speed
+    }
+
     /// Ong 2019 defaults for every absent term.
     pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
         let bad = |field: &str, msg: &str| InputError::new(file, None, format!("objective.{field}"), msg.to_string());
@@ -398,7 +409,7 @@ impl Objective {
         t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury
             + self.w_head * t.head_acceleration + self.w_effort * t.effort;
         if !t.total.is_finite() {
-            t.total = f64::MAX;
+            t.total = self.worst();
         }
         t
     }

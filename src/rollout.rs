@@ -281,7 +281,7 @@ impl<'a> Rollout<'a> {
         out.terms = obj.terms(model, &self.measures, self.end, out.duration, self.sc.simulation.duration);
         if out.diverged {
             // a diverged state says nothing about effort: score it as a fall at once
-            out.terms.total = out.terms.total.max(obj.w_speed);
+            out.terms.total = out.terms.total.max(obj.diverged_floor());
         }
         out
     }

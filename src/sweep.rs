@@ -135,7 +135,8 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
     let dir = sw.out.join(&c.name);
     let sc = scenario::load(&c.scenario.display().to_string()).map_err(|e| e.to_string())?;
     let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
-        .map_err(|e| format!("{}: optimize: {e}", sw.file.display()))?;
+        .map_err(|e| if e.overridden { format!("{}: optimize.{}: {}", sw.file.display(), e.key, e.message) }
+            else { format!("{}: optimizer.{}: {}", sc.file.display(), e.key, e.message) })?;
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let progress = match status(&dir) {
         "interrupted" => Progress::from_text(&std::fs::read_to_string(dir.join("checkpoint.txt"))?, &names)?,

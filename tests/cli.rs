@@ -165,3 +165,18 @@ fn mu_larger_than_lambda_is_refused() {
     let (ok, err) = gaitsim(&["optimize", "scenarios/smoke.yaml", "--lambda", "4", "--mu", "6", "--out", "/nonexistent/never-written"]);
     assert!(!ok && err.contains("--mu") && err.contains("must not exceed lambda"), "{err}");
 }
+
+#[test]
+fn conflicting_optimizer_settings_blame_the_flag_or_the_file() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let dir = std::env::temp_dir().join(format!("gaitsim-cli-opt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let smoke = format!("{root}/scenarios/smoke.yaml");
+    let (ok, err) = gaitsim(&["optimize", &smoke, "--lambda", "4", "--mu", "8", "--out", dir.join("a").to_str().unwrap()]);
+    assert!(!ok && err.contains("--mu") && err.contains("must not exceed"), "{err}");
+    let s = dir.join("s.yaml");
+    std::fs::write(&s, format!("base: {smoke}\nname: t\noptimizer: {{lambda: 4, mu: 8}}\n")).unwrap();
+    let (ok, err) = gaitsim(&["optimize", s.to_str().unwrap(), "--out", dir.join("b").to_str().unwrap()]);
+    assert!(!ok && err.contains("s.yaml") && err.contains("optimizer.mu") && !err.contains("--mu"), "{err}");
+    assert!(!dir.join("a").exists() && !dir.join("b").exists(), "nothing written for refused settings");
+}

@@ -207,7 +207,7 @@ pub fn events(t: &[f64], grf_y: [&[f64]; 2], threshold_n: f64, skip_steps: usize
         legs[s].offs = c.iter().filter(|c| c.1 < t1).map(|c| c.1).collect();
     }
     let mut all: Vec<f64> = legs.iter().flat_map(|l| l.strikes.iter().copied()).collect();
-    all.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    all.sort_by(|a, b| a.total_cmp(b));
     let start = all.get(skip_steps).copied().unwrap_or(f64::INFINITY);
     for l in legs.iter_mut() {
         for w in l.strikes.windows(2) {
@@ -384,7 +384,8 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
         let (df, dfsd) = curve("ankle_dorsiflexion");
         let (kf, kfsd) = curve("knee_flexion");
         let (hf, hfsd) = curve("hip_flexion");
-        let argmax = |v: &[f64], hi: usize| (0..=hi).max_by(|&a, &b| v[a].partial_cmp(&v[b]).unwrap()).unwrap_or(0);
+        // NaN samples (a diverged curve) never win
+        let argmax = |v: &[f64], hi: usize| (0..=hi).filter(|&i| !v[i].is_nan()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0);
         let (ka, ha) = (argmax(&kf, ni), argmax(&hf, ni));
         let p = |k: &str| g.parameters.get(k).copied().unwrap_or((f64::NAN, f64::NAN));
         let norms: Vec<(&str, (f64, f64))> = vec![

@@ -86,7 +86,7 @@ pub fn select(dimensionless_speed: f64, name: Option<&str>) -> Option<Group> {
     match name {
         Some(n) => gs.into_iter().find(|g| g.name.eq_ignore_ascii_case(n)),
         None => gs.into_iter().min_by(|a, b| {
-            (a.dimensionless_speed.0 - dimensionless_speed).abs().partial_cmp(&(b.dimensionless_speed.0 - dimensionless_speed).abs()).unwrap()
+            (a.dimensionless_speed.0 - dimensionless_speed).abs().total_cmp(&(b.dimensionless_speed.0 - dimensionless_speed).abs())
         }),
     }
 }

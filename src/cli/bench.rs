@@ -54,7 +54,7 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
             let n: u64 = pool.install(|| (0..batch).into_par_iter().map(|_| rollout::rollout(&sc, &x, None).integration_steps).sum());
             walls.push((t0.elapsed().as_secs_f64(), n));
         }
-        walls.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        walls.sort_by(|a, b| a.0.total_cmp(&b.0));
         let (wall, steps) = walls[walls.len() / 2];
         outln!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
             batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, one.duration * batch as f64 / wall / t as f64);
@@ -85,7 +85,7 @@ fn open_loop(a: Args) -> CmdResult {
         walls.push(t0.elapsed().as_secs_f64());
         last = Some(s);
     }
-    walls.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    walls.sort_by(|a, b| a.total_cmp(b));
     let wall = walls[walls.len() / 2];
     let s = last.unwrap();
     // Integration error: the same start and excitation at step/10, compared every 10 ms

@@ -65,7 +65,11 @@ pub fn run(a: Args) -> CmdResult {
         ..Default::default()
     };
     let threads = thread_count(threads)?;
-    let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| InputError::new("command line", None, "--mu", e))?;
+    let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| if e.overridden {
+        InputError::new("command line", None, format!("--{}", e.key.replace('_', "-")), e.message)
+    } else {
+        InputError::new(&sc.file.display().to_string(), None, format!("optimizer.{}", e.key), e.message)
+    })?;
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let (dir, progress) = match &resume {
         Some(d) => {

@@ -40,7 +40,9 @@ impl Settings {
     /// `over` (command line, sweep file) wins over `base` (the scenario's `optimizer:`
     /// block); then the defaults: 4 runs, 200 generations, 3 sets, 5 %, seed 1, Table 1
     /// lambda and mu. Refuses mu > lambda.
-    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Result<Settings, String> {
+    /// A refusal names the key (`mu`, `init_std_factor`) and whether `over` set it, so the
+    /// caller can blame the flag or the file.
+    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Result<Settings, SettingsError> {
         let st = Settings {
             runs: over.runs.or(base.runs).unwrap_or(4),
             max_generations: over.max_generations.or(base.max_generations).unwrap_or(200),
@@ -60,17 +62,27 @@ impl Settings {
             },
             restart_std: over.restart_std.or(base.restart_std).unwrap_or(DEFAULT_RESTART_STD),
         };
+        let err = |key, overridden: bool, message| SettingsError { key, overridden, message };
         if !(st.seeding.std_factor.is_finite() && st.seeding.std_factor > 0.0) {
-            return Err(format!("init_std_factor must be a positive number, not {}", st.seeding.std_factor));
+            return Err(err("init_std_factor", over.init_std_factor.is_some(), format!("must be a positive number, not {}", st.seeding.std_factor)));
         }
         if !st.seeding.std_offset.is_finite() {
-            return Err(format!("init_std_offset must be finite, not {}", st.seeding.std_offset));
+            return Err(err("init_std_offset", over.init_std_offset.is_some(), format!("must be finite, not {}", st.seeding.std_offset)));
         }
         match (st.lambda, st.mu) {
-            (Some(l), Some(m)) if m > l => Err(format!("mu ({m}) must not exceed lambda ({l})")),
+            (Some(l), Some(m)) if m > l => Err(err("mu", over.mu.is_some() || over.lambda.is_some(), format!("mu ({m}) must not exceed lambda ({l})"))),
             _ => Ok(st),
         }
     }
+}
+
+/// A protocol setting that cannot be used: its key, whether the overriding settings (command
+/// line, sweep file) or the scenario's `optimizer:` block set it, and why.
+#[derive(Debug, Clone)]
+pub struct SettingsError {
+    pub key: &'static str,
+    pub overridden: bool,
+    pub message: String,
 }
 
 /// Result of one candidate rollout as the optimizer sees it.
@@ -80,10 +92,10 @@ pub struct Score {
     pub summary: Option<RolloutSummary>,
 }
 
-/// Evaluate one parameter vector. A panic or a non-finite cost scores as the worst fall
-/// (10000 x speed weight), so one bad rollout never ends an optimization.
+/// Evaluate one parameter vector. A panic or a non-finite cost scores as
+/// `Objective::worst` (10 x the speed weight), so one bad rollout never ends an optimization.
 pub fn score(sc: &Scenario, x: &[f64]) -> Score {
-    let worst = sc.objective.w_speed.max(1.0) * 10.0;
+    let worst = sc.objective.worst();
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| rollout(sc, x, None))) {
         Ok(s) if s.terms.total.is_finite() => Score { cost: s.terms.total, summary: Some(s) },
         Ok(s) => Score { cost: worst, summary: Some(s) },
@@ -362,5 +374,5 @@ pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
 }
 
 pub fn terms_line(t: &Terms) -> String {
-    format!("J {:.4} = cot {:.4} + w x speed {:.5} + w x injury {:.3} + w x head {:.3}", t.total, t.cost_of_transport, t.speed, t.ligament_injury, t.head_acceleration)
+    format!("J {:.4} from cot {:.4}, speed {:.5}, injury {:.3}, head {:.3} (unweighted terms)", t.total, t.cost_of_transport, t.speed, t.ligament_injury, t.head_acceleration)
 }
