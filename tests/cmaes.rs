@@ -21,8 +21,12 @@ fn rosenbrock(x: &[f64]) -> f64 {
 
 /// Evaluations until f < target (or None within the budget).
 fn evaluations(f: fn(&[f64]) -> f64, x0: f64, sigma: f64, seed: u64, budget: usize) -> Option<usize> {
+    evaluations_with(f, x0, sigma, seed, budget, false)
+}
+
+fn evaluations_with(f: fn(&[f64]) -> f64, x0: f64, sigma: f64, seed: u64, budget: usize, active: bool) -> Option<usize> {
     let n = 10;
-    let mut c = Cmaes::new(&vec![x0; n], &vec![sigma; n], &vec![-1e9; n], &vec![1e9; n], None, None, seed);
+    let mut c = Cmaes::new(&vec![x0; n], &vec![sigma; n], &vec![-1e9; n], &vec![1e9; n], None, None, seed).active(active);
     let mut evals = 0;
     while evals < budget {
         let cands = c.ask();
@@ -127,4 +131,26 @@ fn rank_mu_update_learns_with_large_populations() {
         eprintln!("lambda 40 seed {seed}: {evals} evaluations");
         assert!(reached, "seed {seed}: ellipsoid with lambda 40 not solved within 16000 evaluations");
     }
+}
+
+/// Active CMA (negative weights) learns an ill-conditioned covariance faster: on the
+/// ellipsoid (condition 1e6) it needs fewer evaluations than the default over the same seeds,
+/// still solves the sphere and Rosenbrock within the budgets above, and the negative weights
+/// sum to -min(alpha_mu, alpha_mu_eff, alpha_posdef) (tutorial eq. 53).
+#[test]
+fn active_cma_learns_the_ellipsoid_faster() {
+    let p = gaitsim::optim::cmaes::CmaParams::new(10, None, None).with_active(true);
+    let alpha_mu = 1.0 + p.c_1 / p.c_mu;
+    let sum: f64 = p.negative_weights.iter().sum();
+    assert_eq!(p.negative_weights.len(), p.lambda - p.mu);
+    assert!(p.negative_weights.iter().all(|w| *w < 0.0) && sum < 0.0 && -sum <= alpha_mu + 1e-12, "{sum}");
+    let (mut passive, mut active) = (0, 0);
+    for seed in 1..=6 {
+        passive += evaluations_with(ellipsoid, 1.0, 0.5, seed, 12000, false).expect("default solves the ellipsoid");
+        active += evaluations_with(ellipsoid, 1.0, 0.5, seed, 12000, true).expect("active solves the ellipsoid");
+        assert!(evaluations_with(sphere, 1.0, 0.5, seed, 3000, true).is_some(), "sphere, seed {seed}");
+    }
+    eprintln!("ellipsoid, 6 seeds: default {passive}, active {active} evaluations");
+    assert!(active < passive, "active {active} vs default {passive}");
+    assert!((1..=4).filter(|&s| evaluations_with(rosenbrock, 0.1, 0.5, s, 16000, true).is_some()).count() >= 3);
 }

@@ -15,7 +15,7 @@ fn smoke() -> scenario::Scenario {
 
 fn settings(threads: usize) -> Settings {
     Settings { runs: 2, max_generations: 3, max_sets: 2, min_improvement: 0.05, lambda: Some(8), mu: Some(4), seed: 11,
-        threads, quiet: true, stop_after: None, seeding: SeedOptions::default(), restart_std: RestartStd::Scenario }
+        threads, quiet: true, stop_after: None, seeding: SeedOptions::default(), restart_std: RestartStd::Scenario, active_cma: false }
 }
 
 fn dir(tag: &str) -> PathBuf {

@@ -29,7 +29,7 @@ fn seed_file(sc: &scenario::Scenario) -> (String, Vec<f64>, Vec<f64>, Vec<f64>) 
 
 fn settings(seeding: SeedOptions, lambda: usize) -> Settings {
     Settings { runs: 1, max_generations: 1, max_sets: 1, min_improvement: 0.05, lambda: Some(lambda), mu: Some(lambda / 2), seed: 3,
-        threads: 1, quiet: true, stop_after: None, seeding, restart_std: RestartStd::Scenario }
+        threads: 1, quiet: true, stop_after: None, seeding, restart_std: RestartStd::Scenario, active_cma: false }
 }
 
 /// Per-parameter standard deviation of the first generation's candidates.

@@ -23,6 +23,9 @@ pub struct CmaParams {
     pub c_mu: f64,
     /// E||N(0, I)||.
     pub chi_n: f64,
+    /// Active CMA (tutorial eq. 53): negative weights of ranks mu+1..lambda for the
+    /// covariance update; empty when off.
+    pub negative_weights: Vec<f64>,
 }
 
 impl CmaParams {
@@ -44,7 +47,30 @@ impl CmaParams {
         let c_1 = 2.0 / ((nf + 1.3).powi(2) + mu_eff);
         let c_mu = (1.0 - c_1).min(2.0 * (mu_eff - 2.0 + 1.0 / mu_eff) / ((nf + 2.0).powi(2) + mu_eff));
         let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
-        CmaParams { n, lambda, mu, weights, mu_eff, c_sigma, d_sigma, c_c, c_1, c_mu, chi_n }
+        CmaParams { n, lambda, mu, weights, mu_eff, c_sigma, d_sigma, c_c, c_1, c_mu, chi_n, negative_weights: Vec::new() }
+    }
+
+    /// Turn active CMA on: w'_i = ln((lambda + 1)/2) - ln i for the ranks after mu,
+    /// scaled to sum to -min(1 + c_1/c_mu, 1 + 2 mu_eff^- / (mu_eff + 2),
+    /// (1 - c_1 - c_mu)/(n c_mu)) (tutorial eq. 50-53; pycma's default `CMA_active`).
+    pub fn with_active(mut self, on: bool) -> CmaParams {
+        self.negative_weights.clear();
+        if !on || self.mu >= self.lambda {
+            return self;
+        }
+        let half = ((self.lambda as f64 + 1.0) / 2.0).ln();
+        let raw: Vec<f64> = (self.mu + 1..=self.lambda).map(|i| (half - (i as f64).ln()).min(0.0)).collect();
+        let abs_sum: f64 = raw.iter().map(|w| -w).sum();
+        if abs_sum <= 0.0 {
+            return self;
+        }
+        let mu_eff_neg = abs_sum * abs_sum / raw.iter().map(|w| w * w).sum::<f64>();
+        let alpha_mu = 1.0 + self.c_1 / self.c_mu;
+        let alpha_mu_eff = 1.0 + 2.0 * mu_eff_neg / (self.mu_eff + 2.0);
+        let alpha_posdef = (1.0 - self.c_1 - self.c_mu) / (self.n as f64 * self.c_mu);
+        let scale = alpha_mu.min(alpha_mu_eff).min(alpha_posdef) / abs_sum;
+        self.negative_weights = raw.iter().map(|w| w * scale).collect();
+        self
     }
 }
 
@@ -113,6 +139,12 @@ impl Cmaes {
         c
     }
 
+    /// With active CMA on or off (`CmaParams::with_active`).
+    pub fn active(mut self, on: bool) -> Cmaes {
+        self.p = self.p.with_active(on);
+        self
+    }
+
     fn decompose(&mut self) {
         // enforce symmetry against round-off before the eigen solver
         let n = self.p.n;
@@ -158,6 +190,8 @@ impl Cmaes {
         }
         let ys: Vec<DVector<f64>> = order.iter().take(self.p.mu)
             .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
+        let ys_worst: Vec<DVector<f64>> = order.iter().skip(self.p.mu).take(self.p.negative_weights.len())
+            .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
         let mut y_w = DVector::zeros(n);
         for (w, y) in self.p.weights.iter().zip(&ys) {
             y_w += y * *w;
@@ -175,10 +209,17 @@ impl Cmaes {
         self.p_c = &self.p_c * (1.0 - cc) + &y_w * (hs * (cc * (2.0 - cc) * self.p.mu_eff).sqrt());
         let delta_h = (1.0 - hs) * cc * (2.0 - cc);
         let (c1, cmu) = (self.p.c_1, self.p.c_mu);
-        let sum_w: f64 = self.p.weights.iter().sum();
+        let sum_w: f64 = self.p.weights.iter().chain(&self.p.negative_weights).sum();
         let mut cov = &self.cov * (1.0 + c1 * delta_h - c1 - cmu * sum_w);
         cov += (&self.p_c * self.p_c.transpose()) * c1;
         for (w, y) in self.p.weights.iter().zip(&ys) {
+            cov += (y * y.transpose()) * (cmu * w);
+        }
+        // active CMA: the worst candidates shrink C along their directions, each weight
+        // rescaled by n / ||C^(-1/2) y||^2 so long steps do not dominate (tutorial eq. 46)
+        for (w, y) in self.p.negative_weights.iter().zip(&ys_worst) {
+            let z = (self.b.transpose() * y).component_div(&self.d);
+            let w = w * n as f64 / z.norm_squared().max(1e-300);
             cov += (y * y.transpose()) * (cmu * w);
         }
         self.cov = cov;
@@ -205,6 +246,9 @@ impl Cmaes {
         let mut s = String::new();
         s.push_str(&format!("n {}\nlambda {}\nmu {}\nseed {}\ngeneration {}\nsigma {:?}\nbest_f {:?}\n",
             self.p.n, self.p.lambda, self.p.mu, self.seed, self.generation, self.sigma, self.best_f));
+        if !self.p.negative_weights.is_empty() {
+            s.push_str("active 1\n");
+        }
         s.push_str(&format!("mean {}\n", v(self.mean.as_slice())));
         s.push_str(&format!("p_sigma {}\n", v(self.p_sigma.as_slice())));
         s.push_str(&format!("p_c {}\n", v(self.p_c.as_slice())));
@@ -238,6 +282,7 @@ impl Cmaes {
         let lower = vec("lower")?;
         let upper = vec("upper")?;
         let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(int("lambda")? as usize), Some(int("mu")? as usize), int("seed")?);
+        c.p = c.p.with_active(map.get("active").is_some_and(|v| v.trim() == "1"));
         c.generation = int("generation")?;
         c.sigma = num("sigma")?;
         c.best_f = num("best_f")?;

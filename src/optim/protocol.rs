@@ -34,6 +34,8 @@ pub struct Settings {
     pub seeding: SeedOptions,
     /// Width of the second and later sets.
     pub restart_std: RestartStd,
+    /// Active CMA-ES (docs/optimization.md).
+    pub active_cma: bool,
 }
 
 impl Settings {
@@ -61,6 +63,7 @@ impl Settings {
                 std_offset: over.init_std_offset.or(base.init_std_offset).unwrap_or(0.0),
             },
             restart_std: over.restart_std.or(base.restart_std).unwrap_or(DEFAULT_RESTART_STD),
+            active_cma: over.active_cma.or(base.active_cma).unwrap_or(DEFAULT_ACTIVE_CMA),
         };
         let err = |key, overridden: bool, message| SettingsError { key, overridden, message };
         if !(st.seeding.std_factor.is_finite() && st.seeding.std_factor > 0.0) {
@@ -121,6 +124,9 @@ fn mix(a: u64, b: u64) -> u64 {
     crate::optim::cmaes::splitmix_finalise(a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
+/// Whether runs use active CMA unless a scenario says otherwise (measured: docs/optimization.md).
+pub const DEFAULT_ACTIVE_CMA: bool = false;
+
 /// Width of later sets unless a scenario says otherwise (measured: docs/optimization.md).
 pub const DEFAULT_RESTART_STD: RestartStd = RestartStd::Previous;
 
@@ -129,7 +135,8 @@ fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64], std: &[f64]) 
     let lower: Vec<f64> = sc.params.params.iter().map(|p| p.min).collect();
     let upper: Vec<f64> = sc.params.params.iter().map(|p| p.max).collect();
     let mean: Vec<f64> = mean.iter().enumerate().map(|(i, v)| v.clamp(lower[i], upper[i])).collect();
-    (0..st.runs).map(|r| Cmaes::new(&mean, std, &lower, &upper, st.lambda, st.mu, mix(st.seed, (set * 1000 + r) as u64 + 1))).collect()
+    (0..st.runs).map(|r| Cmaes::new(&mean, std, &lower, &upper, st.lambda, st.mu, mix(st.seed, (set * 1000 + r) as u64 + 1))
+        .active(st.active_cma)).collect()
 }
 
 impl Progress {

@@ -132,6 +132,8 @@ pub struct OptimizerSpec {
     /// `scenario` (the declared std) or `previous` (the std the previous set's best run
     /// ended with, as a SCONE run seeded from that set's .par would start).
     pub restart_std: Option<crate::io::par::RestartStd>,
+    /// Active CMA-ES (negative recombination weights for the covariance update).
+    pub active_cma: Option<bool>,
 }
 
 /// Scale factors on one muscle's parameters (1 = unchanged).
