@@ -51,6 +51,7 @@ com.x/y, state_r/state_l (0 EarlyStance .. 4 Landing). Row at time t: the state 
 leg states / excitations the controller computed at t (applied over [t, t+1 ms]).
 A summary (fall time, speed, wall time) is written next to it as <out>.summary.txt.
 """
+
 import argparse
 import bisect
 import csv
@@ -64,6 +65,8 @@ import time as wall
 
 import opensim as osim
 import yaml
+
+from opensim_check import read_sto  # the single-row .sto reader
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCONE = os.path.join(ROOT, "scenarios", "ong2019", "published", "Unimpaired_model.scone")
@@ -92,14 +95,6 @@ def read_par(path):
         if len(f) >= 2:
             par[f[0]] = float(f[1])          # "best" column
     return par
-
-
-def read_sto(path):
-    lines = open(path).read().splitlines()
-    k = next(i for i, l in enumerate(lines) if l.strip() == "endheader")
-    head = lines[k + 1].split()
-    vals = [float(v) for v in lines[k + 2].split()]
-    return dict(zip(head, vals))
 
 
 def mask_of(states):
