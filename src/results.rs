@@ -5,7 +5,7 @@
 use crate::error::InputError;
 use crate::io::par::{read_par, values_from_par};
 use crate::io::write_atomic;
-use crate::optim::protocol::{optimize, Progress, Settings};
+use crate::optim::protocol::{optimize, GenerationReport, Progress, Settings};
 use crate::rollout::{self, RolloutSummary};
 use crate::scenario::{self, Scenario};
 use std::time::Instant;
@@ -27,9 +27,10 @@ pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_int
 /// Run the optimization protocol into `dir` and keep its files current: `set<N>.par` and
 /// summary.yaml whenever a set ends, and summary.yaml of the best rollout at the end when no
 /// set ended with the run finished (resuming an optimization that had already finished).
-pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progress: Progress) -> std::io::Result<crate::optim::protocol::Outcome> {
+pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progress: Progress,
+    on_generation: impl FnMut(&GenerationReport)) -> std::io::Result<crate::optim::protocol::Outcome> {
     let mut summary_is_final = false;
-    let outcome = optimize(sc, st, dir, progress, |set, p, s| {
+    let outcome = optimize(sc, st, dir, progress, on_generation, |set, p, s| {
         write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
         write_atomic(&dir.join("summary.yaml"), summary_yaml(sc, s, Some("best.par")).as_bytes())?;
         summary_is_final = p.finished;

@@ -158,7 +158,11 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
         }
     };
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
-    let out = crate::results::optimize_into(&sc, &st, &dir, progress)?;
+    let out = crate::results::optimize_into(&sc, &st, &dir, progress, |g| {
+        if g.generation.is_multiple_of(10) {
+            eprintln!("[{}] {}: {}", sw.name, c.name, g.line());
+        }
+    })?;
     if let Some(b) = &out.best {
         eprintln!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
             if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall);

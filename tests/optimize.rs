@@ -34,7 +34,7 @@ fn same_seed_same_result_at_any_thread_count() {
         let d = dir(&format!("t{threads}"));
         let st = settings(threads);
         let mut ended = Vec::new();
-        let o = optimize(&sc, &st, &d, Progress::start(&sc, &st, &x0), |set, _, _| { ended.push(set); Ok(()) }).unwrap();
+        let o = optimize(&sc, &st, &d, Progress::start(&sc, &st, &x0), |_| {}, |set, _, _| { ended.push(set); Ok(()) }).unwrap();
         assert!(o.progress.finished);
         assert_eq!(ended, [1, 2], "the callback names the set that ended");
         out.push((std::fs::read_to_string(d.join("best.par")).unwrap(), std::fs::read_to_string(d.join("history.csv")).unwrap(), o.progress.best_f));
@@ -53,12 +53,12 @@ fn resume_continues_exactly() {
     let x0 = Seed::declared(&sc.params);
     let st = settings(2);
     let full = dir("full");
-    let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_, _, _| Ok(())).unwrap();
+    let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
     // stop after 2 generations (as if killed right after the checkpoint), then resume
     let part = dir("part");
     let mut stopped = st.clone();
     stopped.stop_after = Some(2);
-    let b = optimize(&sc, &stopped, &part, Progress::start(&sc, &st, &x0), |_, _, _| Ok(())).unwrap();
+    let b = optimize(&sc, &stopped, &part, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
     assert!(!b.progress.finished);
     // the history of a generation that was running when the process died is dropped on resume
     let mut h = std::fs::read_to_string(part.join("history.csv")).unwrap();
@@ -68,7 +68,7 @@ fn resume_continues_exactly() {
     let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
     let p = Progress::from_text(&text, &names).unwrap();
     assert_eq!(p.generation(), 2);
-    let c = optimize(&sc, &st, &part, p, |_, _, _| Ok(())).unwrap();
+    let c = optimize(&sc, &st, &part, p, |_| {}, |_, _, _| Ok(())).unwrap();
     assert!(c.progress.finished);
     assert_eq!(c.progress.best_f.to_bits(), a.progress.best_f.to_bits());
     assert_eq!(c.progress.best_x, a.progress.best_x);

@@ -70,52 +70,25 @@ pub fn run(a: Args) -> CmdResult {
     } else {
         InputError::new(&sc.file.display().to_string(), None, format!("optimizer.{}", e.key), e.message)
     })?;
-    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let (dir, progress) = match &resume {
-        Some(d) => {
-            let ck = d.join("checkpoint.txt");
-            let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
-                format!("no checkpoint to resume from: {e}")))?;
-            let p = Progress::from_text(&text, &names).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume", e))?;
-            if p.finished {
-                eprintln!("{}: this optimization already finished (set {}, best J {:.4})", d.display(), p.set, p.best_f);
-            } else {
-                eprintln!("resuming {} at set {} generation {} (best J {:.4})", d.display(), p.set, p.generation(), p.best_f);
-            }
-            (d.clone(), p)
-        }
-        None => {
-            let dir = out.clone().unwrap_or_else(|| PathBuf::from("results").join(&sc.name).join(format!("{}-s{}", timestamp(), st.seed)));
-            if dir.exists() && std::fs::read_dir(&dir).map(|mut r| r.next().is_some()).unwrap_or(true) {
-                return Err(InputError::new("command line", None, "--out", format!(
-                    "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
-            }
-            std::fs::create_dir_all(&dir)?;
-            let seed = match (&init, embedded) {
-                (Some(p), _) => scenario_seed(&sc, p, &st)?,
-                (None, true) => {
-                    let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
-                    crate::io::par::seed_from_text(scenario::EMBEDDED_INIT_PAR, text, &sc.params, &st.seeding)?.0
-                }
-                (None, false) => match &sc.optimizer.init_file {
-                    // the scenario's own initial guess (SCONE's init_file), relative to it
-                    Some(f) => scenario_seed(&sc, &scenario::rel(&sc.file, f).display().to_string(), &st)?,
-                    None => crate::io::par::Seed::declared(&sc.params),
-                },
-            };
-            if embedded {
-                for (k, v) in scenario::embedded_files() {
-                    write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
-                }
-            } else {
-                crate::optim::protocol::copy_inputs(&sc, &dir)?;
-            }
-            (dir, Progress::start(&sc, &st, &seed))
-        }
+        Some(d) => (d.clone(), resumed(&sc, d)?),
+        None => new_result(&sc, &st, &init, embedded, &out)?,
     };
     eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
         sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
-    let outcome = optimize_into(&sc, &st, &dir, progress)?;
+    let bar = if st.quiet { indicatif::ProgressBar::hidden() } else {
+        indicatif::ProgressBar::new(0).with_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()))
+    };
+    let outcome = optimize_into(&sc, &st, &dir, progress, |g| {
+        bar.set_length(g.length);
+        bar.set_position(g.position);
+        bar.set_message(g.line());
+        if st.quiet && g.generation.is_multiple_of(10) {
+            eprintln!("{}", g.line());
+        }
+    })?;
+    bar.finish();
     if let Some(b) = &outcome.best {
         outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
         outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
@@ -124,4 +97,52 @@ pub fn run(a: Args) -> CmdResult {
         outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
     outln!("wrote {}", dir.join("best.par").display());
     Ok(())
+}
+
+/// The progress of the optimization in result folder `d`, from its checkpoint.
+fn resumed(sc: &Scenario, d: &std::path::Path) -> Result<Progress, InputError> {
+    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let ck = d.join("checkpoint.txt");
+    let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
+        format!("no checkpoint to resume from: {e}")))?;
+    let p = Progress::from_text(&text, &names).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume", e))?;
+    if p.finished {
+        eprintln!("{}: this optimization already finished (set {}, best J {:.4})", d.display(), p.set, p.best_f);
+    } else {
+        eprintln!("resuming {} at set {} generation {} (best J {:.4})", d.display(), p.set, p.generation(), p.best_f);
+    }
+    Ok(p)
+}
+
+/// A new result folder (refused if it exists and is not empty) with copies of the inputs,
+/// and the starting distribution: `--init`, the built-in init, the scenario's init_file,
+/// or its declared means and stds.
+fn new_result(sc: &Scenario, st: &Settings, init: &Option<String>, embedded: bool, out: &Option<PathBuf>) -> Result<(PathBuf, Progress), Box<dyn std::error::Error>> {
+    let dir = out.clone().unwrap_or_else(|| PathBuf::from("results").join(&sc.name).join(format!("{}-s{}", timestamp(), st.seed)));
+    if dir.exists() && std::fs::read_dir(&dir).map(|mut r| r.next().is_some()).unwrap_or(true) {
+        return Err(InputError::new("command line", None, "--out", format!(
+            "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
+    }
+    let seed = match (init, embedded) {
+        (Some(p), _) => scenario_seed(sc, p, st)?,
+        (None, true) => {
+            let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
+            crate::io::par::seed_from_text(scenario::EMBEDDED_INIT_PAR, text, &sc.params, &st.seeding)?.0
+        }
+        (None, false) => match &sc.optimizer.init_file {
+            // the scenario's own initial guess (SCONE's init_file), relative to it
+            Some(f) => scenario_seed(sc, &scenario::rel(&sc.file, f).display().to_string(), st)?,
+            None => crate::io::par::Seed::declared(&sc.params),
+        },
+    };
+    std::fs::create_dir_all(&dir)?;
+    if embedded {
+        for (k, v) in scenario::embedded_files() {
+            write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
+        }
+    } else {
+        crate::optim::protocol::copy_inputs(sc, &dir)?;
+    }
+    let progress = Progress::start(sc, st, &seed);
+    Ok((dir, progress))
 }

@@ -248,113 +248,144 @@ pub struct Outcome {
     pub rollouts: u64,
 }
 
+/// What the protocol reports after every generation (the library prints nothing; callers
+/// show a progress bar or a log line from this).
+pub struct GenerationReport<'a> {
+    pub set: usize,
+    pub generation: usize,
+    /// Generations done over all sets, and the most there can be.
+    pub position: u64,
+    pub length: u64,
+    pub best_f: f64,
+    /// The best rollout found in this call (None right after a resume).
+    pub best: Option<&'a RolloutSummary>,
+    pub rollouts_per_s: f64,
+}
+
+impl GenerationReport<'_> {
+    /// One line: set, generation, best J and its terms, how far and fast the best walks.
+    pub fn line(&self) -> String {
+        match self.best {
+            Some(b) => format!("set {} generation {}: best J {:.3} (cot {:.3}, spd {:.4}, inj {:.1}, head {:.2}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
+                self.set, self.generation, self.best_f, b.terms.cost_of_transport, b.terms.speed, b.terms.ligament_injury, b.terms.head_acceleration,
+                b.duration, b.speed, self.rollouts_per_s),
+            None => format!("set {} generation {}: best J {:.3}", self.set, self.generation, self.best_f),
+        }
+    }
+}
+
+/// What one call of `optimize` keeps between generations.
+struct Call {
+    history: String,
+    best_summary: Option<RolloutSummary>,
+    rollouts: u64,
+}
+
 /// Run (or continue) the protocol, writing into `dir`: checkpoint.txt, history.csv, best.par.
-/// `on_set_end(set, progress, best)` is called whenever a set ends, with the number of the set that ended.
-pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_set_end: impl FnMut(usize, &Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
+/// `on_generation` hears after every generation; `on_set_end(set, progress, best)` whenever
+/// a set ends, with the number of the set that ended.
+pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_generation: impl FnMut(&GenerationReport),
+    mut on_set_end: impl FnMut(usize, &Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
-    let hist_path = dir.join("history.csv");
-    let mut history = match std::fs::read_to_string(&hist_path) {
+    let history = match std::fs::read_to_string(dir.join("history.csv")) {
         Ok(t) => trim_history(&t, progress.set, progress.generation()),
         Err(_) => format!("{HISTORY_HEADER}\n"),
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(st.threads.max(1)).build()
         .map_err(|e| std::io::Error::other(e.to_string()))?;
-    let bar = if st.quiet { indicatif::ProgressBar::hidden() } else {
-        let b = indicatif::ProgressBar::new((st.max_generations * st.max_sets) as u64);
-        b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
-        b.set_position(((progress.set - 1) * st.max_generations) as u64 + progress.generation());
-        b
-    };
     let t0 = Instant::now();
-    let mut rollouts = 0u64;
-    let mut best_summary: Option<RolloutSummary> = None;
+    let mut call = Call { history, best_summary: None, rollouts: 0 };
     if !progress.best_f.is_finite() && !progress.finished {
         // The starting point itself competes: CMA-ES samples around the mean but never
         // evaluates it, and a short optimization must not return worse than it started.
         let s0 = score(sc, &progress.best_x);
         progress.best_f = s0.cost;
-        best_summary = s0.summary;
+        call.best_summary = s0.summary;
         progress.evaluations += 1;
-        rollouts += 1;
+        call.rollouts += 1;
     }
     let mut done_here = 0u64;
     while !progress.finished {
         if st.stop_after.is_some_and(|n| done_here >= n) {
-            return Ok(Outcome { progress, best: None, wall: t0.elapsed().as_secs_f64(), rollouts });
+            return Ok(Outcome { progress, best: None, wall: t0.elapsed().as_secs_f64(), rollouts: call.rollouts });
         }
         done_here += 1;
-        // one generation of every run, all rollouts in parallel
-        let asks: Vec<Vec<crate::optim::cmaes::Candidate>> = progress.runs.iter().map(|r| r.ask()).collect();
-        let flat: Vec<(usize, usize)> = asks.iter().enumerate().flat_map(|(r, a)| (0..a.len()).map(move |k| (r, k))).collect();
-        let tg = Instant::now();
-        let scores: Vec<Score> = pool.install(|| flat.par_iter().map(|&(r, k)| score(sc, &asks[r][k].x)).collect());
-        let dt = tg.elapsed().as_secs_f64();
-        rollouts += scores.len() as u64;
-        progress.evaluations += scores.len() as u64;
-        let mut i = 0;
-        for (r, a) in asks.iter().enumerate() {
-            let s = &scores[i..i + a.len()];
-            i += a.len();
-            let costs: Vec<f64> = s.iter().map(|x| x.cost).collect();
-            let mut sorted = costs.clone();
-            sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-            let kbest = (0..costs.len()).min_by(|&a, &b| costs[a].partial_cmp(&costs[b]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
-            if costs[kbest] < progress.best_f {
-                progress.best_f = costs[kbest];
-                progress.best_x = a[kbest].x.clone();
-                progress.best_run = r;
-                best_summary = s[kbest].summary.clone();
-            }
-            let run = &mut progress.runs[r];
-            let sigma = run.sigma;
-            history.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
-                s[kbest].summary.as_ref()));
-            run.tell(a, &costs);
-        }
+        let rate = run_generation(sc, &pool, &mut progress, &mut call);
         let generation = progress.generation() as usize;
         let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < 1e-12);
         let ended_set = progress.set;
         if set_done {
-            let set_best = progress.best_f;
-            let improved = !progress.previous_set_best.is_finite() || set_best < progress.previous_set_best * (1.0 - st.min_improvement);
-            if progress.set >= st.max_sets || !improved {
-                progress.finished = true;
-            } else {
-                progress.previous_set_best = set_best;
-                progress.set += 1;
-                let std = match st.restart_std {
-                    RestartStd::Scenario => sc.params.stds(),
-                    RestartStd::Previous => progress.runs[progress.best_run.min(progress.runs.len() - 1)].stds(),
-                };
-                progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
-            }
+            end_set(sc, st, &mut progress);
         }
-        // checkpoint first, then the files that can be rebuilt from it
-        write_atomic(&dir.join("checkpoint.txt"), progress.to_text(&names).as_bytes())?;
-        write_atomic(&hist_path, history.as_bytes())?;
-        let r = &progress.runs[progress.best_run.min(progress.runs.len() - 1)];
-        write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())?;
-        let msg = match &best_summary {
-            Some(b) => format!("set {} generation {generation}: best J {:.3} (cot {:.3}, spd {:.4}, inj {:.1}, head {:.2}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
-                progress.set, progress.best_f, b.terms.cost_of_transport, b.terms.speed, b.terms.ligament_injury, b.terms.head_acceleration,
-                b.duration, b.speed, scores.len() as f64 / dt.max(1e-9)),
-            None => format!("set {} generation {generation}: best J {:.3}", progress.set, progress.best_f),
-        };
-        bar.set_message(msg.clone());
-        bar.inc(1);
-        if st.quiet && generation.is_multiple_of(10) {
-            eprintln!("{msg}");
-        }
+        write_files(sc, dir, &names, &progress, &call.history)?;
+        on_generation(&GenerationReport { set: progress.set, generation, position: ((progress.set - 1) * st.max_generations + generation) as u64,
+            length: (st.max_generations * st.max_sets) as u64, best_f: progress.best_f, best: call.best_summary.as_ref(), rollouts_per_s: rate });
         if set_done {
-            let s = best_summary.clone().unwrap_or_else(|| score(sc, &progress.best_x).summary.unwrap_or_default());
+            let s = call.best_summary.clone().unwrap_or_else(|| score(sc, &progress.best_x).summary.unwrap_or_default());
             on_set_end(ended_set, &progress, &s)?;
         }
     }
-    bar.finish();
     // the best rollout of this call is already known; rerun it only after a resume that found nothing better
-    let best = best_summary.or_else(|| score(sc, &progress.best_x).summary);
-    Ok(Outcome { progress, best, wall: t0.elapsed().as_secs_f64(), rollouts })
+    let best = call.best_summary.or_else(|| score(sc, &progress.best_x).summary);
+    Ok(Outcome { progress, best, wall: t0.elapsed().as_secs_f64(), rollouts: call.rollouts })
+}
+
+/// One generation of every run, all rollouts in parallel: ask, score, keep the best, add
+/// the history rows, tell. Returns the rollouts per second.
+fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progress, call: &mut Call) -> f64 {
+    let asks: Vec<Vec<crate::optim::cmaes::Candidate>> = progress.runs.iter().map(|r| r.ask()).collect();
+    let flat: Vec<(usize, usize)> = asks.iter().enumerate().flat_map(|(r, a)| (0..a.len()).map(move |k| (r, k))).collect();
+    let tg = Instant::now();
+    let scores: Vec<Score> = pool.install(|| flat.par_iter().map(|&(r, k)| score(sc, &asks[r][k].x)).collect());
+    let dt = tg.elapsed().as_secs_f64();
+    call.rollouts += scores.len() as u64;
+    progress.evaluations += scores.len() as u64;
+    let mut i = 0;
+    for (r, a) in asks.iter().enumerate() {
+        let s = &scores[i..i + a.len()];
+        i += a.len();
+        let costs: Vec<f64> = s.iter().map(|x| x.cost).collect();
+        let mut sorted = costs.clone();
+        sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+        let kbest = (0..costs.len()).min_by(|&a, &b| costs[a].partial_cmp(&costs[b]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+        if costs[kbest] < progress.best_f {
+            progress.best_f = costs[kbest];
+            progress.best_x = a[kbest].x.clone();
+            progress.best_run = r;
+            call.best_summary = s[kbest].summary.clone();
+        }
+        let run = &mut progress.runs[r];
+        let sigma = run.sigma;
+        call.history.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
+            s[kbest].summary.as_ref()));
+        run.tell(a, &costs);
+    }
+    scores.len() as f64 / dt.max(1e-9)
+}
+
+/// A set has ended: finish, or start the next set from the best so far.
+fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
+    let set_best = progress.best_f;
+    let improved = !progress.previous_set_best.is_finite() || set_best < progress.previous_set_best * (1.0 - st.min_improvement);
+    if progress.set >= st.max_sets || !improved {
+        progress.finished = true;
+        return;
+    }
+    progress.previous_set_best = set_best;
+    progress.set += 1;
+    let std = match st.restart_std {
+        RestartStd::Scenario => sc.params.stds(),
+        RestartStd::Previous => progress.runs[progress.best_run.min(progress.runs.len() - 1)].stds(),
+    };
+    progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
+}
+
+/// The checkpoint first, then the files that can be rebuilt from it.
+fn write_files(sc: &Scenario, dir: &Path, names: &[String], progress: &Progress, history: &str) -> std::io::Result<()> {
+    write_atomic(&dir.join("checkpoint.txt"), progress.to_text(names).as_bytes())?;
+    write_atomic(&dir.join("history.csv"), history.as_bytes())?;
+    let r = &progress.runs[progress.best_run.min(progress.runs.len() - 1)];
+    write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())
 }
 
 /// Copy every input file of a scenario under `dir/inputs/`, keeping their relative layout,
