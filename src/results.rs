@@ -69,12 +69,8 @@ pub fn summary_yaml(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Str
     let o = &sc.objective;
     y.push_str("objective:\n");
     y.push_str(&format!("  J: {}\n", t.total));
-    y.push_str(&format!("  cost_of_transport: {{value: {}, weight: {}, unit: J/(kg m)}}\n", t.cost_of_transport, o.w_cot));
-    y.push_str(&format!("  speed: {{value: {}, weight: {}}}\n", t.speed, o.w_speed));
-    y.push_str(&format!("  ligament_injury: {{value: {}, weight: {}, unit: N^2 m^2 s}}\n", t.ligament_injury, o.w_injury));
-    y.push_str(&format!("  head_acceleration: {{value: {}, weight: {}, unit: g^2 s}}\n", t.head_acceleration, o.w_head));
-    if o.w_effort > 0.0 {
-        y.push_str(&format!("  effort: {{value: {}, weight: {}}}\n", t.effort, o.w_effort));
+    for term in o.reported() {
+        y.push_str(&format!("  {}: {{value: {}, weight: {}, unit: {}}}\n", term.key, (term.value)(t), (term.weight)(o), (term.unit)(o)));
     }
     y.push_str(&format!("  metabolic_energy_J: {}\n", t.metabolic_energy));
     let sp: Vec<String> = t.step_speeds.iter().map(|v| format!("{v:.4}")).collect();

@@ -160,7 +160,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
     let out = crate::results::optimize_into(&sc, &st, &dir, progress, |g| {
         if g.generation.is_multiple_of(10) {
-            eprintln!("[{}] {}: {}", sw.name, c.name, g.line());
+            eprintln!("[{}] {}: {}", sw.name, c.name, g.line(&sc.objective));
         }
     })?;
     if let Some(b) = &out.best {

@@ -42,8 +42,8 @@ pub fn run(a: Args) -> CmdResult {
     outln!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
         wall, s.duration / wall.max(1e-9));
     let t = &s.terms;
-    outln!("J {:.4} = cot {:.4} + {} x speed {:.4} + {} x injury {:.4} + {} x head {:.4}", t.total, t.cost_of_transport,
-        sc.objective.w_speed, t.speed, sc.objective.w_injury, t.ligament_injury, sc.objective.w_head, t.head_acceleration);
+    let sum: Vec<String> = sc.objective.reported().map(|x| format!("{} x {} {:.4}", (x.weight)(&sc.objective), x.label, (x.value)(t))).collect();
+    outln!("J {:.4} = {}", t.total, sum.join(" + "));
     outln!("wrote {} and {}", traj.display(), summ.display());
     Ok(())
 }

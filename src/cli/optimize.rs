@@ -83,14 +83,14 @@ pub fn run(a: Args) -> CmdResult {
     let outcome = optimize_into(&sc, &st, &dir, progress, |g| {
         bar.set_length(g.length);
         bar.set_position(g.position);
-        bar.set_message(g.line());
+        bar.set_message(g.line(&sc.objective));
         if st.quiet && g.generation.is_multiple_of(10) {
-            eprintln!("{}", g.line());
+            eprintln!("{}", g.line(&sc.objective));
         }
     })?;
     bar.finish();
     if let Some(b) = &outcome.best {
-        outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&b.terms));
+        outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&sc.objective, &b.terms));
         outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
     }
     outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",

@@ -8,7 +8,7 @@
 
 use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
 use crate::io::write_atomic;
-use crate::objective::Terms;
+use crate::objective::{Objective, Terms, TERMS};
 use crate::optim::cmaes::Cmaes;
 use crate::rollout::{rollout, RolloutSummary};
 use crate::scenario::Scenario;
@@ -205,7 +205,11 @@ impl Progress {
     }
 }
 
-pub const HISTORY_HEADER: &str = "set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,cost_of_transport,speed,ligament_injury,head_acceleration,effort";
+/// history.csv's header: the protocol's columns, then every term of J (`objective::TERMS`).
+pub fn history_header() -> String {
+    let terms: Vec<&str> = TERMS.iter().map(|t| t.key).collect();
+    format!("set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,{}", terms.join(","))
+}
 
 /// Where a history row belongs: set, run, generation, evaluations so far.
 struct RowKey(usize, usize, u64, u64);
@@ -215,8 +219,12 @@ struct RowKey(usize, usize, u64, u64);
 fn history_row(RowKey(set, run, generation, evals): RowKey, [best, median, sigma]: [f64; 3], s: Option<&RolloutSummary>) -> String {
     let t = s.map(|s| s.terms.clone()).unwrap_or_default();
     let (d, v) = s.map(|s| (s.duration, s.speed)).unwrap_or((0.0, 0.0));
-    format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v},{},{},{},{},{}\n", t.cost_of_transport, t.speed,
-        t.ligament_injury, t.head_acceleration, t.effort)
+    let mut row = format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v}");
+    for term in &TERMS {
+        row.push_str(&format!(",{}", (term.value)(&t)));
+    }
+    row.push('\n');
+    row
 }
 
 /// Keep history rows up to the checkpoint's generation (rows of a generation that was
@@ -264,11 +272,13 @@ pub struct GenerationReport<'a> {
 
 impl GenerationReport<'_> {
     /// One line: set, generation, best J and its terms, how far and fast the best walks.
-    pub fn line(&self) -> String {
+    pub fn line(&self, obj: &Objective) -> String {
         match self.best {
-            Some(b) => format!("set {} generation {}: best J {:.3} (cot {:.3}, spd {:.4}, inj {:.1}, head {:.2}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
-                self.set, self.generation, self.best_f, b.terms.cost_of_transport, b.terms.speed, b.terms.ligament_injury, b.terms.head_acceleration,
-                b.duration, b.speed, self.rollouts_per_s),
+            Some(b) => {
+                let terms: Vec<String> = obj.reported().map(|t| format!("{} {:.*}", t.label, t.digits, (t.value)(&b.terms))).collect();
+                format!("set {} generation {}: best J {:.3} ({}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
+                    self.set, self.generation, self.best_f, terms.join(", "), b.duration, b.speed, self.rollouts_per_s)
+            }
             None => format!("set {} generation {}: best J {:.3}", self.set, self.generation, self.best_f),
         }
     }
@@ -289,7 +299,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
     let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
     let history = match std::fs::read_to_string(dir.join("history.csv")) {
         Ok(t) => trim_history(&t, progress.set, progress.generation()),
-        Err(_) => format!("{HISTORY_HEADER}\n"),
+        Err(_) => format!("{}\n", history_header()),
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(st.threads.max(1)).build()
         .map_err(|e| std::io::Error::other(e.to_string()))?;
@@ -411,6 +421,7 @@ pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
     Ok(inputs.join(norm[0].strip_prefix(&root).unwrap_or(&norm[0])))
 }
 
-pub fn terms_line(t: &Terms) -> String {
-    format!("J {:.4} from cot {:.4}, speed {:.5}, injury {:.3}, head {:.3} (unweighted terms)", t.total, t.cost_of_transport, t.speed, t.ligament_injury, t.head_acceleration)
+pub fn terms_line(obj: &Objective, t: &Terms) -> String {
+    let terms: Vec<String> = obj.reported().map(|x| format!("{} {:.5}", x.key, (x.value)(t))).collect();
+    format!("J {:.4} from {} (unweighted terms)", t.total, terms.join(", "))
 }

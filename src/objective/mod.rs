@@ -1,0 +1,239 @@
+//! The objective of Ong et al. 2019 (eq. 6-12) and SCONE-style optional terms, measured
+//! during a rollout. J = w_cot J_cot + w_spd J_spd + w_inj J_inj + w_head J_head (+ effort).
+//! One file per term, named after its scenario keyword; `TERMS` names each once for every
+//! output (history.csv, summary.yaml, the progress and evaluate lines). Constants and
+//! choices are in docs/objective.md.
+
+mod cost_of_transport;
+mod effort;
+mod head_acceleration;
+mod ligament_injury;
+mod speed;
+
+pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
+pub use effort::EffortSpec;
+pub use head_acceleration::HeadSpec;
+pub use ligament_injury::InjurySpec;
+pub use speed::{out_of_range, scone_speed_term, speed_term, SpeedSpec};
+
+use crate::engine::{point_acceleration, State};
+use crate::error::InputError;
+use crate::model::Model;
+use effort::effort_measure;
+use head_acceleration::head_unit;
+use ligament_injury::injury_coordinates;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::HashMap;
+
+// ---------------------------------------------------------------- scenario block
+
+#[derive(Debug, Deserialize, Default, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectiveSpec {
+    pub cost_of_transport: Option<CotSpec>,
+    pub speed: Option<SpeedSpec>,
+    pub ligament_injury: Option<InjurySpec>,
+    pub head_acceleration: Option<HeadSpec>,
+    pub effort: Option<EffortSpec>,
+}
+
+// ---------------------------------------------------------------- compiled objective
+
+#[derive(Debug, Clone)]
+pub struct Objective {
+    pub w_cot: f64,
+    pub w_speed: f64,
+    pub w_injury: f64,
+    pub w_head: f64,
+    pub w_effort: f64,
+    pub effort_exponent: f64,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    /// g-multiples.
+    pub head_limit: [f64; 2],
+    pub basal_rate: f64,
+    /// Per muscle: mass (kg) and slow-twitch fraction.
+    pub muscle_mass: Vec<f64>,
+    pub slow_twitch: Vec<f64>,
+    pub bhargava_recruitment: bool,
+    pub speed_scone: bool,
+    pub injury_average: bool,
+    /// Per coordinate: whether its ligament torque counts in the injury term.
+    pub injury_coordinates: Vec<bool>,
+    /// m/s^2 per unit of the head limits and penalty (g, or 1 for m/s^2).
+    pub head_unit: f64,
+    pub head_average: bool,
+    pub effort_total_force: bool,
+    pub effort_cot: bool,
+}
+
+impl Objective {
+    /// J of a rollout that tells nothing about the gait (non-finite J, or a panic): ten
+    /// times a fall at the start, so it ranks below every rollout that ran.
+    pub fn worst(&self) -> f64 {
+        self.w_speed.max(1.0) * 10.0
+    }
+
+    /// The least J of a diverged rollout: a fall at once (the speed term at its maximum, 1).
+    pub fn diverged_floor(&self) -> f64 {
+        self.w_speed
+    }
+
+    /// Ong 2019 defaults for every absent term.
+    pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
+        let bad = |field: &str, msg: &str| InputError::new(file, None, format!("objective.{field}"), msg.to_string());
+        let nonneg = |v: f64, field: &str| if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(bad(field, "must be a non-negative number")) };
+        let cot = spec.cost_of_transport.clone();
+        let speed = spec.speed.clone();
+        let head = spec.head_acceleration.clone();
+        let slow_twitch = cost_of_transport::slow_twitch_fractions(model, file, cot.as_ref())?;
+        let o = Objective {
+            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight).unwrap_or(1.0), "cost_of_transport.weight")?,
+            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight).unwrap_or(10000.0), "speed.weight")?,
+            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| w.weight).unwrap_or(0.1), "ligament_injury.weight")?,
+            w_head: nonneg(head.as_ref().and_then(|h| h.weight).unwrap_or(0.25), "head_acceleration.weight")?,
+            w_effort: nonneg(spec.effort.as_ref().map(|e| e.weight).unwrap_or(0.0), "effort.weight")?,
+            effort_exponent: spec.effort.as_ref().and_then(|e| e.exponent).unwrap_or(3.0),
+            speed_min: speed.as_ref().and_then(|s| s.min).unwrap_or(f64::NEG_INFINITY),
+            speed_max: speed.as_ref().and_then(|s| s.max).unwrap_or(f64::INFINITY),
+            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(0.25), "head_acceleration.limit_x")?,
+                nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(0.5), "head_acceleration.limit_y")?],
+            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(1.2), "cost_of_transport.basal_rate")?,
+            muscle_mass: {
+                let tension = cot.as_ref().and_then(|c| c.specific_tension).unwrap_or(SPECIFIC_TENSION);
+                if !(tension > 0.0 && tension.is_finite()) {
+                    return Err(bad("cost_of_transport.specific_tension", "must be positive"));
+                }
+                model.muscles.iter().map(|m| m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length).collect()
+            },
+            slow_twitch,
+            bhargava_recruitment: cot.as_ref().and_then(|c| c.bhargava_recruitment).unwrap_or(true),
+            speed_scone: speed.as_ref().and_then(|s| s.scone).unwrap_or(false),
+            injury_average: spec.ligament_injury.as_ref().and_then(|l| l.average).unwrap_or(false),
+            injury_coordinates: injury_coordinates(model, file, spec.ligament_injury.as_ref())?,
+            head_unit: head_unit(model, file, head.as_ref())?,
+            head_average: head.as_ref().and_then(|h| h.average).unwrap_or(false),
+            effort_total_force: effort_measure(file, spec.effort.as_ref())?,
+            effort_cot: spec.effort.as_ref().and_then(|e| e.cost_of_transport).unwrap_or(false),
+        };
+        if !(o.speed_min <= o.speed_max) {
+            return Err(bad("speed", "min must not exceed max"));
+        }
+        Ok(o)
+    }
+}
+
+// ---------------------------------------------------------------- measurement
+
+/// Accumulators over a rollout.
+#[derive(Debug, Clone, Default)]
+pub struct Measures {
+    pub metabolic_energy: f64,
+    pub ligament_integral: f64,
+    pub head_integral: f64,
+    pub effort_integral: f64,
+    /// (time, centre-of-mass x) at the start and at every foot strike.
+    pub strikes: Vec<(f64, f64)>,
+}
+
+impl Measures {
+    pub fn new(capacity: usize) -> Measures {
+        Measures { strikes: Vec::with_capacity(capacity), ..Default::default() }
+    }
+
+    /// Add one step of length `dt` at the evaluated state `st` (excitations set).
+    pub fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
+        self.metabolic_energy += cost_of_transport::metabolic_power(model, obj, st) * dt;
+        self.effort_integral += effort::rate(model, obj, st) * dt;
+        self.ligament_integral += ligament_injury::squared_torque(model, obj, st) * dt;
+        if let Some(rate) = head_acceleration::penalty_rate(model, obj, st) {
+            self.head_integral += rate * dt;
+        }
+    }
+}
+
+/// Terms of J for one rollout.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Terms {
+    pub cost_of_transport: f64,
+    pub speed: f64,
+    pub ligament_injury: f64,
+    pub head_acceleration: f64,
+    pub effort: f64,
+    pub total: f64,
+    /// Gross metabolic energy (J) and the distance (m) it is divided by.
+    pub metabolic_energy: f64,
+    pub distance: f64,
+    /// Step speeds (m/s) between successive foot strikes.
+    pub step_speeds: Vec<f64>,
+}
+
+impl Objective {
+    /// Combine the accumulated measures into J. `duration` is the time walked (fall or end),
+    /// `t_des` the scenario duration, `distance` the forward displacement of the centre of mass.
+    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64) -> Terms {
+        let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
+        // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
+        // backwards cannot make the cost of transport small or negative.
+        let d_eff = distance.max(0.1 * duration).max(1e-3);
+        let cot = m.metabolic_energy / (model.total_mass * d_eff);
+        let (spd, speeds) = if self.speed_scone {
+            scone_speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max)
+        } else {
+            speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max)
+        };
+        let avg = |x: f64| if duration > 0.0 { x / duration } else { 0.0 };
+        let effort = if self.effort_cot { m.effort_integral / (model.total_mass * distance.abs().max(1.0)) } else { avg(m.effort_integral) };
+        let mut t = Terms {
+            cost_of_transport: cot,
+            speed: spd,
+            ligament_injury: if self.injury_average { avg(m.ligament_integral) } else { m.ligament_integral },
+            head_acceleration: if self.head_average { avg(m.head_integral) } else { m.head_integral },
+            effort,
+            total: 0.0,
+            metabolic_energy: m.metabolic_energy,
+            distance,
+            step_speeds: speeds,
+        };
+        t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury
+            + self.w_head * t.head_acceleration + self.w_effort * t.effort;
+        if !t.total.is_finite() {
+            t.total = self.worst();
+        }
+        t
+    }
+}
+
+/// One term of J as every output names it: its scenario keyword, a short label, its unit,
+/// its value and weight, and the digits shown on the progress line.
+pub struct TermInfo {
+    pub key: &'static str,
+    pub label: &'static str,
+    pub unit: fn(&Objective) -> &'static str,
+    pub value: fn(&Terms) -> f64,
+    pub weight: fn(&Objective) -> f64,
+    pub digits: usize,
+    /// Only reported when weighted (effort is off in Ong's objective).
+    pub optional: bool,
+}
+
+/// The terms of J in output order (history.csv columns, summary.yaml, progress line).
+pub const TERMS: [TermInfo; 5] = [
+    TermInfo { key: "cost_of_transport", label: "cot", unit: |_| "J/(kg m)", value: |t| t.cost_of_transport, weight: |o| o.w_cot, digits: 3, optional: false },
+    TermInfo { key: "speed", label: "spd", unit: |_| "1", value: |t| t.speed, weight: |o| o.w_speed, digits: 4, optional: false },
+    TermInfo { key: "ligament_injury", label: "inj", unit: |o| if o.injury_average { "N^2 m^2" } else { "N^2 m^2 s" },
+        value: |t| t.ligament_injury, weight: |o| o.w_injury, digits: 1, optional: false },
+    TermInfo { key: "head_acceleration", label: "head", unit: |o| match (o.head_unit == 1.0, o.head_average) {
+            (false, false) => "g^2 s", (false, true) => "g^2", (true, false) => "(m/s^2)^2 s", (true, true) => "(m/s^2)^2" },
+        value: |t| t.head_acceleration, weight: |o| o.w_head, digits: 2, optional: false },
+    TermInfo { key: "effort", label: "effort", unit: |o| if o.effort_total_force { "N" } else { "1" }, value: |t| t.effort, weight: |o| o.w_effort,
+        digits: 3, optional: true },
+];
+
+impl Objective {
+    /// The terms this objective reports: all but unweighted optional ones.
+    pub fn reported(&self) -> impl Iterator<Item = &'static TermInfo> + '_ {
+        TERMS.iter().filter(move |t| !t.optional || (t.weight)(self) > 0.0)
+    }
+}

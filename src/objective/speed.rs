@@ -1,0 +1,54 @@
+//! `speed`: the penalty for steps outside the speed band, or a fall (Ong 2019 eq. 9-10), and
+//! SCONE's GaitMeasure form.
+
+use super::*;
+
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedSpec {
+    pub weight: Option<f64>,
+    /// m/s; absent = unbounded.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// SCONE's GaitMeasure penalty per step: clamp(1 - violation / v_n, -1, 1) with
+    /// v_n = max(min(|min|, |max|), 0.1), instead of max(0, 1 - violation); default false.
+    pub scone: Option<bool>,
+}
+
+/// Ong 2019 eq. 10: distance of x outside [lo, hi] (0 inside).
+#[inline]
+pub fn out_of_range(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo { lo - x } else if x > hi { x - hi } else { 0.0 }
+}
+
+/// J_spd (Ong 2019 eq. 9-10 with t_des as normaliser): 1 - sum_s (t_s / t_des) v_pen,s,
+/// v_pen = max(0, 1 - out_of_range(v_s)). `marks` are (time, com x) at the start and at each
+/// foot strike; the stretch after the last strike is a step too. After a fall the rest of
+/// t_des counts as a step with v_pen = 0.
+pub fn speed_term(marks: &[(f64, f64)], end: (f64, f64), t_des: f64, vmin: f64, vmax: f64) -> (f64, Vec<f64>) {
+    let steps = step_speeds(marks, end);
+    let sum: f64 = steps.iter().map(|(dt, v)| dt / t_des * (1.0 - out_of_range(*v, vmin, vmax)).max(0.0)).sum();
+    ((1.0 - sum).clamp(0.0, 1.0), steps.iter().map(|s| s.1).collect())
+}
+
+/// (duration, mean speed) of every step between successive marks, the stretch to `end`
+/// included.
+fn step_speeds(marks: &[(f64, f64)], end: (f64, f64)) -> Vec<(f64, f64)> {
+    let mut pts: Vec<(f64, f64)> = marks.to_vec();
+    if pts.last().map(|p| end.0 - p.0 > 1e-9).unwrap_or(true) {
+        pts.push(end);
+    }
+    pts.windows(2).filter(|w| w[1].0 - w[0].0 > 0.0).map(|w| (w[1].0 - w[0].0, (w[1].1 - w[0].1) / (w[1].0 - w[0].0))).collect()
+}
+
+/// SCONE's GaitMeasure (docs/scone.md): 1 - sum_s dt_s q_s / (sum_s dt_s + fall time), with
+/// q = clamp(1 - violation / v_n, -1, 1), v_n = max(min(|v_min|, |v_max|), 0.1); the time
+/// left to t_des after a fall counts with q = 0.
+pub fn scone_speed_term(marks: &[(f64, f64)], end: (f64, f64), t_des: f64, vmin: f64, vmax: f64) -> (f64, Vec<f64>) {
+    let vn = vmin.abs().min(vmax.abs()).max(0.1);
+    let steps = step_speeds(marks, end);
+    let sum: f64 = steps.iter().map(|(dt, v)| dt * (1.0 - out_of_range(*v, vmin, vmax) / vn).clamp(-1.0, 1.0)).sum();
+    let total: f64 = steps.iter().map(|s| s.0).sum();
+    let fall = (t_des - total).max(0.0);
+    (if total + fall > 0.0 { 1.0 - sum / (total + fall) } else { 1.0 }, steps.iter().map(|s| s.1).collect())
+}
