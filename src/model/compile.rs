@@ -163,7 +163,50 @@ fn apply_params(file: &str, base: &mut MuscleParams, p: &MuscleParamsFile, prefi
     Ok(())
 }
 
+/// Validate and compile a parsed model file: the body tree into rigid segments, then mass
+/// properties, muscles, contact, ligaments and the head point.
 pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
+    let (muscle_model, integrator, step) = methods(mf, file)?;
+    if mf.gravity.value.iter().any(|g| !g.is_finite()) {
+        return Err(InputError::new(file, line(&mf.gravity), "gravity", "must be finite"));
+    }
+
+    let body_index = check_graph(mf, file)?;
+    let Tree { coordinates, segments, frames, .. } = build_tree(mf, file, &body_index)?;
+    let (bodies, segments, total_mass) = mass_properties(mf, file, frames, segments)?;
+    let refs = Refs { file, body_index: &body_index, bodies: &bodies, coordinates: &coordinates, segments: &segments };
+    let muscles = compile_muscles(mf, muscle_model, &refs)?;
+    let (spheres, ground_height) = compile_contact(mf, &refs)?;
+    let ligaments = compile_ligaments(mf, &refs)?;
+    let head_point = match &mf.head_point {
+        Some(h) => {
+            let f = refs.body(&h.body, "head_point.body")?;
+            Some((f.segment, f.origin + rot(f.angle) * Vector2::new(h.pos[0], h.pos[1])))
+        }
+        None => None,
+    };
+    Ok(Model {
+        name: mf.name.clone(),
+        file: file.to_string(),
+        gravity: Vector2::new(mf.gravity.value[0], mf.gravity.value[1]),
+        muscle_model,
+        rigid_tendon: mf.rigid_tendon,
+        integrator,
+        step,
+        coordinates,
+        segments,
+        bodies,
+        muscles,
+        spheres,
+        ground_height,
+        ligaments,
+        head_point,
+        total_mass,
+    })
+}
+
+/// The muscle model and the integrator with its step.
+fn methods(mf: &ModelFile, file: &str) -> R<(MuscleModel, Integrator, f64)> {
     let muscle_model = match mf.muscle_model.value.as_str() {
         "thelen2003" => MuscleModel::Thelen2003,
         "m2012fast" => MuscleModel::M2012Fast,
@@ -186,11 +229,12 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
             (m, positive(file, &i.step, "integration.step")?)
         }
     };
-    if mf.gravity.value.iter().any(|g| !g.is_finite()) {
-        return Err(InputError::new(file, line(&mf.gravity), "gravity", "must be finite"));
-    }
+    Ok((muscle_model, integrator, step))
+}
 
-    // Bodies.
+/// Body names are unique and every body is the child of exactly one joint whose bodies
+/// exist. Returns each body's index by name.
+fn check_graph(mf: &ModelFile, file: &str) -> R<HashMap<String, usize>> {
     let mut body_index: HashMap<String, usize> = HashMap::new();
     for (i, b) in mf.bodies.iter().enumerate() {
         if b.name.value == "ground" || body_index.insert(b.name.value.clone(), i).is_some() {
@@ -224,14 +268,23 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         }
     }
 
-    // Walk the tree from ground in file order of joints, so coordinate order follows the file.
-    let mut coordinates: Vec<Coordinate> = Vec::new();
-    let mut coord_index: HashMap<String, usize> = HashMap::new();
-    let mut segments: Vec<Segment> = Vec::new();
-    let mut frames: Vec<Option<BodyFrame>> = vec![None; mf.bodies.len()];
-    let mut placed = vec![false; mf.joints.len()];
-    let mut add_coord = |c: &CoordinateFile, rotational: bool, coordinates: &mut Vec<Coordinate>| -> R<usize> {
-        if coord_index.contains_key(&c.name.value) {
+    Ok(body_index)
+}
+
+/// The segments and coordinates built so far while walking the body tree.
+struct Tree<'a> {
+    file: &'a str,
+    coordinates: Vec<Coordinate>,
+    coord_index: HashMap<String, usize>,
+    segments: Vec<Segment>,
+    /// Where each body sits in its segment, once placed.
+    frames: Vec<Option<BodyFrame>>,
+}
+
+impl Tree<'_> {
+    fn add_coord(&mut self, c: &CoordinateFile, rotational: bool) -> R<usize> {
+        let file = self.file;
+        if self.coord_index.contains_key(&c.name.value) {
             return Err(InputError::new(file, line(&c.name), "coordinate.name",
                 format!("coordinate `{}` is defined twice", c.name.value)));
         }
@@ -240,10 +293,28 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
             return Err(InputError::new(file, line(&c.range), "coordinate.range",
                 format!("coordinate `{}`: range must be [min, max] with min <= max", c.name.value)));
         }
-        coord_index.insert(c.name.value.clone(), coordinates.len());
-        coordinates.push(Coordinate { name: c.name.value.clone(), default: c.default, range: r, rotational });
-        Ok(coordinates.len() - 1)
-    };
+        self.coord_index.insert(c.name.value.clone(), self.coordinates.len());
+        self.coordinates.push(Coordinate { name: c.name.value.clone(), default: c.default, range: r, rotational });
+        Ok(self.coordinates.len() - 1)
+    }
+}
+
+/// One joint being placed: the joint, its child's index, the parent's frame (None for
+/// ground) and body, the offsets in parent and child, and the child's z.
+struct JointPlacement<'a> {
+    j: &'a JointFile,
+    child_i: usize,
+    parent_frame: Option<BodyFrame>,
+    parent_body: Option<usize>,
+    po: Vector2<f64>,
+    co: Vector2<f64>,
+    child_z: f64,
+}
+
+/// Walk the tree from ground in file order of joints, so coordinate order follows the file.
+fn build_tree<'a>(mf: &ModelFile, file: &'a str, body_index: &HashMap<String, usize>) -> R<Tree<'a>> {
+    let mut tree = Tree { file, coordinates: Vec::new(), coord_index: HashMap::new(), segments: Vec::new(), frames: vec![None; mf.bodies.len()] };
+    let mut placed = vec![false; mf.joints.len()];
     loop {
         let mut progressed = false;
         for (ji, j) in mf.joints.iter().enumerate() {
@@ -253,84 +324,22 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
             let parent_frame = if j.parent.value == "ground" {
                 None
             } else {
-                match &frames[body_index[&j.parent.value]] {
+                match &tree.frames[body_index[&j.parent.value]] {
                     Some(f) => Some(f.clone()),
                     None => continue,
                 }
             };
             placed[ji] = true;
             progressed = true;
-            let child_i = body_index[&j.child.value];
-            let parent_body = if j.parent.value == "ground" { None } else { Some(body_index[&j.parent.value]) };
             let (po, pz) = vec23(file, line(&j.name), "joints.parent_offset", &j.parent_offset)?;
             let (co, cz) = vec23(file, line(&j.name), "joints.child_offset", &j.child_offset)?;
             let parent_z = parent_frame.as_ref().map(|f| f.z).unwrap_or(0.0);
-            let child_z = parent_z + pz - cz;
-            let kind = j.kind.value.as_str();
-            let need_no_coords = |what: &str| -> R<()> {
-                if !j.coordinates.is_empty() || j.coordinate.is_some() || j.translation_x.is_some() || j.translation_y.is_some() {
-                    return Err(InputError::new(file, line(&j.kind), "joints.type",
-                        format!("joint `{}`: a {what} joint takes no coordinates or translation splines", j.name.value)));
-                }
-                Ok(())
-            };
-            match kind {
-                "planar" => {
-                    if parent_frame.is_some() {
-                        return Err(InputError::new(file, line(&j.parent), "joints.parent",
-                            format!("joint `{}`: a planar joint must have ground as parent", j.name.value)));
-                    }
-                    if j.coordinates.len() != 3 {
-                        return Err(InputError::new(file, line(&j.kind), "joints.coordinates",
-                            format!("joint `{}`: a planar joint needs 3 coordinates (rotation, x, y)", j.name.value)));
-                    }
-                    let rotation = add_coord(&j.coordinates[0], true, &mut coordinates)?;
-                    let tx = add_coord(&j.coordinates[1], false, &mut coordinates)?;
-                    let ty = add_coord(&j.coordinates[2], false, &mut coordinates)?;
-                    segments.push(Segment {
-                        name: j.child.value.clone(), parent: None,
-                        mobilizer: Mobilizer::Planar { rotation, tx, ty },
-                        mass: 0.0, com: Vector2::zeros(), inertia: 0.0,
-                        dependencies: vec![rotation, tx, ty],
-                    });
-                    frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: segments.len() - 1,
-                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: 0.0, com: Vector2::zeros(), parent: None });
-                }
-                "revolute" => {
-                    let c = j.coordinate.as_ref().ok_or_else(|| InputError::new(file, line(&j.kind), "joints.coordinate",
-                        format!("joint `{}`: a revolute joint needs `coordinate`", j.name.value)))?;
-                    if !j.coordinates.is_empty() {
-                        return Err(InputError::new(file, line(&j.kind), "joints.coordinates",
-                            format!("joint `{}`: a revolute joint takes `coordinate`, not `coordinates`", j.name.value)));
-                    }
-                    let ci = add_coord(c, true, &mut coordinates)?;
-                    let tx = match &j.translation_x { Some(s) => Some(spline(file, line(s), "joints.translation_x", &s.value)?), None => None };
-                    let ty = match &j.translation_y { Some(s) => Some(spline(file, line(s), "joints.translation_y", &s.value)?), None => None };
-                    let (pseg, origin, angle, mut deps) = match &parent_frame {
-                        Some(f) => (Some(f.segment), f.origin, f.angle, segments[f.segment].dependencies.clone()),
-                        None => (None, Vector2::zeros(), 0.0, vec![]),
-                    };
-                    deps.push(ci);
-                    segments.push(Segment {
-                        name: j.child.value.clone(), parent: pseg,
-                        mobilizer: Mobilizer::Revolute {
-                            coordinate: ci, offset: origin + rot(angle) * po, frame_angle: angle,
-                            translation_x: tx, translation_y: ty, child_offset: co,
-                        },
-                        mass: 0.0, com: Vector2::zeros(), inertia: 0.0, dependencies: deps,
-                    });
-                    frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: segments.len() - 1,
-                        origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
-                }
-                "weld" => {
-                    need_no_coords("weld")?;
-                    let f = parent_frame.ok_or_else(|| InputError::new(file, line(&j.parent), "joints.parent",
-                        format!("joint `{}`: welding a body to ground is not supported", j.name.value)))?;
-                    // child frame = parent frame * (offset, angle) * (-child_offset)
-                    let a = f.angle + j.angle;
-                    let origin = f.origin + rot(f.angle) * po - rot(a) * co;
-                    frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
-                }
+            let jp = JointPlacement { j, child_i: body_index[&j.child.value], parent_body: if j.parent.value == "ground" { None } else { Some(body_index[&j.parent.value]) },
+                parent_frame, po, co, child_z: parent_z + pz - cz };
+            match j.kind.value.as_str() {
+                "planar" => place_planar(&mut tree, &jp)?,
+                "revolute" => place_revolute(&mut tree, &jp)?,
+                "weld" => place_weld(&mut tree, &jp)?,
                 other => {
                     return Err(InputError::new(file, line(&j.kind), "joints.type",
                         format!("joint `{}`: unknown type `{other}` (expected planar, revolute or weld)", j.name.value)))
@@ -346,11 +355,86 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         return Err(InputError::new(file, line(&j.parent), "joints.parent",
             format!("joint `{}` is not connected to ground (cycle or missing parent)", j.name.value)));
     }
-    if coordinates.len() > MAX_DOF {
-        return Err(InputError::new(file, None, "joints", format!("{} coordinates exceed the engine's limit of {MAX_DOF}", coordinates.len())));
+    if tree.coordinates.len() > MAX_DOF {
+        return Err(InputError::new(file, None, "joints", format!("{} coordinates exceed the engine's limit of {MAX_DOF}", tree.coordinates.len())));
     }
+    Ok(tree)
+}
 
-    // Mass properties of segments from their bodies (parallel-axis theorem).
+/// The planar root: rotation, x, y, a segment of its own.
+fn place_planar(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
+    let (file, j, parent_frame, child_i) = (tree.file, jp.j, &jp.parent_frame, jp.child_i);
+        if parent_frame.is_some() {
+            return Err(InputError::new(file, line(&j.parent), "joints.parent",
+                format!("joint `{}`: a planar joint must have ground as parent", j.name.value)));
+        }
+        if j.coordinates.len() != 3 {
+            return Err(InputError::new(file, line(&j.kind), "joints.coordinates",
+                format!("joint `{}`: a planar joint needs 3 coordinates (rotation, x, y)", j.name.value)));
+        }
+        let rotation = tree.add_coord(&j.coordinates[0], true)?;
+        let tx = tree.add_coord(&j.coordinates[1], false)?;
+        let ty = tree.add_coord(&j.coordinates[2], false)?;
+        tree.segments.push(Segment {
+            name: j.child.value.clone(), parent: None,
+            mobilizer: Mobilizer::Planar { rotation, tx, ty },
+            mass: 0.0, com: Vector2::zeros(), inertia: 0.0,
+            dependencies: vec![rotation, tx, ty],
+        });
+        tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: tree.segments.len() - 1,
+            origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: 0.0, com: Vector2::zeros(), parent: None });
+    Ok(())
+}
+
+/// A revolute joint (with optional translation splines of its coordinate): a new segment.
+fn place_revolute(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
+    let (file, j, parent_frame, child_i, parent_body, po, co, child_z) = (tree.file, jp.j, &jp.parent_frame, jp.child_i, jp.parent_body, jp.po, jp.co, jp.child_z);
+        let c = j.coordinate.as_ref().ok_or_else(|| InputError::new(file, line(&j.kind), "joints.coordinate",
+            format!("joint `{}`: a revolute joint needs `coordinate`", j.name.value)))?;
+        if !j.coordinates.is_empty() {
+            return Err(InputError::new(file, line(&j.kind), "joints.coordinates",
+                format!("joint `{}`: a revolute joint takes `coordinate`, not `coordinates`", j.name.value)));
+        }
+        let ci = tree.add_coord(c, true)?;
+        let tx = match &j.translation_x { Some(s) => Some(spline(file, line(s), "joints.translation_x", &s.value)?), None => None };
+        let ty = match &j.translation_y { Some(s) => Some(spline(file, line(s), "joints.translation_y", &s.value)?), None => None };
+        let (pseg, origin, angle, mut deps) = match &parent_frame {
+            Some(f) => (Some(f.segment), f.origin, f.angle, tree.segments[f.segment].dependencies.clone()),
+            None => (None, Vector2::zeros(), 0.0, vec![]),
+        };
+        deps.push(ci);
+        tree.segments.push(Segment {
+            name: j.child.value.clone(), parent: pseg,
+            mobilizer: Mobilizer::Revolute {
+                coordinate: ci, offset: origin + rot(angle) * po, frame_angle: angle,
+                translation_x: tx, translation_y: ty, child_offset: co,
+            },
+            mass: 0.0, com: Vector2::zeros(), inertia: 0.0, dependencies: deps,
+        });
+        tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: tree.segments.len() - 1,
+            origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
+    Ok(())
+}
+
+/// A weld: the child body joins its parent's segment.
+fn place_weld(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
+    let (file, j, child_i, parent_body, po, co, child_z) = (tree.file, jp.j, jp.child_i, jp.parent_body, jp.po, jp.co, jp.child_z);
+    if !j.coordinates.is_empty() || j.coordinate.is_some() || j.translation_x.is_some() || j.translation_y.is_some() {
+        return Err(InputError::new(file, line(&j.kind), "joints.type",
+            format!("joint `{}`: a weld joint takes no coordinates or translation splines", j.name.value)));
+    }
+            let f = jp.parent_frame.clone().ok_or_else(|| InputError::new(file, line(&j.parent), "joints.parent",
+            format!("joint `{}`: welding a body to ground is not supported", j.name.value)))?;
+        // child frame = parent frame * (offset, angle) * (-child_offset)
+        let a = f.angle + j.angle;
+        let origin = f.origin + rot(f.angle) * po - rot(a) * co;
+        tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
+    Ok(())
+}
+
+/// Mass, centre of mass and inertia of every segment from its bodies (parallel-axis
+/// theorem). Returns the placed bodies, the segments and the total mass.
+fn mass_properties(mf: &ModelFile, file: &str, frames: Vec<Option<BodyFrame>>, mut segments: Vec<Segment>) -> R<(Vec<BodyFrame>, Vec<Segment>, f64)> {
     let mut bodies: Vec<BodyFrame> = Vec::new();
     let mut sums: Vec<(f64, Vector2<f64>)> = vec![(0.0, Vector2::zeros()); segments.len()];
     for (bi, b) in mf.bodies.iter().enumerate() {
@@ -378,17 +462,34 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         return Err(InputError::new(file, None, "bodies", "total mass must be positive"));
     }
 
-    let body_ref = |name: &S<String>, field: &str| -> R<&BodyFrame> {
-        match body_index.get(&name.value) {
-            Some(&i) => Ok(&bodies[i]),
-            None => Err(InputError::new(file, line(name), field, format!("unknown body `{}`", name.value))),
-        }
-    };
-    let coord_ref = |name: &S<String>, field: &str| -> R<usize> {
-        coordinates.iter().position(|c| c.name == name.value)
-            .ok_or_else(|| InputError::new(file, line(name), field, format!("unknown coordinate `{}`", name.value)))
-    };
+    Ok((bodies, segments, total_mass))
+}
 
+/// What the later parts of a model refer to by name: bodies and coordinates.
+struct Refs<'a> {
+    file: &'a str,
+    body_index: &'a HashMap<String, usize>,
+    bodies: &'a [BodyFrame],
+    coordinates: &'a [Coordinate],
+    segments: &'a [Segment],
+}
+
+impl Refs<'_> {
+    fn body(&self, name: &S<String>, field: &str) -> R<&BodyFrame> {
+        match self.body_index.get(&name.value) {
+            Some(&i) => Ok(&self.bodies[i]),
+            None => Err(InputError::new(self.file, line(name), field, format!("unknown body `{}`", name.value))),
+        }
+    }
+    fn coord(&self, name: &S<String>, field: &str) -> R<usize> {
+        self.coordinates.iter().position(|c| c.name == name.value)
+            .ok_or_else(|| InputError::new(self.file, line(name), field, format!("unknown coordinate `{}`", name.value)))
+    }
+}
+
+/// Every muscle with its parameters (defaults, then the file's), path and crossed coordinates.
+fn compile_muscles(mf: &ModelFile, muscle_model: MuscleModel, refs: &Refs) -> R<Vec<Muscle>> {
+    let (file, coordinates, segments) = (refs.file, refs.coordinates, refs.segments);
     // Muscles.
     let mut base = defaults_for(muscle_model);
     apply_params(file, &mut base, &mf.muscle_defaults, "muscle_defaults.")?;
@@ -420,14 +521,14 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         let mut path = Vec::new();
         for p in &m.path {
             let field = format!("muscles[{mname}].path.body");
-            let f = body_ref(&p.body, &field)?;
+            let f = refs.body(&p.body, &field)?;
             let kind = match (&p.pos, &p.coordinate, &p.range, &p.x, &p.y) {
                 (Some(_), None, None, None, None) => PathPointKind::Fixed,
                 (Some(_), Some(c), Some(r), None, None) => PathPointKind::Conditional {
-                    coordinate: coord_ref(c, &format!("muscles[{mname}].path.coordinate"))?, range: *r },
+                    coordinate: refs.coord(c, &format!("muscles[{mname}].path.coordinate"))?, range: *r },
                 (None, Some(c), None, Some(x), Some(y)) => PathPointKind::Moving {
-                    range: coordinates[coord_ref(c, &format!("muscles[{mname}].path.coordinate"))?].range,
-                    coordinate: coord_ref(c, &format!("muscles[{mname}].path.coordinate"))?,
+                    range: coordinates[refs.coord(c, &format!("muscles[{mname}].path.coordinate"))?].range,
+                    coordinate: refs.coord(c, &format!("muscles[{mname}].path.coordinate"))?,
                     x: spline(file, line(c), &format!("muscles[{mname}].path.x"), x)?,
                     y: spline(file, line(c), &format!("muscles[{mname}].path.y"), y)?,
                 },
@@ -475,7 +576,12 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
             tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: penn.sin(), params, path, crossed });
     }
 
-    // Contact.
+    Ok(muscles)
+}
+
+/// The contact spheres and the ground height.
+fn compile_contact(mf: &ModelFile, refs: &Refs) -> R<(Vec<ContactSphere>, f64)> {
+    let file = refs.file;
     let mut spheres = Vec::new();
     let mut ground_height = 0.0;
     if let Some(c) = &mf.contact {
@@ -491,7 +597,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
                 transition_velocity: positive(file, &mat.transition_velocity, "contact.material.transition_velocity")?,
             };
             for s in &c.spheres {
-                let f = body_ref(&s.body, "contact.spheres.body")?;
+                let f = refs.body(&s.body, "contact.spheres.body")?;
                 let radius = positive(file, &s.radius, "contact.spheres.radius")?;
                 let stiffness = match (&mat.stiffness, &mat.modulus) {
                     (Some(k), None) => positive(file, k, "contact.material.stiffness")?,
@@ -508,9 +614,15 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         }
     }
 
+    Ok((spheres, ground_height))
+}
+
+/// The ligaments (joint-limit torques) and their laws.
+fn compile_ligaments(mf: &ModelFile, refs: &Refs) -> R<Vec<Ligament>> {
+    let (file, coordinates) = (refs.file, refs.coordinates);
     let mut ligaments = Vec::new();
     for l in &mf.ligaments {
-        let ci = coord_ref(&l.coordinate, "ligaments.coordinate")?;
+        let ci = refs.coord(&l.coordinate, "ligaments.coordinate")?;
         let r = l.range.value;
         if !(r[0] <= r[1]) {
             return Err(InputError::new(file, line(&l.range), "ligaments.range", "must be [min, max] with min <= max"));
@@ -541,30 +653,5 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         ligaments.push(Ligament { coordinate: ci, range: r, stiffness, damping: l.damping, law });
     }
 
-    let head_point = match &mf.head_point {
-        Some(h) => {
-            let f = body_ref(&h.body, "head_point.body")?;
-            Some((f.segment, f.origin + rot(f.angle) * Vector2::new(h.pos[0], h.pos[1])))
-        }
-        None => None,
-    };
-
-    Ok(Model {
-        name: mf.name.clone(),
-        file: file.to_string(),
-        gravity: Vector2::new(mf.gravity.value[0], mf.gravity.value[1]),
-        muscle_model,
-        rigid_tendon: mf.rigid_tendon,
-        integrator,
-        step,
-        coordinates,
-        segments,
-        bodies,
-        muscles,
-        spheres,
-        ground_height,
-        ligaments,
-        head_point,
-        total_mass,
-    })
+    Ok(ligaments)
 }
