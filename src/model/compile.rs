@@ -542,35 +542,7 @@ fn compile_muscles(mf: &ModelFile, muscle_model: MuscleModel, refs: &Refs) -> R<
             path.push(PathPoint { segment: f.segment, frame_origin: f.origin, frame_angle: f.angle,
                 pos: f.origin + rot(f.angle) * local, z: f.z + pz, kind });
         }
-        // Crossed coordinates: those moving some but not all of the path's segments, plus the
-        // ones that switch or move points.
-        let mut union: Vec<usize> = Vec::new();
-        let mut inter: Option<Vec<usize>> = None;
-        for p in &path {
-            let deps = &segments[p.segment].dependencies;
-            for &d in deps {
-                if !union.contains(&d) {
-                    union.push(d);
-                }
-            }
-            inter = Some(match inter {
-                None => deps.clone(),
-                Some(i) => i.into_iter().filter(|d| deps.contains(d)).collect(),
-            });
-        }
-        let inter = inter.unwrap_or_default();
-        let mut crossed: Vec<usize> = union.into_iter().filter(|d| !inter.contains(d)).collect();
-        for p in &path {
-            match &p.kind {
-                PathPointKind::Conditional { coordinate, .. } | PathPointKind::Moving { coordinate, .. } => {
-                    if !crossed.contains(coordinate) {
-                        crossed.push(*coordinate);
-                    }
-                }
-                PathPointKind::Fixed => {}
-            }
-        }
-        crossed.sort();
+        let crossed = crossed_coordinates(&path, segments);
         params.passive_denominator = params.passive_shape.exp() - 1.0;
         muscles.push(Muscle { name: mname.clone(), max_isometric_force: fmax, optimal_fiber_length: lopt,
             tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: penn.sin(), params, path, crossed });
@@ -654,4 +626,37 @@ fn compile_ligaments(mf: &ModelFile, refs: &Refs) -> R<Vec<Ligament>> {
     }
 
     Ok(ligaments)
+}
+
+/// The coordinates a muscle crosses: those moving some but not all of its path's segments,
+/// plus the ones that switch or move its points.
+fn crossed_coordinates(path: &[PathPoint], segments: &[Segment]) -> Vec<usize> {
+    let mut union: Vec<usize> = Vec::new();
+    let mut inter: Option<Vec<usize>> = None;
+    for p in path {
+        let deps = &segments[p.segment].dependencies;
+        for &d in deps {
+            if !union.contains(&d) {
+                union.push(d);
+            }
+        }
+        inter = Some(match inter {
+            None => deps.clone(),
+            Some(i) => i.into_iter().filter(|d| deps.contains(d)).collect(),
+        });
+    }
+    let inter = inter.unwrap_or_default();
+    let mut crossed: Vec<usize> = union.into_iter().filter(|d| !inter.contains(d)).collect();
+    for p in path {
+        match &p.kind {
+            PathPointKind::Conditional { coordinate, .. } | PathPointKind::Moving { coordinate, .. } => {
+                if !crossed.contains(coordinate) {
+                    crossed.push(*coordinate);
+                }
+            }
+            PathPointKind::Fixed => {}
+        }
+    }
+    crossed.sort();
+    crossed
 }
