@@ -233,58 +233,14 @@ impl GaitController {
             let r = ctx.value(&k.value, &format!("parameters.{}", k.value), v)?;
             ctx.shared.insert(k.value.clone(), r);
         }
-        let body = |name: &str, field: &str, line: Option<u64>| {
-            model.body_index(name).ok_or_else(|| InputError::new(file, line, field, format!("model {} has no body `{name}`", model.name)))
-        };
-        let foot = spec.foot_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("calcn".into(), None));
-        let upper = spec.upper_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("femur".into(), None));
-        let mut legs = Vec::new();
-        for side in 0..2 {
-            let sfx = side_suffix(side);
-            let upper_body = body(&format!("{}{sfx}", upper.0), "upper_body", upper.1)?;
-            let foot_body = if foot.0 == GRANDCHILD_FOOT {
-                grandchild(model, upper_body).ok_or_else(|| InputError::new(file, foot.1, "foot_body",
-                    format!("`{}{sfx}` has no child with a child", upper.0)))?
-            } else {
-                body(&format!("{}{sfx}", foot.0), "foot_body", foot.1)?
-            };
-            let base_body = model.bodies[upper_body].parent.ok_or_else(|| {
-                InputError::new(file, upper.1, "upper_body", format!("`{}{sfx}` has no parent body", upper.0))
-            })?;
-            let prefix = if symmetric { String::new() } else { format!("leg{side}{sfx}.") };
-            let mut th = |name: &str, v: &Option<Value>, default: ParamRef| -> Result<ParamRef, InputError> {
-                match v {
-                    Some(v) => ctx.value(&format!("{prefix}{name}"), name, v),
-                    None => Ok(default),
-                }
-            };
-            let stance_load = th("stance_load_threshold", &spec.stance_load_threshold, ParamRef::Fixed(0.1))?;
-            let thresholds = Thresholds {
-                stance_load,
-                swing_load: th("swing_load_threshold", &spec.swing_load_threshold, stance_load)?,
-                late_stance: th("late_stance_threshold", &spec.late_stance_threshold, ParamRef::Fixed(0.0))?,
-                liftoff: th("liftoff_threshold", &spec.liftoff_threshold, ParamRef::Fixed(-1.0))?,
-                landing: th("landing_threshold", &spec.landing_threshold, ParamRef::Fixed(0.0))?,
-            };
-            legs.push(Leg { side, foot_body, base_body, length: leg_length(model, foot_body, upper_body), thresholds });
-        }
+        let legs = compile_legs(&mut ctx, spec, symmetric)?;
 
         let clip = spec.reflex_defaults.unwrap_or_default();
         let mut channels: Vec<Channel> = (0..2).map(Channel::LegLoad).collect();
         let mut laws = Vec::new();
         let mut max_delay = leg_load_delay;
         for (ci, cc) in spec.conditional.iter().enumerate() {
-            let line = Some(cc.states.referenced.line());
-            let mut mask = 0u8;
-            for tok in cc.states.value.split([' ', ',', ';']).filter(|t| !t.is_empty()) {
-                let s = GaitState::parse(tok).ok_or_else(|| InputError::new(file, line, format!("conditional[{ci}].states"),
-                    format!("unknown state `{tok}` (EarlyStance/ES, LateStance/MS, Liftoff/PS, Swing/S, Landing/LP)")))?;
-                mask |= 1 << s as u8;
-            }
-            if mask == 0 {
-                return Err(InputError::new(file, line, format!("conditional[{ci}].states"), "no states given"));
-            }
-            let mask_name: String = (0..5).rev().map(|b| if mask & (1 << b) != 0 { '1' } else { '0' }).collect();
+            let (mask, mask_name) = state_mask(file, ci, cc)?;
             for (ri, r) in cc.reflexes.iter().enumerate() {
                 for leg in 0..2 {
                     // `*`: every muscle of the leg (SCONE's FeedForwardController), in model order
@@ -608,4 +564,63 @@ pub fn next_states(prev: [Option<GaitState>; 2], load: [f64; 2], pos: [f64; 2], 
         });
     }
     out
+}
+
+/// Both legs: their foot, upper and base bodies, SCONE's leg length, and the state-machine
+/// thresholds (shared parameters when symmetric, `leg<i>_<side>.` ones otherwise).
+fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<Vec<Leg>, InputError> {
+    let (model, file) = (ctx.model, ctx.file);
+    let body = |name: &str, field: &str, line: Option<u64>| {
+        model.body_index(name).ok_or_else(|| InputError::new(file, line, field, format!("model {} has no body `{name}`", model.name)))
+    };
+    let foot = spec.foot_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("calcn".into(), None));
+    let upper = spec.upper_body.as_ref().map(|s| (s.value.clone(), Some(s.referenced.line()))).unwrap_or(("femur".into(), None));
+    let mut legs = Vec::new();
+    for side in 0..2 {
+        let sfx = side_suffix(side);
+        let upper_body = body(&format!("{}{sfx}", upper.0), "upper_body", upper.1)?;
+        let foot_body = if foot.0 == GRANDCHILD_FOOT {
+            grandchild(model, upper_body).ok_or_else(|| InputError::new(file, foot.1, "foot_body",
+                format!("`{}{sfx}` has no child with a child", upper.0)))?
+        } else {
+            body(&format!("{}{sfx}", foot.0), "foot_body", foot.1)?
+        };
+        let base_body = model.bodies[upper_body].parent.ok_or_else(|| {
+            InputError::new(file, upper.1, "upper_body", format!("`{}{sfx}` has no parent body", upper.0))
+        })?;
+        let prefix = if symmetric { String::new() } else { format!("leg{side}{sfx}.") };
+        let mut th = |name: &str, v: &Option<Value>, default: ParamRef| -> Result<ParamRef, InputError> {
+            match v {
+                Some(v) => ctx.value(&format!("{prefix}{name}"), name, v),
+                None => Ok(default),
+            }
+        };
+        let stance_load = th("stance_load_threshold", &spec.stance_load_threshold, ParamRef::Fixed(0.1))?;
+        let thresholds = Thresholds {
+            stance_load,
+            swing_load: th("swing_load_threshold", &spec.swing_load_threshold, stance_load)?,
+            late_stance: th("late_stance_threshold", &spec.late_stance_threshold, ParamRef::Fixed(0.0))?,
+            liftoff: th("liftoff_threshold", &spec.liftoff_threshold, ParamRef::Fixed(-1.0))?,
+            landing: th("landing_threshold", &spec.landing_threshold, ParamRef::Fixed(0.0))?,
+        };
+        legs.push(Leg { side, foot_body, base_body, length: leg_length(model, foot_body, upper_body), thresholds });
+    }
+    Ok(legs)
+}
+
+/// The state mask of a conditional block (SCONE's `states`, groups already split) and its
+/// parameter-name form (`S01000`, highest state first, as SCONE's bitset).
+fn state_mask(file: &str, ci: usize, cc: &format::ConditionalSpec) -> Result<(u8, String), InputError> {
+    let line = Some(cc.states.referenced.line());
+    let mut mask = 0u8;
+    for tok in cc.states.value.split([' ', ',', ';']).filter(|t| !t.is_empty()) {
+        let s = GaitState::parse(tok).ok_or_else(|| InputError::new(file, line, format!("conditional[{ci}].states"),
+            format!("unknown state `{tok}` (EarlyStance/ES, LateStance/MS, Liftoff/PS, Swing/S, Landing/LP)")))?;
+        mask |= 1 << s as u8;
+    }
+    if mask == 0 {
+        return Err(InputError::new(file, line, format!("conditional[{ci}].states"), "no states given"));
+    }
+    let mask_name: String = (0..5).rev().map(|b| if mask & (1 << b) != 0 { '1' } else { '0' }).collect();
+    Ok((mask, mask_name))
 }
