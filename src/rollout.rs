@@ -86,6 +86,7 @@ fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: 
         *a = u.clamp(m.params.minimum_activation, 1.0);
     }
     engine::equilibrate_fibers(model, st);
+    cs.reuse_latest_sample();
     cs
 }
 
@@ -238,9 +239,7 @@ impl<'a> Rollout<'a> {
         }
         // One evaluation serves the sensors, the output row and (semi-implicit) the step.
         engine::prepare(model, st, sim.step);
-        if k == 0 && sc.initial.scone_init {
-            control::update_from_history(model, &sc.controller, &self.cp, cs, st);
-        } else if k % sim.control_every == 0 {
+        if k % sim.control_every == 0 {
             control::update(model, &sc.controller, &self.cp, cs, st);
         }
         if let Some((t, every)) = table

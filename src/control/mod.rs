@@ -409,6 +409,8 @@ pub struct ControllerState {
     samples: u64,
     sample_dt: f64,
     sum: Vec<f64>,
+    /// The next update reuses the latest sample instead of taking one (`reuse_latest_sample`).
+    reuse_latest: bool,
 }
 
 impl ControllerState {
@@ -425,7 +427,13 @@ impl ControllerState {
             samples: 0,
             sample_dt,
             sum: vec![0.0; model.muscles.len()],
+            reuse_latest: false,
         }
+    }
+
+    /// Make the next `update` use the latest sample rather than take a new one.
+    pub fn reuse_latest_sample(&mut self) {
+        self.reuse_latest = true;
     }
 
     /// Channel value `delay` seconds before the latest sample, linearly interpolated
@@ -454,7 +462,10 @@ impl ControllerState {
 /// One controller update at the current state (forces of `st` already evaluated):
 /// sample sensors, advance the leg state machines, set `st.excitation`.
 pub fn update(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
-    sample(model, c, cs, st);
+    // after SCONE's initialisation the first control step reads the t = 0 frame again
+    if !std::mem::take(&mut cs.reuse_latest) {
+        sample(model, c, cs, st);
+    }
     update_from_history(model, c, p, cs, st);
 }
 
@@ -467,9 +478,8 @@ pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &
     cs.samples += 1;
 }
 
-/// Advance the leg state machines and set `st.excitation` from the recorded samples,
-/// without taking a new one (SCONE's first control step after its initialisation).
-pub fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
+/// Advance the leg state machines and set `st.excitation` from the recorded samples.
+fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
     cs.sum.iter_mut().for_each(|s| *s = 0.0);
     for law in &p.laws {

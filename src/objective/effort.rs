@@ -29,10 +29,9 @@ pub(crate) fn effort_measure(file: &str, spec: Option<&EffortSpec>) -> Result<bo
 /// TotalForce effort is 1 + the summed muscle forces.
 pub(crate) fn rate(model: &Model, obj: &Objective, st: &State) -> f64 {
     let mut effort = 0.0;
-    for (i, m) in model.muscles.iter().enumerate() {
-        let a = st.activation[i];
-        if obj.w_effort > 0.0 {
-            effort += if obj.effort_total_force { st.fiber[i].tendon_force * m.max_isometric_force } else { a.powf(obj.effort_exponent) };
+    if obj.w_effort > 0.0 {
+        for (i, m) in model.muscles.iter().enumerate() {
+            effort += if obj.effort_total_force { st.fiber[i].tendon_force * m.max_isometric_force } else { st.activation[i].powf(obj.effort_exponent) };
         }
     }
     if obj.effort_total_force { 1.0 + effort } else { effort }
