@@ -148,6 +148,11 @@ impl ParamSet {
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.index.get(name).copied()
     }
+    /// The parameter names, in order (checkpoints, .par files).
+    pub fn names(&self) -> Vec<String> {
+        self.params.iter().map(|p| p.name.clone()).collect()
+    }
+
     pub fn means(&self) -> Vec<f64> {
         self.params.iter().map(|p| p.mean).collect()
     }

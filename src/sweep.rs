@@ -137,7 +137,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
     let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
         .map_err(|e| if e.overridden { format!("{}: optimize.{}: {}", sw.file.display(), e.key, e.message) }
             else { format!("{}: optimizer.{}: {}", sc.file.display(), e.key, e.message) })?;
-    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let names: Vec<String> = sc.params.names();
     let progress = match status(&dir) {
         "interrupted" => Progress::from_text(&std::fs::read_to_string(dir.join("checkpoint.txt"))?, &names)?,
         _ => {
@@ -159,7 +159,8 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box
     };
     eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
     let out = crate::results::optimize_into(&sc, &st, &dir, progress, |g| {
-        if g.generation.is_multiple_of(10) {
+        // quiet: a line every 10 generations (as `optimize --quiet`); otherwise every generation
+        if !quiet || g.generation.is_multiple_of(10) {
             eprintln!("[{}] {}: {}", sw.name, c.name, g.line(&sc.objective));
         }
     })?;

@@ -64,7 +64,7 @@ fn resume_continues_exactly() {
     let mut h = std::fs::read_to_string(part.join("history.csv")).unwrap();
     h.push_str("1,0,3,999,1,1,1,0,0,0,0,0,0,0\n");
     std::fs::write(part.join("history.csv"), h).unwrap();
-    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let names: Vec<String> = sc.params.names();
     let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
     let p = Progress::from_text(&text, &names).unwrap();
     assert_eq!(p.generation(), 2);

@@ -127,7 +127,7 @@ fn fiber_equilibrium_matches_opensim_with_and_without_speeds() {
 #[test]
 fn published_scone_has_the_published_90_parameters() {
     let sc = gaitsim::scenario::load(&root(SCONE)).expect("published .scone loads");
-    let ours: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let ours: Vec<String> = sc.params.names();
     let text = std::fs::read_to_string(root(PAR)).unwrap();
     let mut theirs: Vec<String> = text.lines().filter_map(|l| l.split_whitespace().next().map(str::to_string)).collect();
     let mut sorted = ours.clone();

@@ -26,14 +26,8 @@ pub fn run(a: Args) -> CmdResult {
     let x = scenario_values(&sc, &par)?;
     let traj = out.join("trajectory.csv");
     let summ = out.join("summary.yaml");
-    for f in [&traj, &summ] {
-        if f.exists() && !force {
-            return Err(InputError::new("command line", None, "--out", format!("{} exists; pass --force to replace it", f.display())).into());
-        }
-    }
-    if traj.exists() || summ.exists() {
-        eprintln!("replacing existing results in {}", out.display());
-    }
+    check_overwrite(&traj, force)?;
+    check_overwrite(&summ, force)?;
     let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref())?;
     match s.fall_time {
         Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),

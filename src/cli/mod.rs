@@ -119,7 +119,8 @@ pub(crate) fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec
 pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<crate::io::par::Seed, InputError> {
     let (seed, missing) = crate::io::par::read_seed(p, &sc.params, &st.seeding)?;
     eprintln!("{p}: {} of {} parameters set (mean from the {} column, width from the {})", sc.params.len() - missing.len(), sc.params.len(),
-        st.seeding.mean.name(), if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" });
+        if st.seeding.mean == crate::io::par::InitMean::Mean { "mean" } else { "best" },
+        if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" });
     if !missing.is_empty() {
         eprintln!("note: not in {p}, declared mean and std used: {}", missing.join(", "));
     }

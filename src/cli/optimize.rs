@@ -12,11 +12,11 @@ pub struct Args {
     pub init: Option<String>,
     /// Initial width of a seeded run: `file` (the .par's std column, as SCONE) or
     /// `scenario` (the declared std). Default: the scenario's optimizer.init_std, else file.
-    #[arg(long, value_parser = ["file", "scenario"])]
-    pub init_std: Option<String>,
+    #[arg(long, value_enum)]
+    pub init_std: Option<crate::io::par::InitStd>,
     /// Initial mean of a seeded run: the .par's `mean` column (as SCONE) or `best`.
-    #[arg(long, value_parser = ["mean", "best"])]
-    pub init_mean: Option<String>,
+    #[arg(long, value_enum)]
+    pub init_mean: Option<crate::io::par::InitMean>,
     /// Parallel optimizations per set.
     #[arg(long)]
     pub runs: Option<usize>,
@@ -60,8 +60,8 @@ pub fn run(a: Args) -> CmdResult {
         lambda: count_arg(lambda, "--lambda")?,
         mu: count_arg(mu, "--mu")?,
         seed,
-        init_std: init_std.as_deref().and_then(crate::io::par::InitStd::parse),
-        init_mean: init_mean.as_deref().and_then(crate::io::par::InitMean::parse),
+        init_std,
+        init_mean,
         ..Default::default()
     };
     let threads = thread_count(threads)?;
@@ -101,7 +101,7 @@ pub fn run(a: Args) -> CmdResult {
 
 /// The progress of the optimization in result folder `d`, from its checkpoint.
 fn resumed(sc: &Scenario, d: &std::path::Path) -> Result<Progress, InputError> {
-    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let names: Vec<String> = sc.params.names();
     let ck = d.join("checkpoint.txt");
     let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
         format!("no checkpoint to resume from: {e}")))?;

@@ -90,7 +90,7 @@ pub fn write_par(path: &Path, set: &ParamSet, best: &[f64], mean: &[f64], std: &
 
 /// Which column of a seeding `.par` becomes the initial mean. SCONE takes the `mean`
 /// column unless `use_init_file_best_as_mean` (spot objective_info.cpp import_mean_std).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitMean {
     Best,
@@ -100,7 +100,7 @@ pub enum InitMean {
 /// Where the initial per-parameter width of a seeded optimization comes from: the
 /// scenario's declared std, or the seeding file's std column (SCONE's default,
 /// `use_init_file_std = 1`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitStd {
     Scenario,
@@ -114,22 +114,6 @@ pub enum InitStd {
 pub enum RestartStd {
     Scenario,
     Previous,
-}
-
-impl RestartStd {
-    pub fn parse(s: &str) -> Option<RestartStd> {
-        match s {
-            "scenario" => Some(RestartStd::Scenario),
-            "previous" => Some(RestartStd::Previous),
-            _ => None,
-        }
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            RestartStd::Scenario => "scenario",
-            RestartStd::Previous => "previous",
-        }
-    }
 }
 
 /// How an optimization seeded from a `.par` starts (SCONE's init_file keys).
@@ -146,38 +130,6 @@ impl Default for SeedOptions {
     /// SCONE's defaults: the mean column, the file's std x 1 + 0.
     fn default() -> Self {
         SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 }
-    }
-}
-
-impl InitMean {
-    pub fn parse(s: &str) -> Option<InitMean> {
-        match s {
-            "best" => Some(InitMean::Best),
-            "mean" => Some(InitMean::Mean),
-            _ => None,
-        }
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            InitMean::Best => "best",
-            InitMean::Mean => "mean",
-        }
-    }
-}
-
-impl InitStd {
-    pub fn parse(s: &str) -> Option<InitStd> {
-        match s {
-            "scenario" => Some(InitStd::Scenario),
-            "file" => Some(InitStd::File),
-            _ => None,
-        }
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            InitStd::Scenario => "scenario",
-            InitStd::File => "file",
-        }
     }
 }
 
@@ -204,8 +156,7 @@ impl Seed {
 pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
     let (best, missing) = values_from_par(path, entries, set)?;
     let mut seed = Seed { mean: best, std: set.stds() };
-    for e in entries {
-        let Some(i) = set.index_of(&e.name) else { continue };
+    for (e, i) in entries.iter().filter_map(|e| set.index_of(&e.name).map(|i| (e, i))) {
         let p = &set.params[i];
         if let (InitMean::Mean, Some(m)) = (opt.mean, e.mean) {
             if m < p.min || m > p.max {

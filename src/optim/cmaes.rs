@@ -188,12 +188,12 @@ impl Cmaes {
             self.best_f = costs[order[0]];
             self.best_x = cands[order[0]].x.clone();
         }
-        let ys: Vec<DVector<f64>> = order.iter().take(self.p.mu)
+        // steps of the mu best (recombination) and, with active CMA, of the worst after them
+        let steps: Vec<DVector<f64>> = order.iter().take(self.p.mu + self.p.negative_weights.len())
             .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
-        let ys_worst: Vec<DVector<f64>> = order.iter().skip(self.p.mu).take(self.p.negative_weights.len())
-            .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
+        let (ys, ys_worst) = steps.split_at(self.p.mu.min(steps.len()));
         let mut y_w = DVector::zeros(n);
-        for (w, y) in self.p.weights.iter().zip(&ys) {
+        for (w, y) in self.p.weights.iter().zip(ys) {
             y_w += y * *w;
         }
         self.mean += &y_w * self.sigma;
@@ -212,12 +212,12 @@ impl Cmaes {
         let sum_w: f64 = self.p.weights.iter().chain(&self.p.negative_weights).sum();
         let mut cov = &self.cov * (1.0 + c1 * delta_h - c1 - cmu * sum_w);
         cov += (&self.p_c * self.p_c.transpose()) * c1;
-        for (w, y) in self.p.weights.iter().zip(&ys) {
+        for (w, y) in self.p.weights.iter().zip(ys) {
             cov += (y * y.transpose()) * (cmu * w);
         }
         // active CMA: the worst candidates shrink C along their directions, each weight
         // rescaled by n / ||C^(-1/2) y||^2 so long steps do not dominate (tutorial eq. 46)
-        for (w, y) in self.p.negative_weights.iter().zip(&ys_worst) {
+        for (w, y) in self.p.negative_weights.iter().zip(ys_worst) {
             let z = (self.b.transpose() * y).component_div(&self.d);
             let w = w * n as f64 / z.norm_squared().max(1e-300);
             cov += (y * y.transpose()) * (cmu * w);

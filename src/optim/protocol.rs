@@ -154,6 +154,11 @@ impl Progress {
         }
     }
 
+    /// The run that found the best solution (its mean and width go into best.par).
+    pub fn best_cma(&self) -> &Cmaes {
+        &self.runs[self.best_run.min(self.runs.len() - 1)]
+    }
+
     pub fn generation(&self) -> u64 {
         self.runs.first().map(|r| r.generation).unwrap_or(0)
     }
@@ -296,7 +301,7 @@ struct Call {
 /// a set ends, with the number of the set that ended.
 pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_generation: impl FnMut(&GenerationReport),
     mut on_set_end: impl FnMut(usize, &Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
-    let names: Vec<String> = sc.params.params.iter().map(|p| p.name.clone()).collect();
+    let names: Vec<String> = sc.params.names();
     let history = match std::fs::read_to_string(dir.join("history.csv")) {
         Ok(t) => trim_history(&t, progress.set, progress.generation()),
         Err(_) => format!("{}\n", history_header()),
@@ -385,7 +390,7 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
     progress.set += 1;
     let std = match st.restart_std {
         RestartStd::Scenario => sc.params.stds(),
-        RestartStd::Previous => progress.runs[progress.best_run.min(progress.runs.len() - 1)].stds(),
+        RestartStd::Previous => progress.best_cma().stds(),
     };
     progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
 }
@@ -394,7 +399,7 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
 fn write_files(sc: &Scenario, dir: &Path, names: &[String], progress: &Progress, history: &str) -> std::io::Result<()> {
     write_atomic(&dir.join("checkpoint.txt"), progress.to_text(names).as_bytes())?;
     write_atomic(&dir.join("history.csv"), history.as_bytes())?;
-    let r = &progress.runs[progress.best_run.min(progress.runs.len() - 1)];
+    let r = progress.best_cma();
     write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())
 }
 
