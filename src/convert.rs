@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 type R<T> = Result<T, InputError>;
 
 fn read(p: &Path) -> R<String> {
-    std::fs::read_to_string(p).map_err(|e| InputError::new(&p.display().to_string(), None, "-", format!("cannot read: {e}")))
+    crate::io::read_input(p)
 }
 
 fn write(path: &Path, text: &str, force: bool, written: &mut Vec<PathBuf>) -> R<()> {
@@ -60,7 +60,7 @@ pub fn convert(file: &str, out: &Path, force: bool) -> R<Vec<PathBuf>> {
         relink("model", &m.value, name, &mut text);
     }
     let copies = [("file", sf.initial_state.as_ref().and_then(|i| i.file.as_ref()).map(|f| f.value.clone())),
-        ("init_file", sf.optimizer.as_ref().and_then(|o| o.init_file.clone()))];
+        ("init_file", sf.optimizer.as_ref().and_then(|o| o.init_file.as_ref().map(|f| f.value.clone())))];
     for (key, orig) in copies {
         let Some(orig) = orig else { continue };
         let p = scenario::rel(src, &orig);

@@ -17,6 +17,18 @@ impl InputError {
     }
 }
 
+impl InputError {
+    /// This error, found in a file that `file:line` named under `key` (a `base:`, `model:` or
+    /// include): the message says which key pointed there, so both ends are named.
+    pub fn referenced_from(mut self, file: &str, line: Option<u64>, key: &str) -> Self {
+        if self.file != file {
+            let at = match line { Some(l) => format!("{file}:{l}"), None => file.to_string() };
+            self.message = format!("{} (read as `{key}` of {at})", self.message);
+        }
+        self
+    }
+}
+
 impl fmt::Display for InputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.line {

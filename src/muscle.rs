@@ -183,9 +183,7 @@ pub struct FiberEval {
     pub tendon_force: f64,
     /// Fiber lengthening velocity (m/s) that satisfies equilibrium.
     pub fiber_velocity: f64,
-    pub cos_pennation: f64,
     pub active_fl: f64,
-    pub passive_fl: f64,
     pub force_velocity: f64,
     /// d(fiber velocity)/d(fiber length) (1/s), analytic, at fixed MTU length and
     /// activation (the force-length term of the active curve is left out).
@@ -225,9 +223,7 @@ pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, 
     FiberEval {
         tendon_force: ft * m.max_isometric_force,
         fiber_velocity: vn * vscale,
-        cos_pennation: cosp,
         active_fl: fal,
-        passive_fl: fpe,
         force_velocity: fv,
         velocity_slope: vscale * dvn_dfce * dfce_dl,
     }
@@ -260,7 +256,7 @@ pub fn eval_rigid(kind: MuscleModel, m: &Muscle, a: f64, mtu_length: f64, mtu_sp
         }
     };
     let f = (a * fal * fv + fpe + damp) * cosp * m.max_isometric_force;
-    (FiberEval { tendon_force: f.max(0.0), fiber_velocity: v, cos_pennation: cosp, active_fl: fal, passive_fl: fpe, force_velocity: fv, velocity_slope: 0.0 }, l)
+    (FiberEval { tendon_force: f.max(0.0), fiber_velocity: v, active_fl: fal, force_velocity: fv, velocity_slope: 0.0 }, l)
 }
 
 /// Fiber length at which tendon and fiber forces balance with zero fiber velocity

@@ -55,6 +55,11 @@ fn num(s: &str, what: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// Default auto_std_factor: the std of a `~mean<min,max>` declaration is
+/// max(0.1 |mean|, 0.01), a tenth of the starting value, wide enough for CMA-ES to move
+/// every parameter and narrow enough to stay near a working gait.
+pub const DEFAULT_AUTO_STD_FACTOR: f64 = 0.1;
+
 /// Parse `mean~std<min,max>`. Forms: `x` (fixed), `mean~std`, `mean~std<min,max>`,
 /// `~mean<min,max>` (SCONE: std = max(auto_std_factor |mean|, 0.01)).
 pub fn parse_decl(text: &str, auto_std_factor: f64) -> Result<Decl, String> {

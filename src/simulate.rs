@@ -99,8 +99,7 @@ pub struct InitFile {
 }
 
 pub fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path, None, "-", format!("cannot read state file: {e}")))?;
+    let text = crate::io::read_input(std::path::Path::new(path))?;
     load_init_str(model, path, &text)
 }
 
@@ -155,6 +154,13 @@ fn load_init_sto(model: &Model, path: &str, text: &str) -> Result<State, InputEr
     }
     engine::equilibrate_fibers(model, &mut st);
     Ok(st)
+}
+
+/// The model's default state, standing on the ground (`place_on_ground`).
+pub fn grounded_state(model: &Model) -> State {
+    let mut st = State::new(model);
+    place_on_ground(model, &mut st);
+    st
 }
 
 /// Lower or raise the model (pelvis_ty) so its lowest contact sphere just touches the ground.
@@ -240,7 +246,30 @@ pub fn row_fields(model: &Model, st: &State, out: &mut String) {
 
 /// Run open loop for `opts.duration`. Rows are appended to `table` (if given) every
 /// output interval; each row describes the state at its time, forces included.
-pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, mut table: Option<&mut String>) -> SimSummary {
+/// Rows are handed to `Rows::flush` whenever this much text has gathered, so a long
+/// simulation streams to its file instead of holding every row in memory.
+const FLUSH_BYTES: usize = 4 << 20;
+
+/// Where `run` writes its rows: the text so far, and what to do with it when it grows.
+pub struct Rows<'a> {
+    pub text: String,
+    pub flush: &'a mut dyn FnMut(&str) -> std::io::Result<()>,
+    /// The first failed flush (the run stops at it).
+    pub error: Option<std::io::Error>,
+}
+
+impl Rows<'_> {
+    fn maybe_flush(&mut self, force: bool) {
+        if self.error.is_none() && (force || self.text.len() >= FLUSH_BYTES) {
+            if let Err(e) = (self.flush)(&self.text) {
+                self.error = Some(e);
+            }
+            self.text.clear();
+        }
+    }
+}
+
+pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, mut rows: Option<&mut Rows>) -> SimSummary {
     let nsteps = (opts.duration / opts.step).round() as u64;
     let every = ((opts.output_interval / opts.step).round() as u64).max(1);
     let mut exc_buf = vec![0.0; model.muscles.len()];
@@ -251,15 +280,23 @@ pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, m
         if k == nsteps {
             // Final row: evaluate forces at the final state without stepping.
             engine::forward(model, st);
-            if let Some(t) = table.as_deref_mut()
-                && k % every == 0 { row(model, st, t); }
+            if let Some(r) = rows.as_deref_mut() {
+                if k % every == 0 { row(model, st, &mut r.text); }
+                r.maybe_flush(true);
+            }
             break;
         }
-        if table.is_some() && k % every == 0 {
+        if rows.is_some() && k % every == 0 {
             // The step's own evaluation describes the state at this row's time: record it,
             // then advance, so output costs no second evaluation.
             engine::prepare(model, st, opts.step);
-            if let Some(t) = table.as_deref_mut() { row(model, st, t); }
+            if let Some(r) = rows.as_deref_mut() {
+                row(model, st, &mut r.text);
+                r.maybe_flush(false);
+                if r.error.is_some() {
+                    break;
+                }
+            }
             engine::advance(model, st, opts.step);
         } else {
             engine::step(model, st, opts.step);

@@ -6,7 +6,7 @@ use crate::analysis::{self, Options};
 use crate::error::{yaml_error, InputError};
 use crate::io::par::{read_seed, Seed};
 use crate::io::write_atomic;
-use crate::optim::protocol::{copy_inputs, Progress, Settings};
+use crate::optim::protocol::{settings_blame, Settings};
 use crate::scenario::{self, rel, OptimizerSpec};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
@@ -20,7 +20,7 @@ pub struct SweepFile {
     /// Result folder of the sweep, relative to the sweep file; one sub-folder per case.
     pub out: Spanned<String>,
     /// Protocol settings for every case (override the scenarios' `optimizer:` blocks).
-    pub optimize: Option<OptimizerSpec>,
+    pub optimize: Option<scenario::OptimizerBlock>,
     /// Cases optimized at the same time (each gets threads / parallel worker threads).
     pub parallel: Option<usize>,
     pub cases: Vec<CaseSpec>,
@@ -58,10 +58,11 @@ pub struct Sweep {
 
 pub fn load(path: &str) -> Result<Sweep, InputError> {
     let file = PathBuf::from(path);
-    let text = std::fs::read_to_string(&file).map_err(|e| InputError::new(path, None, "-", format!("cannot read: {e}")))?;
+    let text = crate::io::read_input(&file)?;
     let sf: SweepFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
     let mut index: HashMap<String, usize> = HashMap::new();
     for (i, c) in sf.cases.iter().enumerate() {
+        scenario::check_name(path, &c.name).map_err(|mut e| { e.field = "cases.name".into(); e })?;
         if index.insert(c.name.value.clone(), i).is_some() {
             return Err(InputError::new(path, Some(c.name.referenced.line()), "cases.name", format!("case `{}` is listed twice", c.name.value)));
         }
@@ -102,18 +103,23 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
     Ok(Sweep {
         name: sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("sweep").to_string()),
         out: crate::io::normalize_path(&rel(&file, &sf.out.value)),
-        optimize: sf.optimize.unwrap_or_default(),
+        optimize: match sf.optimize {
+            Some(o) => o.validate(path).map_err(|mut e| { e.field = e.field.replacen("optimizer.", "optimize.", 1); e })?,
+            None => OptimizerSpec::default(),
+        },
         parallel: sf.parallel.unwrap_or(1).max(1),
         file,
         cases,
     })
 }
 
-/// State of a case's result folder.
+/// State of a case's result folder: done (its checkpoint says finished), interrupted
+/// (started: it has recorded settings or a checkpoint) or todo.
 pub fn status(dir: &Path) -> &'static str {
-    match std::fs::read_to_string(dir.join("checkpoint.txt")) {
+    match crate::io::read_text(&dir.join(crate::results::run::CHECKPOINT_FILE)) {
         Ok(t) if t.lines().any(|l| l == "finished true") => "done",
         Ok(_) => "interrupted",
+        Err(_) if dir.join(crate::results::run::SETTINGS_FILE).exists() => "interrupted",
         Err(_) => "todo",
     }
 }
@@ -130,54 +136,53 @@ pub fn plan(sw: &Sweep) -> Vec<String> {
     }).collect()
 }
 
-fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), String> {
     let c = &sw.cases[k];
     let dir = sw.out.join(&c.name);
     let sc = scenario::load(&c.scenario.display().to_string()).map_err(|e| e.to_string())?;
-    let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
-        .map_err(|e| if e.overridden { format!("{}: optimize.{}: {}", sw.file.display(), e.key, e.message) }
-            else { format!("{}: optimizer.{}: {}", sc.file.display(), e.key, e.message) })?;
-    let names: Vec<String> = sc.params.names();
-    let progress = match status(&dir) {
-        "interrupted" => Progress::from_text(&std::fs::read_to_string(dir.join("checkpoint.txt"))?, &names)?,
-        _ => {
-            let init = match (&c.seed_from, &c.init) {
-                (Some(d), _) => Some(sw.out.join(&sw.cases[*d].name).join("best.par")),
-                (None, Some(p)) => Some(p.clone()),
-                _ => None,
-            };
-            let seed = match init {
-                Some(p) => read_seed(&p.display().to_string(), &sc.params, &st.seeding).map_err(|e| e.to_string())?.0,
-                None => Seed::declared(&sc.params),
-            };
-            std::fs::create_dir_all(&dir)?;
-            copy_inputs(&sc, &dir)?;
-            // the starting distribution, for provenance (which case seeded this one, with what)
-            crate::io::par::write_par(&dir.join("init.par"), &sc.params, &seed.mean, &seed.mean, &seed.std)?;
-            Progress::start(&sc, &st, &seed)
-        }
+    let (sc, st, progress) = if status(&dir) == "interrupted" {
+        let r = crate::results::run::resume(&dir, Some(&sc), &sw.optimize, threads, quiet)
+            .map_err(|e| format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)"))?;
+        (r.scenario, r.settings, r.progress)
+    } else {
+        let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
+            .map_err(|e| if e.overridden { format!("{}: optimize.{}: {}", sw.file.display(), e.key, e.message) }
+                else { settings_blame(&sc, &e).to_string() })?;
+        let init = match (&c.seed_from, &c.init) {
+            (Some(d), _) => Some(sw.out.join(&sw.cases[*d].name).join("best.par")),
+            (None, Some(p)) => Some(p.clone()),
+            _ => None,
+        };
+        let seed = match init {
+            Some(p) => read_seed(&p.display().to_string(), &sc.params, &st.seeding).map_err(|e| e.to_string())?.0,
+            None => Seed::declared(&sc.params),
+        };
+        // init.par records the starting distribution (which case seeded this one, with what)
+        let progress = crate::results::run::start(&sc, &st, &seed, &dir, false).map_err(|e| e.to_string())?;
+        (sc, st, progress)
     };
-    eprintln!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads);
+    say(format!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads));
     let out = crate::results::optimize_into(&sc, &st, &dir, progress, |g| {
         // quiet: a line every 10 generations (as `optimize --quiet`); otherwise every generation
         if !quiet || g.generation.is_multiple_of(10) {
-            eprintln!("[{}] {}: {}", sw.name, c.name, g.line(&sc.objective));
+            say(format!("[{}] {}: {}", sw.name, c.name, g.line(&sc.objective)));
         }
-    })?;
+    }).map_err(|e| e.to_string())?;
     if let Some(b) = &out.best {
-        eprintln!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
-            if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall);
+        say(format!("[{}] {}: J {:.4}, {} {:.1} s at {:.3} m/s, {:.0} s wall", sw.name, c.name, out.progress.best_f,
+            if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, out.wall));
     }
     Ok(())
 }
 
 /// Run every case not yet done, in dependency order; `parallel` ready cases at a time.
-pub fn run(sw: &Sweep, threads: usize, quiet: bool) -> Result<(), Box<dyn std::error::Error>> {
+/// `say` hears every progress line (the library prints nothing).
+pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
     let n = sw.cases.len();
     let mut done: Vec<bool> = sw.cases.iter().map(|c| status(&sw.out.join(&c.name)) == "done").collect();
     for (c, d) in sw.cases.iter().zip(&done) {
         if *d {
-            eprintln!("[{}] {}: result exists, skipped", sw.name, c.name);
+            say(format!("[{}] {}: result exists, skipped", sw.name, c.name));
         }
     }
     while done.iter().any(|d| !d) {
@@ -187,7 +192,7 @@ pub fn run(sw: &Sweep, threads: usize, quiet: bool) -> Result<(), Box<dyn std::e
         }
         let per = (threads / ready.len()).max(1);
         let results: Vec<Result<(), String>> = std::thread::scope(|s| {
-            let hs: Vec<_> = ready.iter().map(|&k| s.spawn(move || run_case(sw, k, per, quiet).map_err(|e| e.to_string()))).collect();
+            let hs: Vec<_> = ready.iter().map(|&k| s.spawn(move || run_case(sw, k, per, quiet, say))).collect();
             hs.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("case panicked".into()))).collect()
         });
         for (k, r) in ready.iter().zip(results) {
@@ -199,7 +204,8 @@ pub fn run(sw: &Sweep, threads: usize, quiet: bool) -> Result<(), Box<dyn std::e
 }
 
 /// Analyse every finished case and write sweep_summary.csv and the Z-score figure.
-pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
+/// Cases that cannot be analysed are reported through `say` and left out of the figure.
+pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
     let mut header: Vec<String> = vec!["case".into(), "scenario".into(), "status".into(), "J".into(), "walked_s".into(), "fell".into()];
     let mut zs: Vec<(String, Vec<(String, f64)>)> = Vec::new();
@@ -211,20 +217,20 @@ pub fn summarise(sw: &Sweep) -> Result<usize, Box<dyn std::error::Error>> {
             rows.push(vec![c.name.clone(), c.scenario.display().to_string(), st.to_string()]);
             continue;
         }
-        let (tr, sc, cot) = crate::results::resolve_result(&dir.display().to_string())?;
+        let (tr, sc, cot) = crate::results::resolve_result(&dir.display().to_string(), &dir.join("analysis").join("evaluate"))?;
         let a = match analysis::analyse(&tr, &sc.model, &Options::default(), cot) {
             Ok(a) => Some(a),
             Err(e) => {
-                eprintln!("{}: {e}", c.name);
+                say(format!("{}: {e}", c.name));
                 None
             }
         };
-        let summary = std::fs::read_to_string(dir.join("summary.yaml")).unwrap_or_default();
-        let get = |k: &str| crate::results::summary_value(&summary, k).unwrap_or_default();
-        let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), get("J"), get("duration_s"), get("fell")];
+        let summary = crate::results::Summary::read(&dir.join("summary.yaml"))?;
+        let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), summary.objective.total.to_string(),
+            summary.duration_s.to_string(), summary.fell.to_string()];
         if let Some(a) = &a {
             if let Err(e) = crate::analysis::output::write_all(&dir.join("analysis"), a, &sc.model, &tr) {
-                eprintln!("{}: analysis files not written: {e}", c.name);
+                say(format!("{}: analysis files not written: {e}", c.name));
             }
             if measure_names.is_empty() {
                 for (k, _, u) in &a.discrete {

@@ -111,7 +111,7 @@ struct Overlay<'a> {
 }
 
 impl Files for Overlay<'_> {
-    fn read(&self, path: &Path) -> std::io::Result<String> {
+    fn read(&self, path: &Path) -> Result<String, gaitsim::io::ReadError> {
         if path == self.path { Ok(self.text.clone()) } else { Disk.read(path) }
     }
 }

@@ -200,7 +200,7 @@ pub fn contacts(t: &[f64], fy: &[f64], threshold: f64, min_gap: f64, min_contact
 pub fn events(t: &[f64], grf_y: [&[f64]; 2], threshold_n: f64, skip_steps: usize) -> [LegEvents; 2] {
     let mut legs = [LegEvents::default(), LegEvents::default()];
     for s in 0..2 {
-        let c = contacts(t, grf_y[s], threshold_n, 0.05, 0.05);
+        let c = contacts(t, grf_y[s], threshold_n, MIN_CONTACT_GAP_S, MIN_CONTACT_S);
         let t0 = t.first().copied().unwrap_or(0.0);
         let t1 = t.last().copied().unwrap_or(0.0);
         legs[s].strikes = c.iter().filter(|c| c.0 > t0).map(|c| c.0).collect();
@@ -245,9 +245,8 @@ pub struct Analysis {
 
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
 /// the default standing pose (the model's default pose, lowered onto the ground).
-pub fn leg_length(model: &Model) -> f64 {
-    let mut st = crate::engine::State::new(model);
-    crate::simulate::place_on_ground(model, &mut st);
+pub fn standing_hip_height(model: &Model) -> f64 {
+    let mut st = crate::simulate::grounded_state(model);
     crate::engine::kinematics(model, &mut st);
     let femur = model.body_index("femur_r").or_else(|| model.bodies.iter().position(|b| b.name.starts_with("femur")));
     match femur {
@@ -256,11 +255,20 @@ pub fn leg_length(model: &Model) -> f64 {
     }
 }
 
+/// Contacts closer than this merge, and shorter contacts are dropped (s): a heel that lifts for
+/// a few milliseconds does not make a new step.
+const MIN_CONTACT_GAP_S: f64 = 0.05;
+const MIN_CONTACT_S: f64 = 0.05;
+/// Points per cycle: 1 % of the cycle (Ong et al. 2019 Table 1), and Schwartz 2008's 2 %.
+const POINTS_101: usize = 101;
+const POINTS_51: usize = 51;
+/// Samples per cycle when measuring double support.
+const DOUBLE_SUPPORT_SAMPLES: usize = 400;
+
 /// Analyse a trajectory of `model`. `cot` is the gross cost of transport (J/(kg m)) if known.
 pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>) -> Result<Analysis, InputError> {
     let t = tr.col("time")?;
     let bw = model.total_mass * model.gravity.norm();
-    let sides = ["r", "l"];
     let gy = [tr.col("grf_r.y")?, tr.col("grf_l.y")?];
     let ev = events(t, gy, opts.grf_threshold * bw, opts.skip_steps);
     if ev.iter().all(|l| l.cycles.is_empty()) {
@@ -268,11 +276,53 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
             format!("no full gait cycle after skipping {} steps (strikes r {}, l {}): the gait is too short to analyse",
                 opts.skip_steps, ev[0].strikes.len(), ev[1].strikes.len())));
     }
+    let signals = lab_signals(tr, model, opts, gy)?;
+    let curves = cycle_curves(t, &signals, &ev, POINTS_101);
+    let curves51 = cycle_curves(t, &signals, &ev, POINTS_51);
+    let gait = spatiotemporal(tr, gy, &ev, opts.grf_threshold * bw)?;
+    let mut spatiotemporal = gait.table;
+    if let Some(c) = cot {
+        spatiotemporal.push(("cost_of_transport".to_string(), c, "J/(kg m)"));
+    }
+    let discrete = discrete_measures(&curves, gait.speed, gait.stance);
+    let leg = standing_hip_height(model);
+    let vn = (model.gravity.norm() * leg).sqrt();
+    let dimless = gait.speed / vn;
+    let reference = normative::select(dimless, opts.reference.as_deref());
+    if let (Some(name), None) = (&opts.reference, &reference) {
+        return Err(InputError::new("command line", None, "--reference", format!("unknown group `{name}` (VerySlow, Slow, Free, Fast, VeryFast)")));
+    }
+    let (comparison, discrete_z) = match &reference {
+        Some(g) => (compare_curves(g, &curves), discrete_z_scores(g, &discrete, vn)),
+        None => (Vec::new(), HashMap::new()),
+    };
+    Ok(Analysis {
+        source: tr.file.clone(),
+        model: model.name.clone(),
+        options: opts.clone(),
+        body_mass: model.total_mass,
+        leg_length: leg,
+        events: ev,
+        curves,
+        curves51,
+        spatiotemporal,
+        discrete,
+        reference,
+        dimensionless_speed: dimless,
+        comparison,
+        discrete_z,
+    })
+}
+
+/// The lab's signals per leg (r, l), in CURVE_NAMES order: angles in degrees with the lab's
+/// signs, internal moments in N m/kg, ground reaction in body weights.
+fn lab_signals(tr: &Trajectory, model: &Model, opts: &Options, gy: [&[f64]; 2]) -> Result<HashMap<String, [Vec<f64>; 2]>, InputError> {
     let deg = 180.0 / std::f64::consts::PI;
     let m = model.total_mass;
+    let bw = m * model.gravity.norm();
     let tilt = tr.col("pelvis_tilt")?;
     let mut signals: HashMap<String, [Vec<f64>; 2]> = HashMap::new();
-    for (si, s) in sides.iter().enumerate() {
+    for (si, s) in ["r", "l"].iter().enumerate() {
         let hip = tr.col(&format!("hip_flexion_{s}"))?;
         let knee = tr.col(&format!("knee_angle_{s}"))?;
         let ankle = tr.col(&format!("ankle_angle_{s}"))?;
@@ -295,19 +345,32 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
             signals.entry(name.to_string()).or_insert_with(|| [Vec::new(), Vec::new()])[si] = v;
         }
     }
-    let mut curves = HashMap::new();
-    let mut curves51 = HashMap::new();
+    Ok(signals)
+}
+
+/// Mean and SD over the cycles of each curve at `n` points: right, left and both pooled.
+fn cycle_curves(t: &[f64], signals: &HashMap<String, [Vec<f64>; 2]>, ev: &[LegEvents; 2], n: usize) -> HashMap<String, CurveStats> {
+    let mut store = HashMap::new();
     for name in CURVE_NAMES {
         let sig = &signals[name];
-        for (n, store) in [(101usize, &mut curves), (51usize, &mut curves51)] {
-            let per: Vec<Vec<Vec<f64>>> = (0..2).map(|s| ev[s].cycles.iter().map(|c| normalise(t, &sig[s], c.strike, c.next, n)).collect()).collect();
-            let pooled: Vec<Vec<f64>> = per.iter().flatten().cloned().collect();
-            let ms = |c: &[Vec<f64>]| if c.is_empty() { (vec![f64::NAN; n], vec![f64::NAN; n]) } else { mean_sd(c) };
-            store.insert(name.to_string(), [ms(&per[0]), ms(&per[1]), ms(&pooled)]);
-        }
+        let per: Vec<Vec<Vec<f64>>> = (0..2).map(|s| ev[s].cycles.iter().map(|c| normalise(t, &sig[s], c.strike, c.next, n)).collect()).collect();
+        let pooled: Vec<Vec<f64>> = per.iter().flatten().cloned().collect();
+        let ms = |c: &[Vec<f64>]| if c.is_empty() { (vec![f64::NAN; n], vec![f64::NAN; n]) } else { mean_sd(c) };
+        store.insert(name.to_string(), [ms(&per[0]), ms(&per[1]), ms(&pooled)]);
     }
+    store
+}
 
-    // spatio-temporal, pooled over the cycles of both legs
+/// Spatio-temporal numbers, pooled over the cycles of both legs.
+struct Spatiotemporal {
+    table: Vec<(String, f64, &'static str)>,
+    speed: f64,
+    /// Stance in % of the cycle.
+    stance: f64,
+}
+
+fn spatiotemporal(tr: &Trajectory, gy: [&[f64]; 2], ev: &[LegEvents; 2], threshold_n: f64) -> Result<Spatiotemporal, InputError> {
+    let t = tr.col("time")?;
     let comx = tr.col("com.x")?;
     let cycles: Vec<(usize, Cycle)> = (0..2).flat_map(|s| ev[s].cycles.iter().map(move |c| (s, *c))).collect();
     let avg = |f: &dyn Fn(usize, &Cycle) -> f64| cycles.iter().map(|(s, c)| f(*s, c)).sum::<f64>() / cycles.len() as f64;
@@ -316,9 +379,9 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
     let speed = stride_length / stride_time;
     let stance = avg(&|_, c| (c.off - c.strike) / (c.next - c.strike) * 100.0);
     // double support: both feet loaded, as a fraction of each cycle
-    let loaded = |s: usize, x: f64| interp(t, gy[s], x) > opts.grf_threshold * bw;
+    let loaded = |s: usize, x: f64| interp(t, gy[s], x) > threshold_n;
     let double_support = avg(&|s, c| {
-        let n = 400;
+        let n = DOUBLE_SUPPORT_SAMPLES;
         let both = (0..n).filter(|i| {
             let x = c.strike + (c.next - c.strike) * (*i as f64 + 0.5) / n as f64;
             loaded(s, x) && loaded(1 - s, x)
@@ -331,7 +394,7 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
     }).collect();
     let step_length = step_lengths.iter().sum::<f64>() / step_lengths.len().max(1) as f64;
     let cadence = 120.0 / stride_time;
-    let mut spatiotemporal = vec![
+    let table = vec![
         ("speed".to_string(), speed, "m/s"),
         ("stride_length".to_string(), stride_length, "m"),
         ("step_length".to_string(), step_length, "m"),
@@ -342,83 +405,72 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
         ("cycles_right".to_string(), ev[0].cycles.len() as f64, "count"),
         ("cycles_left".to_string(), ev[1].cycles.len() as f64, "count"),
     ];
-    if let Some(c) = cot {
-        spatiotemporal.push(("cost_of_transport".to_string(), c, "J/(kg m)"));
-    }
+    Ok(Spatiotemporal { table, speed, stance })
+}
 
-    // Ong 2019 Fig. 5 measures, from the pooled mean curves; stance ends at the mean foot off
+/// Ong 2019 Fig. 5 measures, from the pooled mean curves; stance ends at the mean foot off.
+fn discrete_measures(curves: &HashMap<String, CurveStats>, speed: f64, stance: f64) -> Vec<(String, f64, &'static str)> {
     let c101 = |n: &str| &curves[n][2].0;
-    let stance_idx = ((stance / 100.0) * 100.0).round().clamp(1.0, 100.0) as usize;
+    let stance_idx = stance_index(stance);
     let max_in = |v: &[f64], hi: usize| v[..=hi].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let discrete = vec![
+    vec![
         ("speed".to_string(), speed, "m/s"),
         ("stance".to_string(), stance, "% cycle"),
-        ("peak_ankle_plantarflexion_moment".to_string(), max_in(c101("ankle_plantarflexion_moment"), 100), "N m/kg"),
+        ("peak_ankle_plantarflexion_moment".to_string(), max_in(c101("ankle_plantarflexion_moment"), POINTS_101 - 1), "N m/kg"),
         ("peak_propulsive_grf".to_string(), max_in(c101("grf_horizontal"), stance_idx), "BW"),
         ("ankle_dorsiflexion_at_contact".to_string(), c101("ankle_dorsiflexion")[0], "deg"),
         ("mean_ankle_dorsiflexion_stance".to_string(), c101("ankle_dorsiflexion")[..=stance_idx].iter().sum::<f64>() / (stance_idx + 1) as f64, "deg"),
         ("peak_knee_flexion_stance".to_string(), max_in(c101("knee_flexion"), stance_idx), "deg"),
         ("peak_hip_flexion_stance".to_string(), max_in(c101("hip_flexion"), stance_idx), "deg"),
-    ];
+    ]
+}
 
-    let leg = leg_length(model);
-    let dimless = speed / (model.gravity.norm() * leg).sqrt();
-    let reference = normative::select(dimless, opts.reference.as_deref());
-    if let (Some(name), None) = (&opts.reference, &reference) {
-        return Err(InputError::new("command line", None, "--reference", format!("unknown group `{name}` (VerySlow, Slow, Free, Fast, VeryFast)")));
-    }
+/// Index of the foot off in a 101-point curve, from stance in % of the cycle.
+fn stance_index(stance: f64) -> usize {
+    stance.round().clamp(1.0, (POINTS_101 - 1) as f64) as usize
+}
+
+/// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference.
+fn compare_curves(g: &Group, curves: &HashMap<String, CurveStats>) -> Vec<(String, f64, f64)> {
     let mut comparison = Vec::new();
-    let mut discrete_z = HashMap::new();
-    if let Some(g) = &reference {
-        for name in CURVE_NAMES {
-            if let Some((mean, sd)) = g.curves.get(name) {
-                let (m101, s101) = (resample_51(mean, 101), resample_51(sd, 101));
-                let sim = c101(name);
-                comparison.push((name.to_string(), rmse_sd(sim, &m101, &s101), ncc(sim, &m101)));
-            }
-        }
-        let vn = (model.gravity.norm() * leg).sqrt();
-        let foot_off = g.foot_off.0;
-        let ni = ((foot_off / 2.0).round() as usize).min(50);
-        let curve = |n: &str| g.curves.get(n).cloned().unwrap_or((vec![f64::NAN; 51], vec![f64::NAN; 51]));
-        let (df, dfsd) = curve("ankle_dorsiflexion");
-        let (kf, kfsd) = curve("knee_flexion");
-        let (hf, hfsd) = curve("hip_flexion");
-        // NaN samples (a diverged curve) never win
-        let argmax = |v: &[f64], hi: usize| (0..=hi).filter(|&i| !v[i].is_nan()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0);
-        let (ka, ha) = (argmax(&kf, ni), argmax(&hf, ni));
-        let p = |k: &str| g.parameters.get(k).copied().unwrap_or((f64::NAN, f64::NAN));
-        let norms: Vec<(&str, (f64, f64))> = vec![
-            ("speed", (g.dimensionless_speed.0 * vn, g.dimensionless_speed.1 * vn)),
-            ("stance", g.foot_off),
-            ("peak_ankle_plantarflexion_moment", p("Max Plantarflex Mom  [N-m/kg]")),
-            ("peak_propulsive_grf", p("Peak Propuls Force  [BW]")),
-            ("ankle_dorsiflexion_at_contact", p("Dorsiflex at Foot Cont  [deg]")),
-            ("mean_ankle_dorsiflexion_stance", (df[..=ni].iter().sum::<f64>() / (ni + 1) as f64, dfsd[..=ni].iter().sum::<f64>() / (ni + 1) as f64)),
-            ("peak_knee_flexion_stance", (kf[ka], kfsd[ka])),
-            ("peak_hip_flexion_stance", (hf[ha], hfsd[ha])),
-        ];
-        for (name, (mu, sd)) in norms {
-            let v = discrete.iter().find(|d| d.0 == name).map(|d| d.1).unwrap_or(f64::NAN);
-            discrete_z.insert(name.to_string(), (mu, sd, (v - mu) / sd));
+    for name in CURVE_NAMES {
+        if let Some((mean, sd)) = g.curves.get(name) {
+            let (m101, s101) = (resample_51(mean, POINTS_101), resample_51(sd, POINTS_101));
+            let sim = &curves[name][2].0;
+            comparison.push((name.to_string(), rmse_sd(sim, &m101, &s101), ncc(sim, &m101)));
         }
     }
-    Ok(Analysis {
-        source: tr.file.clone(),
-        model: model.name.clone(),
-        options: opts.clone(),
-        body_mass: model.total_mass,
-        leg_length: leg,
-        events: ev,
-        curves,
-        curves51,
-        spatiotemporal,
-        discrete,
-        reference,
-        dimensionless_speed: dimless,
-        comparison,
-        discrete_z,
-    })
+    comparison
+}
+
+/// Per discrete measure: (normative mean, SD, Z); the normative measures are taken from the
+/// group's curves the same way as ours, up to its mean foot off.
+fn discrete_z_scores(g: &Group, discrete: &[(String, f64, &'static str)], vn: f64) -> HashMap<String, (f64, f64, f64)> {
+    let ni = ((g.foot_off.0 / 2.0).round() as usize).min(POINTS_51 - 1);
+    let curve = |n: &str| g.curves.get(n).cloned().unwrap_or((vec![f64::NAN; POINTS_51], vec![f64::NAN; POINTS_51]));
+    let (df, dfsd) = curve("ankle_dorsiflexion");
+    let (kf, kfsd) = curve("knee_flexion");
+    let (hf, hfsd) = curve("hip_flexion");
+    // NaN samples (a diverged curve) never win
+    let argmax = |v: &[f64], hi: usize| (0..=hi).filter(|&i| !v[i].is_nan()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0);
+    let (ka, ha) = (argmax(&kf, ni), argmax(&hf, ni));
+    let p = |k: &str| g.parameters.get(k).copied().unwrap_or((f64::NAN, f64::NAN));
+    let norms: Vec<(&str, (f64, f64))> = vec![
+        ("speed", (g.dimensionless_speed.0 * vn, g.dimensionless_speed.1 * vn)),
+        ("stance", g.foot_off),
+        ("peak_ankle_plantarflexion_moment", p("Max Plantarflex Mom  [N-m/kg]")),
+        ("peak_propulsive_grf", p("Peak Propuls Force  [BW]")),
+        ("ankle_dorsiflexion_at_contact", p("Dorsiflex at Foot Cont  [deg]")),
+        ("mean_ankle_dorsiflexion_stance", (df[..=ni].iter().sum::<f64>() / (ni + 1) as f64, dfsd[..=ni].iter().sum::<f64>() / (ni + 1) as f64)),
+        ("peak_knee_flexion_stance", (kf[ka], kfsd[ka])),
+        ("peak_hip_flexion_stance", (hf[ha], hfsd[ha])),
+    ];
+    let mut z = HashMap::new();
+    for (name, (mu, sd)) in norms {
+        let v = discrete.iter().find(|d| d.0 == name).map(|d| d.1).unwrap_or(f64::NAN);
+        z.insert(name.to_string(), (mu, sd, (v - mu) / sd));
+    }
+    z
 }
 
 fn num(v: f64) -> Value {

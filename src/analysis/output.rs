@@ -138,33 +138,14 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
 /// Stick figure of the walk as an animated SVG (SMIL), camera following the pelvis.
 pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result<String, crate::error::InputError> {
     let t = tr.col("time")?;
+    if t.is_empty() {
+        return Err(crate::error::InputError::new(&tr.file, None, "time", "the trajectory has no rows"));
+    }
     let fps = 25.0;
     let t_end = t.last().copied().unwrap_or(0.0).min(t[0] + max_seconds);
     let frames: Vec<f64> = (0..).map(|k| t[0] + k as f64 / fps).take_while(|x| *x <= t_end).collect();
     let coords: Vec<Option<&[f64]>> = model.coordinates.iter().map(|c| tr.col(&c.name).ok()).collect();
-    // segments to draw: every body to its parent body, torso to the head point, the feet soles
-    let mut lines: Vec<(usize, Vector2<f64>, usize, Vector2<f64>)> = Vec::new();
-    for (bi, b) in model.bodies.iter().enumerate() {
-        if let Some(p) = b.parent {
-            lines.push((p, Vector2::zeros(), bi, Vector2::zeros()));
-        }
-    }
-    if let (Some((hseg, hp)), Some(torso)) = (&model.head_point, model.body_index("torso")) {
-        // head point is in segment coordinates; express through the torso body frame
-        let tb = &model.bodies[torso];
-        if tb.segment == *hseg {
-            let (s, c) = tb.angle.sin_cos();
-            let d = hp - tb.origin;
-            lines.push((torso, Vector2::zeros(), torso, Vector2::new(c * d.x + s * d.y, -s * d.x + c * d.y)));
-        }
-    }
-    let mut sphere_lines = Vec::new();
-    for side in [1i8, -1] {
-        let sp: Vec<_> = model.spheres.iter().filter(|s| s.side == side).collect();
-        for w in sp.windows(2) {
-            sphere_lines.push((w[0].segment, w[0].pos, w[1].segment, w[1].pos, side));
-        }
-    }
+    let (lines, sphere_lines) = stick_lines(model);
     let mut st = State::new(model);
     let scale = 300.0; // px per m
     let (w, h, ground_y) = (700.0, 520.0, 470.0);
@@ -190,16 +171,7 @@ pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result
         ticks.push(-(cam * scale).rem_euclid(0.5 * scale));
     }
     let dur = frames.len() as f64 / fps;
-    let mut s = String::new();
-    let _ = write!(s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
-    let _ = write!(s, "<line x1=\"0\" y1=\"{ground_y}\" x2=\"{w}\" y2=\"{ground_y}\" stroke=\"#444\" stroke-width=\"2\"/>\n<g>");
-    let mut x = -0.5 * scale;
-    while x < w + scale {
-        let _ = write!(s, "<line x1=\"{x:.1}\" y1=\"{ground_y}\" x2=\"{:.1}\" y2=\"{}\" stroke=\"#888\"/>", x - 10.0, ground_y + 12.0);
-        x += 0.5 * scale;
-    }
-    let tv: Vec<String> = ticks.iter().map(|v| format!("{v:.1} 0")).collect();
-    let _ = writeln!(s, "<animateTransform attributeName=\"transform\" type=\"translate\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/></g>", tv.join(";"));
+    let mut s = svg_ground(w, h, ground_y, scale, &ticks, dur);
     for (k, series) in xs.iter().enumerate() {
         let color = if k >= lines.len() {
             if sphere_lines[k - lines.len()].4 == 1 { "#c81e1e" } else { "#1e5ac8" }
@@ -217,6 +189,53 @@ pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result
     }
     let _ = write!(s, "<text x=\"10\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">{} s of simulated walking, right leg red, left leg blue</text>\n</svg>\n", f(dur, 1));
     Ok(s)
+}
+
+/// A stick-figure line between two body points, and one along a sole (segment points, side).
+type BodyLine = (usize, Vector2<f64>, usize, Vector2<f64>);
+type SoleLine = (usize, Vector2<f64>, usize, Vector2<f64>, i8);
+
+/// Lines to draw: every body to its parent body, the torso to the head point, the soles
+/// through the contact spheres.
+fn stick_lines(model: &Model) -> (Vec<BodyLine>, Vec<SoleLine>) {
+    let mut lines: Vec<BodyLine> = Vec::new();
+    for (bi, b) in model.bodies.iter().enumerate() {
+        if let Some(p) = b.parent {
+            lines.push((p, Vector2::zeros(), bi, Vector2::zeros()));
+        }
+    }
+    if let (Some((hseg, hp)), Some(torso)) = (&model.head_point, model.body_index("torso")) {
+        // head point is in segment coordinates; express through the torso body frame
+        let tb = &model.bodies[torso];
+        if tb.segment == *hseg {
+            let (s, c) = tb.angle.sin_cos();
+            let d = hp - tb.origin;
+            lines.push((torso, Vector2::zeros(), torso, Vector2::new(c * d.x + s * d.y, -s * d.x + c * d.y)));
+        }
+    }
+    let mut soles = Vec::new();
+    for side in [1i8, -1] {
+        let sp: Vec<_> = model.spheres.iter().filter(|s| s.side == side).collect();
+        for w in sp.windows(2) {
+            soles.push((w[0].segment, w[0].pos, w[1].segment, w[1].pos, side));
+        }
+    }
+    (lines, soles)
+}
+
+/// The SVG header with the ground line and its tick marks, which scroll with the camera.
+fn svg_ground(w: f64, h: f64, ground_y: f64, scale: f64, ticks: &[f64], dur: f64) -> String {
+    let mut s = String::new();
+    let _ = write!(s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
+    let _ = write!(s, "<line x1=\"0\" y1=\"{ground_y}\" x2=\"{w}\" y2=\"{ground_y}\" stroke=\"#444\" stroke-width=\"2\"/>\n<g>");
+    let mut x = -0.5 * scale;
+    while x < w + scale {
+        let _ = write!(s, "<line x1=\"{x:.1}\" y1=\"{ground_y}\" x2=\"{:.1}\" y2=\"{}\" stroke=\"#888\"/>", x - 10.0, ground_y + 12.0);
+        x += 0.5 * scale;
+    }
+    let tv: Vec<String> = ticks.iter().map(|v| format!("{v:.1} 0")).collect();
+    let _ = writeln!(s, "<animateTransform attributeName=\"transform\" type=\"translate\" values=\"{}\" dur=\"{dur:.2}s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/></g>", tv.join(";"));
+    s
 }
 
 /// OpenSim motion file (.mot): time and every coordinate (angles in degrees), plus the

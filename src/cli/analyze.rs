@@ -3,6 +3,8 @@
 use super::*;
 
 #[derive(clap::Args)]
+// negative numbers parse as values, so `--duration -1` is refused by name
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// An evaluate folder (trajectory.csv, summary.yaml) or an optimize folder (best.par, inputs/).
     #[arg(required_unless_present = "compare")]
@@ -37,10 +39,10 @@ pub fn run(a: Args) -> CmdResult {
     }
     let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
     if let Some(r) = result {
-        let (tr, sc, cot) = resolve_result(&r)?;
-        let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
         let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));
         prepare_out(&out, force)?;
+        let (tr, sc, cot) = resolve_result(&r, &out.join("evaluate"))?;
+        let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
         let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
         outln!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
         for (k, v, u) in &a.spatiotemporal {
@@ -52,14 +54,14 @@ pub fn run(a: Args) -> CmdResult {
         }
         outln!("wrote {} files to {}", files.len(), out.display());
     } else {
+        let out = out.unwrap_or_else(|| PathBuf::from("compare"));
+        prepare_out(&out, force)?;
         let mut items = Vec::new();
-        for r in &compare {
-            let (tr, sc, cot) = resolve_result(r)?;
+        for (i, r) in compare.iter().enumerate() {
+            let (tr, sc, cot) = resolve_result(r, &out.join(format!("evaluate{}", i + 1)))?;
             let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
             items.push((r.clone(), a));
         }
-        let out = out.unwrap_or_else(|| PathBuf::from("compare"));
-        prepare_out(&out, force)?;
         std::fs::create_dir_all(&out)?;
         let list: Vec<(&str, &crate::analysis::Analysis)> = items.iter().map(|(l, a)| (l.as_str(), a)).collect();
         crate::analysis::output::figures(&out, &list)?;

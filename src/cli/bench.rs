@@ -3,6 +3,8 @@
 use super::*;
 
 #[derive(clap::Args)]
+// negative numbers parse as values, so `--duration -1` is refused by name
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     #[arg(long)]
     pub model: Option<String>,
@@ -39,13 +41,15 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
     // Closed-loop rollouts as the optimizer runs them: a batch of 16 identical
     // rollouts per thread count; rollouts/s is what one generation sees.
     use rayon::prelude::*;
+    for &t in &threads {
+        check_threads(t)?;
+    }
     let sc = scenario::load(&path)?;
     let x = scenario_values(&sc, &par)?;
     let one = rollout::rollout(&sc, &x, None);
     outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
         sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps);
     for &t in &threads {
-        let t = t.max(1);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
         let batch = 16 * t;
         let mut walls = Vec::new();
@@ -71,11 +75,7 @@ fn open_loop(a: Args) -> CmdResult {
     let duration = positive_arg(duration, "--duration")?;
     let step = positive_arg(step.unwrap_or(model.step), "--step")?;
     let exc = Excitation::Demo;
-    let fresh = || {
-        let mut st = State::new(&model);
-        crate::simulate::place_on_ground(&model, &mut st);
-        st
-    };
+    let fresh = || crate::simulate::grounded_state(&model);
     let mut walls = Vec::new();
     let mut last = None;
     for _ in 0..repeats.max(1) {

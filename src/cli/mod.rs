@@ -10,7 +10,7 @@ use crate::io::par::{read_par, values_from_par};
 use crate::rollout;
 use crate::simulate::{Excitation, SimOptions};
 use crate::optim::protocol::{Progress, Settings};
-use crate::results::{evaluate_into, optimize_into, resolve_result, timestamp};
+use crate::results::{evaluate_into, optimize_into, resolve_result};
 use crate::scenario::{self, Scenario};
 use clap::{Parser, Subcommand};
 
@@ -74,11 +74,9 @@ pub(crate) fn model_arg(m: &Option<String>) -> Result<Model, InputError> {
 }
 
 pub(crate) fn parse_integrator(s: &str) -> Result<crate::model::Integrator, InputError> {
-    match s {
-        "semi_implicit_euler" => Ok(crate::model::Integrator::SemiImplicitEuler),
-        "rk4" => Ok(crate::model::Integrator::Rk4),
-        _ => Err(InputError::new("command line", None, "--integrator", format!("unknown integrator `{s}` (semi_implicit_euler or rk4)"))),
-    }
+    use crate::model::Integrator;
+    Integrator::from_name(s).ok_or_else(|| InputError::new("command line", None, "--integrator",
+        format!("unknown integrator `{s}` ({})", Integrator::NAMES)))
 }
 
 pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
@@ -89,6 +87,9 @@ pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
 }
 
 pub(crate) fn check_overwrite(path: &std::path::Path, force: bool) -> Result<(), InputError> {
+    if path.is_dir() {
+        return Err(InputError::new("command line", None, "--out", format!("{} is a directory; name a file", path.display())));
+    }
     if path.exists() && !force {
         return Err(InputError::new("command line", None, "--out",
             format!("{} exists; pass --force to replace it", path.display())));
@@ -128,15 +129,33 @@ pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<cra
 }
 
 /// `--threads`, by default every core.
-pub(crate) fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
-    Ok(count_arg(threads, "--threads")?.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)))
+/// Most worker threads per core: more only adds switching (and a typo such as
+/// `--threads 100000` would spawn until the system refuses).
+const MAX_THREADS_PER_CORE: usize = 8;
+
+pub(crate) fn cores() -> usize {
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
-pub(crate) fn count_arg(v: Option<usize>, name: &str) -> Result<Option<usize>, InputError> {
-    match v {
-        Some(0) => Err(InputError::new("command line", None, name, "must be at least 1")),
-        v => Ok(v),
+pub(crate) fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
+    check_threads(threads.unwrap_or_else(cores))
+}
+
+pub(crate) fn check_threads(n: usize) -> Result<usize, InputError> {
+    let max = MAX_THREADS_PER_CORE * cores();
+    if n == 0 || n > max {
+        return Err(InputError::new("command line", None, "--threads", format!(
+            "must be within [1, {max}] ({MAX_THREADS_PER_CORE} per core on this machine), not {n}")));
     }
+    Ok(n)
+}
+
+/// An optimizer count flag (`--runs`, `--lambda`, ...), within the limits the scenario's
+/// `optimizer:` block has.
+pub(crate) fn setting_arg(v: Option<usize>, flag: &str) -> Result<Option<usize>, InputError> {
+    let Some(v) = v else { return Ok(None) };
+    let key = flag.trim_start_matches("--").replace('-', "_");
+    scenario::check_count(&key, v).map(Some).map_err(|m| InputError::new("command line", None, flag, m))
 }
 
 pub(crate) fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {

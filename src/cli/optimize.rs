@@ -3,6 +3,8 @@
 use super::*;
 
 #[derive(clap::Args)]
+// negative numbers parse as values, so `--duration -1` is refused by name
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
     pub scenario: Option<String>,
@@ -48,31 +50,44 @@ pub struct Args {
 
 pub fn run(a: Args) -> CmdResult {
     let Args { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } = a;
-    let embedded = scenario.is_none();
-    let sc = match &scenario {
-        Some(p) => scenario::load(p)?,
-        None => scenario::load_embedded()?,
-    };
     let over = scenario::OptimizerSpec {
-        runs: count_arg(runs, "--runs")?,
-        max_generations: count_arg(max_generations, "--max-generations")?,
-        max_sets: count_arg(max_sets, "--max-sets")?,
-        lambda: count_arg(lambda, "--lambda")?,
-        mu: count_arg(mu, "--mu")?,
+        runs: setting_arg(runs, "--runs")?,
+        max_generations: setting_arg(max_generations, "--max-generations")?,
+        max_sets: setting_arg(max_sets, "--max-sets")?,
+        lambda: setting_arg(lambda, "--lambda")?,
+        mu: setting_arg(mu, "--mu")?,
         seed,
         init_std,
         init_mean,
         ..Default::default()
     };
     let threads = thread_count(threads)?;
-    let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| if e.overridden {
-        InputError::new("command line", None, format!("--{}", e.key.replace('_', "-")), e.message)
-    } else {
-        InputError::new(&sc.file.display().to_string(), None, format!("optimizer.{}", e.key), e.message)
-    })?;
-    let (dir, progress) = match &resume {
-        Some(d) => (d.clone(), resumed(&sc, d)?),
-        None => new_result(&sc, &st, &init, embedded, &out)?,
+    let (sc, st, dir, progress) = match &resume {
+        Some(d) => {
+            if init.is_some() {
+                return Err(InputError::new("command line", None, "--init", "a resumed optimization keeps its starting point").into());
+            }
+            let given = scenario.as_deref().map(scenario::load).transpose()?;
+            let r = crate::results::run::resume(d, given.as_ref(), &over, threads, quiet)?;
+            report_resume(d, &r.progress);
+            (r.scenario, r.settings, d.clone(), r.progress)
+        }
+        None => {
+            let embedded = scenario.is_none();
+            let sc = match &scenario {
+                Some(p) => scenario::load(p)?,
+                None => scenario::load_embedded()?,
+            };
+            let st = Settings::resolve(&over, &sc.optimizer, threads, quiet).map_err(|e| if e.overridden {
+                InputError::new("command line", None, format!("--{}", e.key.replace('_', "-")), e.message)
+            } else {
+                crate::optim::protocol::settings_blame(&sc, &e)
+            })?;
+            let dir = crate::results::run::default_dir(&sc, &st, &out);
+            let seed = starting_point(&sc, &st, &init, embedded)?;
+            let progress = crate::results::run::start(&sc, &st, &seed, &dir, embedded)?;
+            (sc, st, dir, progress)
+        }
     };
     eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
         sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
@@ -99,31 +114,20 @@ pub fn run(a: Args) -> CmdResult {
     Ok(())
 }
 
-/// The progress of the optimization in result folder `d`, from its checkpoint.
-fn resumed(sc: &Scenario, d: &std::path::Path) -> Result<Progress, InputError> {
-    let names: Vec<String> = sc.params.names();
-    let ck = d.join("checkpoint.txt");
-    let text = std::fs::read_to_string(&ck).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume",
-        format!("no checkpoint to resume from: {e}")))?;
-    let p = Progress::from_text(&text, &names).map_err(|e| InputError::new(&ck.display().to_string(), None, "--resume", e))?;
+fn report_resume(d: &std::path::Path, p: &Progress) {
     if p.finished {
         eprintln!("{}: this optimization already finished (set {}, best J {:.4})", d.display(), p.set, p.best_f);
+    } else if p.evaluations == 0 {
+        eprintln!("{}: no generation was checkpointed; starting it again with its recorded settings", d.display());
     } else {
         eprintln!("resuming {} at set {} generation {} (best J {:.4})", d.display(), p.set, p.generation(), p.best_f);
     }
-    Ok(p)
 }
 
-/// A new result folder (refused if it exists and is not empty) with copies of the inputs,
-/// and the starting distribution: `--init`, the built-in init, the scenario's init_file,
-/// or its declared means and stds.
-fn new_result(sc: &Scenario, st: &Settings, init: &Option<String>, embedded: bool, out: &Option<PathBuf>) -> Result<(PathBuf, Progress), Box<dyn std::error::Error>> {
-    let dir = out.clone().unwrap_or_else(|| PathBuf::from("results").join(&sc.name).join(format!("{}-s{}", timestamp(), st.seed)));
-    if dir.exists() && std::fs::read_dir(&dir).map(|mut r| r.next().is_some()).unwrap_or(true) {
-        return Err(InputError::new("command line", None, "--out", format!(
-            "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
-    }
-    let seed = match (init, embedded) {
+/// The starting distribution: `--init`, the built-in init, the scenario's init_file, or
+/// its declared means and stds.
+fn starting_point(sc: &Scenario, st: &Settings, init: &Option<String>, embedded: bool) -> Result<crate::io::par::Seed, InputError> {
+    Ok(match (init, embedded) {
         (Some(p), _) => scenario_seed(sc, p, st)?,
         (None, true) => {
             let text = scenario::Embedded::get(std::path::Path::new(scenario::EMBEDDED_INIT_PAR)).unwrap_or("");
@@ -134,15 +138,5 @@ fn new_result(sc: &Scenario, st: &Settings, init: &Option<String>, embedded: boo
             Some(f) => scenario_seed(sc, &scenario::rel(&sc.file, f).display().to_string(), st)?,
             None => crate::io::par::Seed::declared(&sc.params),
         },
-    };
-    std::fs::create_dir_all(&dir)?;
-    if embedded {
-        for (k, v) in scenario::embedded_files() {
-            write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
-        }
-    } else {
-        crate::optim::protocol::copy_inputs(sc, &dir)?;
-    }
-    let progress = Progress::start(sc, st, &seed);
-    Ok((dir, progress))
+    })
 }

@@ -3,6 +3,8 @@
 use super::*;
 
 #[derive(clap::Args)]
+// negative numbers parse as values, so `--duration -1` is refused by name
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Model file (default: the embedded models/ong2019.yaml).
     #[arg(long)]
@@ -40,6 +42,9 @@ pub fn run(a: Args) -> CmdResult {
     let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
     let model = model_arg(&model)?;
     let duration = positive_arg(duration, "--duration")?;
+    if duration > crate::scenario::MAX_DURATION {
+        return Err(InputError::new("command line", None, "--duration", format!("must be at most {} s", crate::scenario::MAX_DURATION)).into());
+    }
     let step = positive_arg(step.unwrap_or(model.step), "--step")?;
     let output_interval = positive_arg(output_interval, "--output-interval")?;
     // Rows must fall on steps: use the largest step <= the requested one that divides
@@ -63,11 +68,7 @@ pub fn run(a: Args) -> CmdResult {
     };
     let mut st = match &init {
         Some(p) => crate::simulate::load_init(&model, p)?,
-        None => {
-            let mut st = State::new(&model);
-            crate::simulate::place_on_ground(&model, &mut st);
-            st
-        }
+        None => crate::simulate::grounded_state(&model),
     };
     for name in &lock {
         let i = model.coordinate_index(name).ok_or_else(|| InputError::new("command line", None, "--lock",
@@ -78,8 +79,15 @@ pub fn run(a: Args) -> CmdResult {
     let mut table = crate::simulate::header(&model);
     table.push('\n');
     let t0 = Instant::now();
-    let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval }, Some(&mut table));
-    write_atomic(&out, table.as_bytes())?;
+    // rows stream into a temporary file, renamed into place when the run is complete
+    let mut file = crate::io::AtomicFile::create(&out)?;
+    let mut flush = |text: &str| std::io::Write::write_all(&mut file, text.as_bytes());
+    let mut rows = crate::simulate::Rows { text: table, flush: &mut flush, error: None };
+    let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval }, Some(&mut rows));
+    if let Some(e) = rows.error {
+        return Err(crate::io::with_path(e, &out).into());
+    }
+    file.finish()?;
     eprintln!("simulated {:.3} s in {} steps of {} s ({:.2} s wall){}; wrote {}", s.simulated_time, s.steps, step,
         t0.elapsed().as_secs_f64(), if s.diverged { "; SIMULATION DIVERGED and was stopped" } else { "" }, out.display());
     Ok(())

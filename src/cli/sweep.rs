@@ -3,6 +3,8 @@
 use super::*;
 
 #[derive(clap::Args)]
+// negative numbers parse as values, so `--duration -1` is refused by name
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     pub sweep: String,
     /// Print the plan (order, seeds, which results exist) and stop.
@@ -29,9 +31,9 @@ pub fn run(a: Args) -> CmdResult {
     }
     let threads = thread_count(threads)?;
     if !summarise_only {
-        crate::sweep::run(&sw, threads, quiet)?;
+        crate::sweep::run(&sw, threads, quiet, &|line| eprintln!("{line}"))?;
     }
-    let n = crate::sweep::summarise(&sw)?;
+    let n = crate::sweep::summarise(&sw, &|line| eprintln!("{line}"))?;
     outln!("wrote {} ({} cases analysed)", sw.out.join("sweep_summary.csv").display(), n);
     Ok(())
 }

@@ -186,7 +186,7 @@ fn grandchild(model: &Model, b: usize) -> Option<usize> {
 }
 
 /// Leg length after SCONE's Leg::MeasureLength, at the default pose.
-fn leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
+fn scone_leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
     let mut st = State::new(model);
     crate::engine::kinematics(model, &mut st);
     let origin = |b: usize| body_point(model, &st, b, Vector2::zeros());
@@ -217,7 +217,7 @@ impl GaitController {
     /// Compile a controller block; free parameters are appended to `set` in file order.
     pub fn compile(model: &Model, file: &str, spec: &GaitStateSpec, set: &mut ParamSet) -> Result<GaitController, InputError> {
         let symmetric = spec.symmetric.unwrap_or(true);
-        let mut ctx = Ctx { model, file, set, auto_std: spec.auto_std_factor.unwrap_or(0.1), shared: HashMap::new() };
+        let mut ctx = Ctx { model, file, set, auto_std: spec.auto_std_factor.unwrap_or(crate::param::DEFAULT_AUTO_STD_FACTOR), shared: HashMap::new() };
         if !(ctx.auto_std > 0.0) {
             return Err(InputError::new(file, None, "auto_std_factor", "must be positive"));
         }
@@ -226,8 +226,8 @@ impl GaitController {
             return Err(InputError::new(file, None, "minimum_excitation", "must be within [0, 1)"));
         }
         let leg_load_delay = spec.leg_load_sensor_delay.unwrap_or(0.0);
-        if !(leg_load_delay >= 0.0) {
-            return Err(InputError::new(file, None, "leg_load_sensor_delay", "must be >= 0"));
+        if !(0.0..=MAX_DELAY).contains(&leg_load_delay) {
+            return Err(InputError::new(file, None, "leg_load_sensor_delay", format!("must be within [0, {MAX_DELAY}] s")));
         }
         for (k, v) in &spec.parameters.0 {
             let r = ctx.value(&k.value, &format!("parameters.{}", k.value), v)?;
@@ -252,7 +252,12 @@ impl GaitController {
                     for target in &targets {
                         let law = compile_law(&mut ctx, &mut channels, r, target, &clip, leg, symmetric, &mask_name, mask,
                             &format!("conditional[{ci}].reflexes[{ri}]"))?;
-                        max_delay = max_delay.max(law.delay.upper(ctx.set));
+                        let upper = law.delay.upper(ctx.set);
+                        if !(upper <= MAX_DELAY) {
+                            return Err(InputError::new(file, r.delay.as_ref().map(|v| v.referenced.line()),
+                                format!("conditional[{ci}].reflexes[{ri}].delay"), format!("may reach {upper} s; it must stay within [0, {MAX_DELAY}] s")));
+                        }
+                        max_delay = max_delay.max(upper);
                         laws.push(law);
                     }
                 }
@@ -287,6 +292,38 @@ fn leg_muscles(model: &Model, leg: usize) -> Vec<String> {
 }
 
 #[allow(clippy::too_many_arguments)]
+/// Longest neural delay (s): human reflex delays are 5 to 40 ms (Ong 2019's controller);
+/// the sensor histories are sized by the longest, so a typo must not size them.
+pub const MAX_DELAY: f64 = 1.0;
+
+/// Where a law's parameters are declared: their name prefix (SCONE's `S<states>.<target>-<source>`)
+/// and the scenario field they are written under.
+struct LawNames<'a> {
+    base: String,
+    field: &'a str,
+}
+
+impl LawNames<'_> {
+    /// The parameter `key` of the law, or `default` when the law does not give it.
+    fn value(&self, ctx: &mut Ctx, key: &str, v: &Option<Value>, default: f64) -> Result<ParamRef, InputError> {
+        match v {
+            Some(v) => ctx.value(&format!("{}.{key}", self.base), &format!("{}.{key}", self.field), v),
+            None => Ok(ParamRef::Fixed(default)),
+        }
+    }
+}
+
+/// Index of sensor channel `c`, added if new (laws share channels).
+fn channel_index(channels: &mut Vec<Channel>, c: Channel) -> usize {
+    match channels.iter().position(|x| *x == c) {
+        Some(i) => i,
+        None => {
+            channels.push(c);
+            channels.len() - 1
+        }
+    }
+}
+
 fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname: &str, clip: &ClipSpec, leg: usize,
     symmetric: bool, mask_name: &str, mask: u8, field: &str) -> Result<Law<ParamRef>, InputError> {
     let model = ctx.model;
@@ -313,78 +350,78 @@ fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname
         Some(s) if s.value != tname => format!("-{}", if symmetric { s.value.clone() } else { format!("{src_base}{src_sfx}") }),
         _ => String::new(),
     };
-    let base = format!("S{mask_name}.{}{src_tag}", side_tag(tname));
-    let value = |ctx: &mut Ctx, key: &str, v: &Option<Value>, default: f64| -> Result<ParamRef, InputError> {
-        match v {
-            Some(v) => ctx.value(&format!("{base}.{key}"), &format!("{field}.{key}"), v),
-            None => Ok(ParamRef::Fixed(default)),
-        }
+    let names = LawNames { base: format!("S{mask_name}.{}{src_tag}", side_tag(tname)), field };
+    let delay = names.value(ctx, "delay", &r.delay, 0.0)?;
+    let constant = names.value(ctx, "C0", &r.c0, 0.0)?;
+    let terms = match (src_muscle, src_coord) {
+        (Some(mi), _) => muscle_terms(ctx, channels, r, clip, &names, mi, &src_base)?,
+        (None, Some(ci)) => coordinate_terms(ctx, channels, r, clip, &names, ci, &src_base)?,
+        (None, None) => return Err(InputError::new(file, sline, format!("{field}.source"),
+            format!("`{src_base}` is neither a muscle nor a coordinate of model {}", model.name))),
     };
-    let mut channel = |c: Channel| -> usize {
-        match channels.iter().position(|x| *x == c) {
-            Some(i) => i,
-            None => {
-                channels.push(c);
-                channels.len() - 1
-            }
-        }
-    };
-    let delay = value(ctx, "delay", &r.delay, 0.0)?;
-    let constant = value(ctx, "C0", &r.c0, 0.0)?;
-    let mut terms = Vec::new();
-    let is_zero = |p: &ParamRef| *p == ParamRef::Fixed(0.0);
-    if let Some(mi) = src_muscle {
-        for (key, what) in [("KP", &r.kp), ("P0", &r.p0)] {
-            if let Some(v) = what {
-                return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
-                    format!("`{key}` belongs to coordinate reflexes; source `{src_base}` is a muscle")));
-            }
-        }
-        let specs = [
-            ("KL", &r.kl, "L0", &r.l0, 1.0, Channel::FiberLength(mi), r.allow_neg_L.or(clip.allow_neg_L).unwrap_or(true)),
-            ("KV", &r.kv, "V0", &r.v0, 0.0, Channel::FiberVelocity(mi), r.allow_neg_V.or(clip.allow_neg_V).unwrap_or(false)),
-            ("KF", &r.kf, "F0", &r.f0, 0.0, Channel::Force(mi), r.allow_neg_F.or(clip.allow_neg_F).unwrap_or(true)),
-        ];
-        for (gk, g, ok, o, odef, ch, neg) in specs {
-            let gain = value(ctx, gk, g, 0.0)?;
-            if is_zero(&gain) {
-                if let Some(v) = o {
-                    return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{ok}"), format!("`{ok}` without `{gk}`")));
-                }
-                continue;
-            }
-            let offset = value(ctx, ok, o, odef)?;
-            terms.push(Term { channel: channel(ch), gain, offset, allow_negative: neg, kind: TermKind::Muscle });
-        }
-    } else if let Some(ci) = src_coord {
-        for (key, what) in [("KL", &r.kl), ("L0", &r.l0), ("KF", &r.kf), ("F0", &r.f0)] {
-            if let Some(v) = what {
-                return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
-                    format!("`{key}` belongs to muscle reflexes; source `{src_base}` is a coordinate")));
-            }
-        }
-        let specs = [
-            ("KP", &r.kp, "P0", &r.p0, Channel::CoordinatePosition(ci), r.allow_neg_P.or(clip.allow_neg_P).unwrap_or(true)),
-            ("KV", &r.kv, "V0", &r.v0, Channel::CoordinateVelocity(ci), r.allow_neg_V.unwrap_or(true)),
-        ];
-        for (gk, g, ok, o, ch, neg) in specs {
-            let gain = value(ctx, gk, g, 0.0)?;
-            let offset = value(ctx, ok, o, 0.0)?;
-            if !is_zero(&gain) {
-                terms.push(Term { channel: channel(ch), gain, offset, allow_negative: neg, kind: TermKind::Dof });
-            }
-        }
-    } else {
-        return Err(InputError::new(file, sline, format!("{field}.source"),
-            format!("`{src_base}` is neither a muscle nor a coordinate of model {}", model.name)));
-    }
     if let ParamRef::Fixed(d) = delay
-        && d < 0.0 {
-            return Err(InputError::new(file, r.delay.as_ref().map(|v| v.referenced.line()), format!("{field}.delay"), "must be >= 0"));
+        && !(0.0..=MAX_DELAY).contains(&d) {
+            return Err(InputError::new(file, r.delay.as_ref().map(|v| v.referenced.line()), format!("{field}.delay"),
+                format!("must be within [0, {MAX_DELAY}] s")));
         }
-    let min_output = value(ctx, "min_control_value", &r.min_control_value, f64::NEG_INFINITY)?;
-    let max_output = value(ctx, "max_control_value", &r.max_control_value, f64::INFINITY)?;
+    let min_output = names.value(ctx, "min_control_value", &r.min_control_value, f64::NEG_INFINITY)?;
+    let max_output = names.value(ctx, "max_control_value", &r.max_control_value, f64::INFINITY)?;
     Ok(Law { leg, mask, target, delay, constant, terms, min_output, max_output })
+}
+
+/// Length, velocity and force feedback from muscle `mi` (SCONE's MuscleReflex).
+fn muscle_terms(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, clip: &ClipSpec, names: &LawNames, mi: usize,
+    src_base: &str) -> Result<Vec<Term<ParamRef>>, InputError> {
+    let (file, field) = (ctx.file, names.field);
+    for (key, what) in [("KP", &r.kp), ("P0", &r.p0)] {
+        if let Some(v) = what {
+            return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
+                format!("`{key}` belongs to coordinate reflexes; source `{src_base}` is a muscle")));
+        }
+    }
+    let specs = [
+        ("KL", &r.kl, "L0", &r.l0, 1.0, Channel::FiberLength(mi), r.allow_neg_L.or(clip.allow_neg_L).unwrap_or(true)),
+        ("KV", &r.kv, "V0", &r.v0, 0.0, Channel::FiberVelocity(mi), r.allow_neg_V.or(clip.allow_neg_V).unwrap_or(false)),
+        ("KF", &r.kf, "F0", &r.f0, 0.0, Channel::Force(mi), r.allow_neg_F.or(clip.allow_neg_F).unwrap_or(true)),
+    ];
+    let mut terms = Vec::new();
+    for (gk, g, ok, o, odef, ch, neg) in specs {
+        let gain = names.value(ctx, gk, g, 0.0)?;
+        if gain == ParamRef::Fixed(0.0) {
+            if let Some(v) = o {
+                return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{ok}"), format!("`{ok}` without `{gk}`")));
+            }
+            continue;
+        }
+        let offset = names.value(ctx, ok, o, odef)?;
+        terms.push(Term { channel: channel_index(channels, ch), gain, offset, allow_negative: neg, kind: TermKind::Muscle });
+    }
+    Ok(terms)
+}
+
+/// Position and velocity feedback from coordinate `ci` (SCONE's DofReflex).
+fn coordinate_terms(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, clip: &ClipSpec, names: &LawNames, ci: usize,
+    src_base: &str) -> Result<Vec<Term<ParamRef>>, InputError> {
+    let (file, field) = (ctx.file, names.field);
+    for (key, what) in [("KL", &r.kl), ("L0", &r.l0), ("KF", &r.kf), ("F0", &r.f0)] {
+        if let Some(v) = what {
+            return Err(InputError::new(file, Some(v.referenced.line()), format!("{field}.{key}"),
+                format!("`{key}` belongs to muscle reflexes; source `{src_base}` is a coordinate")));
+        }
+    }
+    let specs = [
+        ("KP", &r.kp, "P0", &r.p0, Channel::CoordinatePosition(ci), r.allow_neg_P.or(clip.allow_neg_P).unwrap_or(true)),
+        ("KV", &r.kv, "V0", &r.v0, Channel::CoordinateVelocity(ci), r.allow_neg_V.unwrap_or(true)),
+    ];
+    let mut terms = Vec::new();
+    for (gk, g, ok, o, ch, neg) in specs {
+        let gain = names.value(ctx, gk, g, 0.0)?;
+        let offset = names.value(ctx, ok, o, 0.0)?;
+        if gain != ParamRef::Fixed(0.0) {
+            terms.push(Term { channel: channel_index(channels, ch), gain, offset, allow_negative: neg, kind: TermKind::Dof });
+        }
+    }
+    Ok(terms)
 }
 
 /// Numbers of one controller instance (one candidate of the optimizer).
@@ -613,7 +650,7 @@ fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<
             liftoff: th("liftoff_threshold", &spec.liftoff_threshold, ParamRef::Fixed(-1.0))?,
             landing: th("landing_threshold", &spec.landing_threshold, ParamRef::Fixed(0.0))?,
         };
-        legs.push(Leg { side, foot_body, base_body, length: leg_length(model, foot_body, upper_body), thresholds });
+        legs.push(Leg { side, foot_body, base_body, length: scone_leg_length(model, foot_body, upper_body), thresholds });
     }
     Ok(legs)
 }

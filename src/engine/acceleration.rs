@@ -51,10 +51,10 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
         let bc = k.bias - k.omega * k.omega * r;
         let deps = &s.dependencies;
         for &i in deps {
-            let jci = Vector2::new(k.jx[i] - k.jt[i] * r.y, k.jy[i] + k.jt[i] * r.x);
+            let jci = k.offset_jacobian(&r, i);
             st.rhs[i] += s.mass * jci.dot(&(g - bc));
             for &j in deps {
-                let jcj = Vector2::new(k.jx[j] - k.jt[j] * r.y, k.jy[j] + k.jt[j] * r.x);
+                let jcj = k.offset_jacobian(&r, j);
                 m[(i, j)] += s.mass * jci.dot(&jcj) + s.inertia * k.jt[i] * k.jt[j];
             }
         }

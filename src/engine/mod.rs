@@ -58,7 +58,11 @@ impl SegmentKin {
     /// Column `j` of the Jacobian of a material point at world position `p`.
     #[inline]
     pub fn point_jacobian(&self, p: &Vector2<f64>, j: usize) -> Vector2<f64> {
-        let r = p - self.origin;
+        self.offset_jacobian(&(p - self.origin), j)
+    }
+    /// Column `j` of the Jacobian of the material point at world offset `r` from the origin.
+    #[inline]
+    pub fn offset_jacobian(&self, r: &Vector2<f64>, j: usize) -> Vector2<f64> {
         Vector2::new(self.jx[j] - self.jt[j] * r.y, self.jy[j] + self.jt[j] * r.x)
     }
 }
@@ -140,11 +144,7 @@ impl State {
     }
 }
 
-#[inline]
-pub(crate) fn rot(a: f64) -> Matrix2<f64> {
-    let (s, c) = a.sin_cos();
-    Matrix2::new(c, -s, s, c)
-}
+pub(crate) use crate::model::rot;
 
 #[inline]
 pub(crate) fn perp(v: Vector2<f64>) -> Vector2<f64> {

@@ -6,18 +6,194 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Write `contents` to `path` atomically: readers see the old file or the new one, never
-/// half of one.
+/// half of one. A failed write leaves no temporary file behind.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir)?;
+    if path.is_dir() {
+        return Err(std::io::Error::other(format!("{} is a directory", path.display())));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| with_path(e, dir))?;
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    {
+    let tmp = dir.join(format!("{TMP_PREFIX}{name}{TMP_INFIX}{}", std::process::id()));
+    let written = (|| {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(contents)?;
-        f.sync_all()?;
+        f.sync_all()
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(with_path(e, path));
     }
-    std::fs::rename(&tmp, path)
+    fault_point();
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        with_path(e, path)
+    })
+}
+
+/// A file written in pieces and put in place atomically by `finish`: until then it is a
+/// temporary file next to `path`, removed if the writer is dropped unfinished.
+pub struct AtomicFile {
+    path: PathBuf,
+    tmp: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl AtomicFile {
+    pub fn create(path: &Path) -> std::io::Result<AtomicFile> {
+        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        if path.is_dir() {
+            return Err(std::io::Error::other(format!("{} is a directory", path.display())));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| with_path(e, dir))?;
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+        let tmp = dir.join(format!("{TMP_PREFIX}{name}{TMP_INFIX}{}", std::process::id()));
+        let f = std::fs::File::create(&tmp).map_err(|e| with_path(e, &tmp))?;
+        Ok(AtomicFile { path: path.to_path_buf(), tmp, file: Some(std::io::BufWriter::new(f)) })
+    }
+
+    pub fn finish(mut self) -> std::io::Result<()> {
+        let f = self.file.take().ok_or_else(|| std::io::Error::other("finished twice"))?;
+        let f = f.into_inner().map_err(|e| e.into_error())?;
+        f.sync_all()?;
+        fault_point();
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| with_path(e, &self.path))
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.file.as_mut().ok_or_else(|| std::io::Error::other("finished"))?.write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.as_mut().map(|f| f.flush()).unwrap_or(Ok(()))
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.is_some() {
+            self.file = None;
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+/// Temporary files of `write_atomic` are `.<name>.tmp<pid>`.
+pub const TMP_PREFIX: &str = ".";
+pub const TMP_INFIX: &str = ".tmp";
+
+/// Whether `name` is a temporary file of `write_atomic` (left by a process that was killed).
+pub fn is_temporary(name: &str) -> bool {
+    name.strip_prefix(TMP_PREFIX).and_then(|r| r.rsplit_once(TMP_INFIX))
+        .is_some_and(|(_, pid)| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// Remove the temporary files killed writers left in `dir` (not recursive).
+pub fn remove_temporaries(dir: &Path) -> std::io::Result<usize> {
+    let mut n = 0;
+    for e in std::fs::read_dir(dir)?.flatten() {
+        if e.file_name().to_str().is_some_and(is_temporary) && e.path().is_file() {
+            std::fs::remove_file(e.path())?;
+            n += 1;
+        }
+    }
+    Ok(n)
+}
+
+/// An OS error with the path it concerns (the bare error does not say which file).
+pub fn with_path(e: std::io::Error, path: &Path) -> std::io::Error {
+    std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))
+}
+
+/// Fault injection for the kill-at-every-rename test: with GAITSIM_FAULT_KILL_AT_RENAME=N
+/// the process aborts (as a kill -9 would stop it) just before its N-th atomic rename.
+fn fault_point() {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static KILL_AT: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    static RENAMES: AtomicU64 = AtomicU64::new(0);
+    let at = *KILL_AT.get_or_init(|| std::env::var("GAITSIM_FAULT_KILL_AT_RENAME").ok().and_then(|v| v.parse().ok()).unwrap_or(0));
+    if at > 0 && RENAMES.fetch_add(1, Ordering::SeqCst) + 1 == at {
+        std::process::abort();
+    }
+}
+
+/// Largest input text file read (model, scenario, state, parameters, CSV): far above any
+/// real one (the largest, a 30 s trajectory, is tens of MB), low enough that `/dev/zero`
+/// is refused at once.
+pub const MAX_INPUT_BYTES: u64 = 512 << 20;
+
+/// Why an input file could not be read as text.
+#[derive(Debug)]
+pub enum ReadError {
+    NotFound,
+    IsDirectory,
+    TooLarge,
+    /// Not UTF-8 from this line (1-based) on.
+    NotUtf8 { line: u64 },
+    Other(std::io::Error),
+}
+
+impl ReadError {
+    /// What is wrong with `path`, for an error message that names it.
+    pub fn describe(&self, path: &Path) -> String {
+        let p = path.display();
+        match self {
+            ReadError::NotFound => format!("{p} not found"),
+            ReadError::IsDirectory => format!("{p} is a directory, not a file"),
+            ReadError::TooLarge => format!("{p} is larger than {} MiB (or endless), not an input file", MAX_INPUT_BYTES >> 20),
+            ReadError::NotUtf8 { line } => format!("{p}:{line} is not UTF-8 text"),
+            ReadError::Other(e) => format!("cannot read {p}: {e}"),
+        }
+    }
+    /// The line where the problem is, if it has one.
+    pub fn line(&self) -> Option<u64> {
+        match self { ReadError::NotUtf8 { line } => Some(*line), _ => None }
+    }
+    /// As an `InputError` on the file itself.
+    pub fn on(&self, path: &Path) -> InputError {
+        InputError::new(&path.display().to_string(), self.line(), "-", self.describe(path))
+    }
+    pub fn into_io(self) -> std::io::Error {
+        use std::io::ErrorKind;
+        match self {
+            ReadError::Other(e) => e,
+            ReadError::NotFound => std::io::Error::new(ErrorKind::NotFound, "not found"),
+            ReadError::IsDirectory => std::io::Error::other("is a directory, not a file"),
+            ReadError::TooLarge => std::io::Error::other(format!("larger than {} MiB (or endless)", MAX_INPUT_BYTES >> 20)),
+            ReadError::NotUtf8 { line } => std::io::Error::new(ErrorKind::InvalidData, format!("not UTF-8 text from line {line}")),
+        }
+    }
+}
+
+/// Read an input text file: refused if it is a directory, larger than `MAX_INPUT_BYTES`
+/// (a device such as /dev/zero never ends) or not UTF-8 (with the line where it stops).
+pub fn read_text(path: &Path) -> Result<String, ReadError> {
+    use std::io::Read;
+    let f = std::fs::File::open(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => ReadError::NotFound,
+        _ => ReadError::Other(e),
+    })?;
+    if f.metadata().map(|m| m.is_dir()).unwrap_or(false) {
+        return Err(ReadError::IsDirectory);
+    }
+    let mut bytes = Vec::new();
+    f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes).map_err(|e| match e.raw_os_error() {
+        Some(21) => ReadError::IsDirectory, // EISDIR
+        _ => ReadError::Other(e),
+    })?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(ReadError::TooLarge);
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        ReadError::NotUtf8 { line: 1 + good.iter().filter(|b| **b == b'\n').count() as u64 }
+    })
+}
+
+/// `read_text` with the error on the file itself (file, line when it has one).
+pub fn read_input(path: &Path) -> Result<String, InputError> {
+    read_text(path).map_err(|e| e.on(path))
 }
 
 /// A numeric CSV table: header names and rows of numbers.
@@ -27,17 +203,22 @@ pub struct Table {
 }
 
 pub fn read_numeric_csv(path: &str) -> Result<Table, InputError> {
+    let text = read_input(Path::new(path))?;
     let mut rdr = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .comment(Some(b'#'))
-        .from_path(path)
-        .map_err(|e| InputError::new(path, None, "-", format!("cannot read CSV: {e}")))?;
+        .from_reader(text.as_bytes());
     let columns: Vec<String> = rdr
         .headers()
         .map_err(|e| InputError::new(path, Some(1), "header", e.to_string()))?
         .iter()
         .map(|s| s.to_string())
         .collect();
+    for (i, c) in columns.iter().enumerate() {
+        if columns[..i].contains(c) {
+            return Err(InputError::new(path, Some(1), c.clone(), "column given twice"));
+        }
+    }
     let mut rows = Vec::new();
     for rec in rdr.records() {
         let rec = rec.map_err(|e| {
@@ -58,6 +239,17 @@ pub fn read_numeric_csv(path: &str) -> Result<Table, InputError> {
         rows.push(row);
     }
     Ok(Table { columns, rows })
+}
+
+/// A 64-bit FNV-1a digest of `data` as 16 hex digits: enough to tell whether the inputs of
+/// a cached result changed (not a security measure).
+pub fn digest(data: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in data {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 /// Format a float compactly for CSV output (shortest representation that round-trips).

@@ -47,7 +47,7 @@ pub fn parse_par(path: &str, text: &str) -> Result<Vec<ParEntry>, InputError> {
 }
 
 pub fn read_par(path: &str) -> Result<Vec<ParEntry>, InputError> {
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::new(path, None, "-", format!("cannot read parameter file: {e}")))?;
+    let text = crate::io::read_input(std::path::Path::new(path))?;
     parse_par(path, &text)
 }
 
@@ -90,7 +90,7 @@ pub fn write_par(path: &Path, set: &ParamSet, best: &[f64], mean: &[f64], std: &
 
 /// Which column of a seeding `.par` becomes the initial mean. SCONE takes the `mean`
 /// column unless `use_init_file_best_as_mean` (spot objective_info.cpp import_mean_std).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitMean {
     Best,
@@ -100,7 +100,7 @@ pub enum InitMean {
 /// Where the initial per-parameter width of a seeded optimization comes from: the
 /// scenario's declared std, or the seeding file's std column (SCONE's default,
 /// `use_init_file_std = 1`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitStd {
     Scenario,
@@ -109,7 +109,7 @@ pub enum InitStd {
 
 /// Width of a set after the first, which restarts at the previous set's best
 /// (docs/optimization.md, "Seeding and restarting").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum RestartStd {
     Scenario,

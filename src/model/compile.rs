@@ -14,8 +14,7 @@ fn line<T>(s: &S<T>) -> Option<u64> {
 
 /// Load and compile a model file from disk (our YAML, or an OpenSim `.osim`).
 pub fn load_model(path: &str) -> R<Model> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path, None, "-", format!("cannot read model file: {e}")))?;
+    let text = crate::io::read_input(std::path::Path::new(path))?;
     compile_model_any(&text, path)
 }
 
@@ -83,6 +82,9 @@ fn spline(file: &str, ln: Option<u64>, field: &str, s: &SplineFile) -> R<Spline>
 
 /// [x, y] or [x, y, z] (empty means zero).
 fn vec23(file: &str, ln: Option<u64>, field: &str, v: &[f64]) -> R<(Vector2<f64>, f64)> {
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(InputError::new(file, ln, field, "must be finite numbers"));
+    }
     match v.len() {
         0 => Ok((Vector2::zeros(), 0.0)),
         2 => Ok((Vector2::new(v[0], v[1]), 0.0)),
@@ -91,10 +93,7 @@ fn vec23(file: &str, ln: Option<u64>, field: &str, v: &[f64]) -> R<(Vector2<f64>
     }
 }
 
-fn rot(a: f64) -> nalgebra::Matrix2<f64> {
-    let (s, c) = a.sin_cos();
-    nalgebra::Matrix2::new(c, -s, s, c)
-}
+use super::rot;
 
 fn defaults_for(model: MuscleModel) -> MuscleParams {
     // OpenSim Thelen2003Muscle constructProperties() defaults; Hyfydy m2012fast defaults.
@@ -187,7 +186,6 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
     };
     Ok(Model {
         name: mf.name.clone(),
-        file: file.to_string(),
         gravity: Vector2::new(mf.gravity.value[0], mf.gravity.value[1]),
         muscle_model,
         rigid_tendon: mf.rigid_tendon,
@@ -218,14 +216,8 @@ fn methods(mf: &ModelFile, file: &str) -> R<(MuscleModel, Integrator, f64)> {
     let (integrator, step) = match &mf.integration {
         None => (Integrator::SemiImplicitEuler, 0.001),
         Some(i) => {
-            let m = match i.method.value.as_str() {
-                "semi_implicit_euler" => Integrator::SemiImplicitEuler,
-                "rk4" => Integrator::Rk4,
-                other => {
-                    return Err(InputError::new(file, line(&i.method), "integration.method",
-                        format!("unknown method `{other}` (expected semi_implicit_euler or rk4)")))
-                }
-            };
+            let m = Integrator::from_name(&i.method.value).ok_or_else(|| InputError::new(file, line(&i.method), "integration.method",
+                format!("unknown method `{}` (expected {})", i.method.value, Integrator::NAMES)))?;
             (m, positive(file, &i.step, "integration.step")?)
         }
     };

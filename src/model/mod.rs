@@ -8,6 +8,13 @@ pub mod format;
 use nalgebra::{SMatrix, SVector, Vector2};
 pub use crate::spline::Spline;
 
+/// Rotation by angle `a` (rad), counter-clockwise.
+#[inline]
+pub fn rot(a: f64) -> nalgebra::Matrix2<f64> {
+    let (s, c) = a.sin_cos();
+    nalgebra::Matrix2::new(c, -s, s, c)
+}
+
 /// Upper bound on generalized coordinates; fixed-size vectors keep the step loop on the stack.
 pub const MAX_DOF: usize = 12;
 pub type VecN = SVector<f64, MAX_DOF>;
@@ -25,6 +32,18 @@ pub enum Integrator {
     SemiImplicitEuler,
     /// Classic explicit Runge-Kutta 4 (reference runs, passive systems).
     Rk4,
+}
+
+impl Integrator {
+    /// The names used in model, scenario and command-line input.
+    pub const NAMES: &'static str = "semi_implicit_euler or rk4";
+    pub fn from_name(name: &str) -> Option<Integrator> {
+        match name {
+            "semi_implicit_euler" => Some(Integrator::SemiImplicitEuler),
+            "rk4" => Some(Integrator::Rk4),
+            _ => None,
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -189,7 +208,6 @@ pub struct Ligament {
 #[derive(Debug, Clone)]
 pub struct Model {
     pub name: String,
-    pub file: String,
     pub gravity: Vector2<f64>,
     pub muscle_model: MuscleModel,
     pub rigid_tendon: bool,

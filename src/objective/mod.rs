@@ -162,9 +162,8 @@ pub struct Terms {
     pub head_acceleration: f64,
     pub effort: f64,
     pub total: f64,
-    /// Gross metabolic energy (J) and the distance (m) it is divided by.
+    /// Gross metabolic energy (J).
     pub metabolic_energy: f64,
-    pub distance: f64,
     /// Step speeds (m/s) between successive foot strikes.
     pub step_speeds: Vec<f64>,
 }
@@ -193,7 +192,6 @@ impl Objective {
             effort,
             total: 0.0,
             metabolic_energy: m.metabolic_energy,
-            distance,
             step_speeds: speeds,
         };
         t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury

@@ -91,10 +91,11 @@ pub struct Cmaes {
     // eigen decomposition of cov, refreshed after each tell
     b: DMatrix<f64>,
     d: DVector<f64>,
-    /// Best candidate ever evaluated and its cost.
-    pub best_x: Vec<f64>,
-    pub best_f: f64,
 }
+
+/// Most free parameters a run takes: the paper's controller has 90; the covariance of
+/// 10 000 is 800 MB, beyond which a checkpoint is taken to be damaged.
+pub const MAX_DIMENSION: usize = 10_000;
 
 /// A candidate: the point to evaluate, clipped to the bounds.
 #[derive(Debug, Clone)]
@@ -132,8 +133,6 @@ impl Cmaes {
             upper: upper.to_vec(),
             b: DMatrix::identity(n, n),
             d: DVector::from_iterator(n, std.iter().copied()),
-            best_x: mean.to_vec(),
-            best_f: f64::INFINITY,
         };
         c.decompose();
         c
@@ -184,10 +183,6 @@ impl Cmaes {
         let mut order: Vec<usize> = (0..cands.len()).collect();
         // NaN sorts last; ties keep candidate order (stable sort), so the update is deterministic
         order.sort_by(|&a, &b| costs[a].partial_cmp(&costs[b]).unwrap_or_else(|| costs[a].is_nan().cmp(&costs[b].is_nan())));
-        if costs[order[0]] < self.best_f {
-            self.best_f = costs[order[0]];
-            self.best_x = cands[order[0]].x.clone();
-        }
         // steps of the mu best (recombination) and, with active CMA, of the worst after them
         let steps: Vec<DVector<f64>> = order.iter().take(self.p.mu + self.p.negative_weights.len())
             .map(|&k| (DVector::from_column_slice(&cands[k].x) - &self.mean) / self.sigma).collect();
@@ -244,8 +239,8 @@ impl Cmaes {
     pub fn to_text(&self) -> String {
         let v = |x: &[f64]| x.iter().map(|f| format!("{f:?}")).collect::<Vec<_>>().join(" ");
         let mut s = String::new();
-        s.push_str(&format!("n {}\nlambda {}\nmu {}\nseed {}\ngeneration {}\nsigma {:?}\nbest_f {:?}\n",
-            self.p.n, self.p.lambda, self.p.mu, self.seed, self.generation, self.sigma, self.best_f));
+        s.push_str(&format!("n {}\nlambda {}\nmu {}\nseed {}\ngeneration {}\nsigma {:?}\n",
+            self.p.n, self.p.lambda, self.p.mu, self.seed, self.generation, self.sigma));
         if !self.p.negative_weights.is_empty() {
             s.push_str("active 1\n");
         }
@@ -253,42 +248,42 @@ impl Cmaes {
         s.push_str(&format!("p_sigma {}\n", v(self.p_sigma.as_slice())));
         s.push_str(&format!("p_c {}\n", v(self.p_c.as_slice())));
         s.push_str(&format!("lower {}\nupper {}\n", v(&self.lower), v(&self.upper)));
-        s.push_str(&format!("best_x {}\n", v(&self.best_x)));
         s.push_str(&format!("cov {}\n", v(self.cov.as_slice())));
         s
     }
 
-    pub fn from_text(text: &str) -> Result<Cmaes, String> {
-        let mut map = std::collections::HashMap::new();
-        for l in text.lines() {
-            if let Some((k, rest)) = l.split_once(' ') {
-                map.insert(k.to_string(), rest.to_string());
-            } else if !l.trim().is_empty() {
-                map.insert(l.trim().to_string(), String::new());
-            }
+    /// A run from the text `to_text` wrote.
+    pub fn from_text(text: &str) -> Result<Cmaes, crate::error::InputError> {
+        Cmaes::from_fields(&super::checkpoint::Fields::parse("checkpoint", text, 1))
+    }
+
+    /// A run from its checkpoint section; every value is checked (dimensions, finite,
+    /// lambda >= 2, 1 <= mu <= lambda, sigma > 0).
+    pub fn from_fields(f: &super::checkpoint::Fields) -> Result<Cmaes, crate::error::InputError> {
+        let n = f.int("n")? as usize;
+        if n == 0 || n > MAX_DIMENSION {
+            return Err(f.err("n", format!("must be within [1, {MAX_DIMENSION}]")));
         }
-        let get = |k: &str| map.get(k).ok_or_else(|| format!("checkpoint lacks `{k}`"));
-        let num = |k: &str| -> Result<f64, String> { get(k)?.trim().parse::<f64>().map_err(|e| format!("`{k}`: {e}")) };
-        let int = |k: &str| -> Result<u64, String> { get(k)?.trim().parse::<u64>().map_err(|e| format!("`{k}`: {e}")) };
-        let vec = |k: &str| -> Result<Vec<f64>, String> {
-            get(k)?.split_whitespace().map(|t| t.parse::<f64>().map_err(|e| format!("`{k}`: {e}"))).collect()
-        };
-        let n = int("n")? as usize;
-        let mean = vec("mean")?;
-        let cov = vec("cov")?;
-        if mean.len() != n || cov.len() != n * n {
-            return Err("checkpoint dimensions do not match".into());
+        let lambda = f.int("lambda")? as usize;
+        let mu = f.int("mu")? as usize;
+        if !(2..=crate::scenario::MAX_LAMBDA).contains(&lambda) {
+            return Err(f.err("lambda", format!("must be within [2, {}]", crate::scenario::MAX_LAMBDA)));
         }
-        let lower = vec("lower")?;
-        let upper = vec("upper")?;
-        let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(int("lambda")? as usize), Some(int("mu")? as usize), int("seed")?);
-        c.p = c.p.with_active(map.get("active").is_some_and(|v| v.trim() == "1"));
-        c.generation = int("generation")?;
-        c.sigma = num("sigma")?;
-        c.best_f = num("best_f")?;
-        c.p_sigma = DVector::from_vec(vec("p_sigma")?);
-        c.p_c = DVector::from_vec(vec("p_c")?);
-        c.best_x = vec("best_x")?;
+        if mu == 0 || mu > lambda {
+            return Err(f.err("mu", "must be within [1, lambda]"));
+        }
+        let mean = f.vec("mean", n)?;
+        let cov = f.vec("cov", n * n)?;
+        let (lower, upper) = (f.vec("lower", n)?, f.vec("upper", n)?);
+        let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(lambda), Some(mu), f.int("seed")?);
+        c.p = c.p.with_active(f.has("active") && f.text("active")? == "1");
+        c.generation = f.int("generation")?;
+        c.sigma = f.num("sigma")?;
+        if !(c.sigma.is_finite() && c.sigma > 0.0) {
+            return Err(f.err("sigma", "must be a positive number"));
+        }
+        c.p_sigma = DVector::from_vec(f.vec("p_sigma", n)?);
+        c.p_c = DVector::from_vec(f.vec("p_c", n)?);
         c.cov = DMatrix::from_vec(n, n, cov);
         c.decompose();
         Ok(c)

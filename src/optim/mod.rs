@@ -1,5 +1,6 @@
 //! Optimization: CMA-ES (`cmaes`) and the protocol that turns a scenario into a gait
 //! (`protocol`: sets of parallel runs, checkpoints, result folders).
 
+pub mod checkpoint;
 pub mod cmaes;
 pub mod protocol;

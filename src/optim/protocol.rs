@@ -7,8 +7,10 @@
 //! interrupted optimization resumes with at most the running generation lost.
 
 use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
+use crate::error::InputError;
 use crate::io::write_atomic;
 use crate::objective::{Objective, Terms, TERMS};
+use crate::optim::checkpoint::Fields;
 use crate::optim::cmaes::Cmaes;
 use crate::rollout::{rollout, RolloutSummary};
 use crate::scenario::Scenario;
@@ -86,6 +88,13 @@ pub struct SettingsError {
     pub key: &'static str,
     pub overridden: bool,
     pub message: String,
+}
+
+/// A refusal of a setting from the scenario's `optimizer:` block, at the key's line.
+pub fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
+    let (file, line) = sc.optimizer.blame(e.key);
+    let file = if file == "-" { sc.file.display().to_string() } else { file };
+    InputError::new(&file, line, format!("optimizer.{}", e.key), e.message.clone())
 }
 
 /// Result of one candidate rollout as the optimizer sees it.
@@ -177,35 +186,50 @@ impl Progress {
         s
     }
 
-    pub fn from_text(text: &str, names: &[String]) -> Result<Progress, String> {
+    /// The progress in a checkpoint's text (`file` names it in errors): refused, with the
+    /// line and key, when it does not match `names` or holds a value no run can have.
+    pub fn from_text(file: &str, text: &str, names: &[String]) -> Result<Progress, InputError> {
         let mut parts = text.split("=== run ");
-        let head = parts.next().unwrap_or("");
-        let get = |k: &str| -> Result<String, String> {
-            head.lines().find_map(|l| l.strip_prefix(&format!("{k} ")).map(str::to_string)).ok_or_else(|| format!("checkpoint lacks `{k}`"))
-        };
-        if !head.starts_with("gaitsim-checkpoint 1") {
-            return Err("not a gaitsim checkpoint".into());
+        let head_text = parts.next().unwrap_or("");
+        let head = Fields::parse(file, head_text, 1);
+        if !head_text.starts_with("gaitsim-checkpoint 1") {
+            return Err(InputError::new(file, Some(1), "gaitsim-checkpoint", "not a gaitsim checkpoint"));
         }
-        let stored: Vec<String> = get("parameters")?.split_whitespace().map(str::to_string).collect();
+        let stored: Vec<&str> = head.text("parameters")?.split_whitespace().collect();
         if stored != names {
-            return Err("the checkpoint's parameters differ from the scenario's".into());
+            return Err(head.err("parameters", "the checkpoint's parameters differ from the scenario's"));
         }
-        let f = |k: &str| -> Result<f64, String> { get(k)?.trim().parse().map_err(|e| format!("{k}: {e}")) };
-        let u = |k: &str| -> Result<u64, String> { get(k)?.trim().parse().map_err(|e| format!("{k}: {e}")) };
+        let set = head.int("set")? as usize;
+        if set == 0 {
+            return Err(head.err("set", "sets count from 1"));
+        }
         let mut runs = Vec::new();
+        let mut line = 1 + head_text.lines().count() as u64;
         for p in parts {
             let body = p.split_once('\n').map(|(_, b)| b).unwrap_or("");
-            runs.push(Cmaes::from_text(body)?);
+            let c = Cmaes::from_fields(&Fields::parse(file, body, line + 1))?;
+            if c.p.n != names.len() {
+                return Err(InputError::new(file, Some(line + 1), "n", format!("the run has {} parameters, the scenario {}", c.p.n, names.len())));
+            }
+            runs.push(c);
+            line += 1 + body.lines().count() as u64;
+        }
+        if runs.is_empty() {
+            return Err(InputError::new(file, Some(line), "=== run", "the checkpoint holds no run"));
+        }
+        let best_run = head.int("best_run")? as usize;
+        if best_run >= runs.len() {
+            return Err(head.err("best_run", format!("must be below the number of runs ({})", runs.len())));
         }
         Ok(Progress {
-            set: u("set")? as usize,
+            set,
             runs,
-            previous_set_best: f("previous_set_best")?,
-            best_x: get("best_x")?.split_whitespace().map(|t| t.parse::<f64>().map_err(|e| e.to_string())).collect::<Result<_, _>>()?,
-            best_f: f("best_f")?,
-            best_run: u("best_run")? as usize,
-            evaluations: u("evaluations")?,
-            finished: get("finished")?.trim() == "true",
+            previous_set_best: head.num("previous_set_best")?,
+            best_x: head.vec("best_x", names.len())?,
+            best_f: head.num("best_f")?,
+            best_run,
+            evaluations: head.int("evaluations")?,
+            finished: head.text("finished")? == "true",
         })
     }
 }
@@ -310,6 +334,11 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         .map_err(|e| std::io::Error::other(e.to_string()))?;
     let t0 = Instant::now();
     let mut call = Call { history, best_summary: None, rollouts: 0 };
+    if progress.evaluations > 0 {
+        // resumed: the files may be behind or ahead of the checkpoint (a stop between
+        // writes); make them match it before going on
+        write_results(sc, dir, &progress, &call.history)?;
+    }
     if !progress.best_f.is_finite() && !progress.finished {
         // The starting point itself competes: CMA-ES samples around the mean but never
         // evaluates it, and a short optimization must not return worse than it started.
@@ -332,13 +361,15 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         if set_done {
             end_set(sc, st, &mut progress);
         }
-        write_files(sc, dir, &names, &progress, &call.history)?;
+        write_results(sc, dir, &progress, &call.history)?;
         on_generation(&GenerationReport { set: progress.set, generation, position: ((progress.set - 1) * st.max_generations + generation) as u64,
             length: (st.max_generations * st.max_sets) as u64, best_f: progress.best_f, best: call.best_summary.as_ref(), rollouts_per_s: rate });
         if set_done {
             let s = call.best_summary.clone().unwrap_or_else(|| score(sc, &progress.best_x).summary.unwrap_or_default());
             on_set_end(ended_set, &progress, &s)?;
         }
+        // last: a checkpoint never claims more than the files on disk hold
+        write_atomic(&dir.join("checkpoint.txt"), progress.to_text(&names).as_bytes())?;
     }
     // the best rollout of this call is already known; rerun it only after a resume that found nothing better
     let best = call.best_summary.or_else(|| score(sc, &progress.best_x).summary);
@@ -395,9 +426,8 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
     progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
 }
 
-/// The checkpoint first, then the files that can be rebuilt from it.
-fn write_files(sc: &Scenario, dir: &Path, names: &[String], progress: &Progress, history: &str) -> std::io::Result<()> {
-    write_atomic(&dir.join("checkpoint.txt"), progress.to_text(names).as_bytes())?;
+/// history.csv and best.par as of `progress` (the checkpoint is written after them).
+fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, history: &str) -> std::io::Result<()> {
     write_atomic(&dir.join("history.csv"), history.as_bytes())?;
     let r = progress.best_cma();
     write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())

@@ -1,0 +1,144 @@
+//! The result folder: one recorded rollout (trajectory.csv, summary.yaml), an optimization
+//! kept current on disk (best.par, set<N>.par, summary.yaml), and finding what a folder
+//! holds again (`resolve_result`, for analyze and sweep summaries). `run.rs`: starting and
+//! resuming an optimization's folder; `summary.rs`: summary.yaml.
+
+pub mod run;
+pub mod summary;
+
+pub use summary::Summary;
+
+use crate::error::InputError;
+use crate::io::par::{read_par, values_from_par};
+use crate::io::write_atomic;
+use crate::optim::protocol::{optimize, GenerationReport, Progress, Settings};
+use crate::rollout::{self, RolloutSummary};
+use crate::scenario::{self, Scenario};
+use std::time::Instant;
+
+/// One recorded rollout into `dir`: trajectory.csv (a row every `output_interval` s,
+/// rounded to whole steps) and summary.yaml. Returns the summary and the wall time.
+pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interval: f64, par: Option<&str>) -> std::io::Result<(RolloutSummary, f64)> {
+    let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
+    let mut table = rollout::header(&sc.model);
+    table.push('\n');
+    let t0 = Instant::now();
+    let s = rollout::rollout(sc, x, Some((&mut table, every)));
+    let wall = t0.elapsed().as_secs_f64();
+    write_atomic(&dir.join("trajectory.csv"), table.as_bytes())?;
+    write_atomic(&dir.join("summary.yaml"), Summary::new(sc, &s, par).to_yaml().as_bytes())?;
+    Ok((s, wall))
+}
+
+/// Run the optimization protocol into `dir` and keep its files current: `set<N>.par` and
+/// summary.yaml whenever a set ends (before the checkpoint that records it), and at the end
+/// `set<N>.par` and summary.yaml of the best rollout again, which repairs a folder whose
+/// process stopped after its last checkpoint but before these.
+pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progress: Progress,
+    on_generation: impl FnMut(&GenerationReport)) -> std::io::Result<crate::optim::protocol::Outcome> {
+    let write_summary = |s: &RolloutSummary| write_atomic(&dir.join("summary.yaml"), Summary::new(sc, s, Some("best.par")).to_yaml().as_bytes());
+    let mut summary_is_final = false;
+    let outcome = optimize(sc, st, dir, progress, on_generation, |set, p, s| {
+        write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
+        write_summary(s)?;
+        summary_is_final = p.finished;
+        Ok(())
+    })?;
+    if outcome.progress.finished && !summary_is_final {
+        let set = outcome.progress.set;
+        write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
+        if let Some(b) = &outcome.best {
+            write_summary(b)?;
+        }
+    }
+    Ok(outcome)
+}
+
+/// UTC date-time `YYYYMMDD-HHMMSS` from the system clock (civil-from-days, H. Hinnant).
+pub fn timestamp() -> String {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0) as i64;
+    let (days, rem) = (secs.div_euclid(86400), secs.rem_euclid(86400));
+    let z = days + 719468;
+    let era = z.div_euclid(146097);
+    let doe = z - era * 146097;
+    let yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + if m <= 2 { 1 } else { 0 };
+    format!("{y:04}{m:02}{d:02}-{:02}{:02}{:02}", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+/// Find the trajectory, the scenario (for the model) and the cost of transport of a result
+/// folder. An optimize folder's best.par is evaluated into `cache` (an `evaluate/` folder
+/// under the caller's output), reused only while best.par and the scenario are unchanged.
+pub fn resolve_result(dir: &str, cache: &std::path::Path) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
+    let d = std::path::Path::new(dir);
+    let (eval_dir, sc) = if d.join("trajectory.csv").exists() && d.join("summary.yaml").exists() {
+        let sp = d.join("summary.yaml");
+        let sf = Summary::read(&sp)?.scenario_file;
+        let cands = [std::path::PathBuf::from(&sf), d.join(&sf)];
+        let p = cands.iter().find(|p| p.exists()).ok_or_else(|| InputError::new(&sp.display().to_string(), None,
+            "scenario_file", format!("scenario {sf} not found")))?;
+        (d.to_path_buf(), scenario::load(&p.display().to_string())?)
+    } else if d.join("best.par").exists() {
+        let par = d.join("best.par");
+        let entries = read_par(&par.display().to_string())?;
+        let sc = optimized_scenario(d, &entries)?;
+        let digest = evaluation_digest(&par, &sc)?;
+        let cached = Summary::read(&cache.join("summary.yaml")).ok().and_then(|s| s.inputs_digest);
+        if cache.join("trajectory.csv").exists() && cached.as_deref() == Some(digest.as_str()) {
+            eprintln!("using the evaluation of the same best.par in {}", cache.display());
+        } else {
+            let x = values_from_par("best.par", &entries, &sc.params)?.0;
+            let p = std::path::absolute(&par).unwrap_or(par.clone());
+            evaluate_into(&sc, &x, cache, EVALUATION_INTERVAL, Some(&p.display().to_string()))?;
+            let mut s = Summary::read(&cache.join("summary.yaml"))?;
+            s.inputs_digest = Some(digest);
+            write_atomic(&cache.join("summary.yaml"), s.to_yaml().as_bytes())?;
+            eprintln!("evaluated {} into {}", par.display(), cache.display());
+        }
+        (cache.to_path_buf(), sc)
+    } else {
+        return Err(InputError::new(dir, None, "RESULT", "neither an evaluate folder (trajectory.csv, summary.yaml) nor an optimize folder (best.par)").into());
+    };
+    let cot = Summary::read(&eval_dir.join("summary.yaml"))?.term("cost_of_transport");
+    let tr = crate::analysis::Trajectory::read(&eval_dir.join("trajectory.csv").display().to_string())?;
+    Ok((tr, sc, cot))
+}
+
+/// Trajectory rows of an evaluation for analysis: every 10 ms (gait events to 5 ms).
+const EVALUATION_INTERVAL: f64 = 0.01;
+
+/// The scenario an optimize folder ran: the one settings.yaml records, else the copy in
+/// inputs/ whose free parameters match best.par.
+fn optimized_scenario(d: &std::path::Path, entries: &[crate::io::par::ParEntry]) -> Result<Scenario, Box<dyn std::error::Error>> {
+    if let Ok(text) = crate::io::read_text(&d.join(run::SETTINGS_FILE))
+        && let Ok(rec) = serde_saphyr::from_str::<run::Recorded>(&text) {
+            return Ok(scenario::load(&d.join(rec.scenario).display().to_string())?);
+        }
+    let mut found = None;
+    let mut stack = vec![d.join("inputs")];
+    while let Some(p) = stack.pop() {
+        let Ok(rd) = std::fs::read_dir(&p) else { continue };
+        let mut items: Vec<_> = rd.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+        items.sort();
+        for q in items {
+            if q.is_dir() {
+                stack.push(q);
+            } else if q.extension().is_some_and(|e| e == "yaml")
+                && let Ok(sc) = scenario::load(&q.display().to_string())
+                    && values_from_par("best.par", entries, &sc.params).is_ok() && sc.params.len() == entries.len() {
+                        found = Some(sc);
+                    }
+        }
+    }
+    Ok(found.ok_or_else(|| InputError::new(&d.display().to_string(), None, "inputs", "no scenario in inputs/ matches best.par"))?)
+}
+
+/// Digest of a parameter file and the scenario it is evaluated in.
+fn evaluation_digest(par: &std::path::Path, sc: &Scenario) -> std::io::Result<String> {
+    let p = std::fs::read(par).map_err(|e| crate::io::with_path(e, par))?;
+    Ok(crate::io::digest(format!("{}{}", crate::io::digest(&p), run::sources_digest(sc)?).as_bytes()))
+}

@@ -1,0 +1,97 @@
+//! summary.yaml: what one rollout did and what it cost, written and read with the YAML crate.
+
+use crate::io::ordered::OrderedMap;
+use crate::rollout::RolloutSummary;
+use crate::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+
+/// One term of J as reported: its unweighted value, weight and unit.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct TermSummary {
+    pub value: f64,
+    pub weight: f64,
+    pub unit: String,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ObjectiveSummary {
+    #[serde(rename = "J")]
+    pub total: f64,
+    /// Every reported term (objective::TERMS), in order.
+    #[serde(flatten)]
+    pub terms: OrderedMap<String, TermSummary>,
+    #[serde(rename = "metabolic_energy_J")]
+    pub metabolic_energy: f64,
+    pub step_speeds_m_s: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Summary {
+    /// gaitsim version and commit that wrote it.
+    pub gaitsim: String,
+    pub scenario: String,
+    pub scenario_file: String,
+    pub model: String,
+    /// The parameter file evaluated, relative to this summary (none: the declared means).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<String>,
+    /// Digest of the parameter file and the scenario's files, so a cached evaluation is
+    /// reused only for the same inputs (`io::digest`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inputs_digest: Option<String>,
+    pub duration_s: f64,
+    pub fell: bool,
+    pub fall_time_s: Option<f64>,
+    pub diverged: bool,
+    pub distance_m: f64,
+    pub speed_m_s: f64,
+    pub steps: u32,
+    pub initial_com_height_m: f64,
+    pub integration_step_s: f64,
+    pub integration_steps: u64,
+    pub objective: ObjectiveSummary,
+}
+
+impl Summary {
+    pub fn new(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Summary {
+        let (t, o) = (&s.terms, &sc.objective);
+        let terms = o.reported().map(|term| (term.key.to_string(),
+            TermSummary { value: (term.value)(t), weight: (term.weight)(o), unit: (term.unit)(o).to_string() })).collect();
+        Summary {
+            gaitsim: crate::VERSION.to_string(),
+            scenario: sc.name.clone(),
+            scenario_file: sc.file.display().to_string(),
+            model: sc.model.name.clone(),
+            parameters: par.map(str::to_string),
+            inputs_digest: None,
+            duration_s: s.duration,
+            fell: s.fell,
+            fall_time_s: s.fall_time,
+            diverged: s.diverged,
+            distance_m: s.distance,
+            speed_m_s: s.speed,
+            steps: s.steps,
+            initial_com_height_m: s.initial_com_height,
+            integration_step_s: sc.simulation.step,
+            integration_steps: s.integration_steps,
+            objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
+                step_speeds_m_s: t.step_speeds.clone() },
+        }
+    }
+
+    pub fn to_yaml(&self) -> String {
+        serde_saphyr::to_string(self).unwrap_or_else(|e| format!("# summary not written: {e}\n"))
+    }
+
+    /// Read a summary.yaml; errors name the file and line.
+    pub fn read(path: &std::path::Path) -> Result<Summary, crate::error::InputError> {
+        let label = path.display().to_string();
+        let text = crate::io::read_input(path)?;
+        serde_saphyr::from_str(&text).map_err(|e| crate::error::yaml_error(&label, &text, &e))
+    }
+
+    /// The unweighted value of a reported term, by its key.
+    pub fn term(&self, key: &str) -> Option<f64> {
+        self.objective.terms.0.iter().find(|(k, _)| k == key).map(|(_, t)| t.value)
+    }
+}

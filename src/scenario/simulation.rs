@@ -1,0 +1,77 @@
+//! `simulation:`: duration, integrator and step, control interval and fall height.
+
+use super::base::Sourced;
+use crate::error::InputError;
+use crate::model::{Integrator, Model};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+
+/// Step bounds (s). Above 20 ms no model of ours is stable; below 10 us a 30 s rollout is
+/// 3 million steps and the delay lines grow past what any study needs (the step study of
+/// docs/engine.md converges at 0.1 ms).
+pub const MIN_STEP: f64 = 1e-5;
+pub const MAX_STEP: f64 = 0.02;
+/// Longest simulated duration (s): 100 times the paper's 30 s trials.
+pub const MAX_DURATION: f64 = 3000.0;
+/// Default fall height: the model has fallen when its centre of mass is below this
+/// fraction of its initial height: low enough that a deep crouch still walks, high enough
+/// that a fall ends the rollout before the trunk lies on the ground (docs/objective.md).
+const DEFAULT_FALL_HEIGHT: f64 = 0.8;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    pub duration: Spanned<f64>,
+    pub integrator: Option<Spanned<String>>,
+    pub step: Option<Spanned<f64>>,
+    /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
+    pub control_step: Option<Spanned<f64>>,
+    /// The model has fallen when its centre of mass is below this fraction of its initial height.
+    pub fall_height: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub duration: f64,
+    pub step: f64,
+    pub control_every: u64,
+    pub fall_height: f64,
+}
+
+/// Check the block and set the model's integrator and step from it.
+pub(super) fn compile(sim_s: &Sourced<SimulationSpec>, model: &mut Model) -> Result<Simulation, InputError> {
+    let sim = &sim_s.value;
+    let path = &sim_s.file.display().to_string();
+    let at = |s: &Spanned<f64>| Some(s.referenced.line());
+    let duration = sim.duration.value;
+    if !(duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(InputError::new(path, at(&sim.duration), "simulation.duration", format!("must be within (0, {MAX_DURATION}] s")));
+    }
+    if let Some(i) = &sim.integrator {
+        model.integrator = Integrator::from_name(&i.value).ok_or_else(|| InputError::new(path, Some(i.referenced.line()),
+            "simulation.integrator", format!("`{}`: expected {}", i.value, Integrator::NAMES)))?;
+    }
+    if let Some(s) = &sim.step {
+        if !(MIN_STEP..=MAX_STEP).contains(&s.value) {
+            return Err(InputError::new(path, at(s), "simulation.step", format!("must be within [{MIN_STEP}, {MAX_STEP}] s")));
+        }
+        model.step = s.value;
+    }
+    let control_every = match &sim.control_step {
+        None => 1,
+        Some(c) => {
+            let r = c.value / model.step;
+            if !(r >= 0.999 && c.value <= MAX_STEP) || (r - r.round()).abs() > 1e-6 {
+                return Err(InputError::new(path, at(c), "simulation.control_step",
+                    format!("must be a whole multiple of the integration step {} s, at most {MAX_STEP} s", model.step)));
+            }
+            r.round() as u64
+        }
+    };
+    let fall_height = match &sim.fall_height {
+        None => DEFAULT_FALL_HEIGHT,
+        Some(f) if f.value > 0.0 && f.value < 1.0 => f.value,
+        Some(f) => return Err(InputError::new(path, at(f), "simulation.fall_height", "must be within (0, 1)")),
+    };
+    Ok(Simulation { duration, step: model.step, control_every, fall_height })
+}

@@ -1,0 +1,85 @@
+//! Kill the smoke optimization just before each of its atomic renames (as kill -9 at that
+//! moment would), resume it, and compare with an uninterrupted run: best.par, history.csv,
+//! set1.par and the checkpoint must be byte-identical, and no temporary file may remain.
+//! The fault is injected by gaitsim's GAITSIM_FAULT_KILL_AT_RENAME hook (io::write_atomic).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_gaitsim");
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The smoke optimization into `out`, killed at rename `kill_at` (0: never).
+fn optimize(out: &Path, kill_at: usize) -> std::process::Output {
+    let mut c = Command::new(BIN);
+    c.current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--threads", "2", "--seed", "3", "--max-generations", "3", "--quiet", "--out"])
+        .arg(out);
+    if kill_at > 0 {
+        c.env("GAITSIM_FAULT_KILL_AT_RENAME", kill_at.to_string());
+    }
+    c.output().expect("gaitsim runs")
+}
+
+fn resume(out: &Path) -> std::process::Output {
+    Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(out).args(["--threads", "2", "--quiet"]).output().expect("gaitsim runs")
+}
+
+fn temporaries(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if gaitsim::io::is_temporary(&e.file_name().to_string_lossy()) {
+                found.push(p);
+            }
+        }
+    }
+    found
+}
+
+const COMPARED: [&str; 4] = ["best.par", "history.csv", "set1.par", "checkpoint.txt"];
+
+#[test]
+fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
+    let base = std::env::temp_dir().join(format!("gaitsim-kill-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let reference = base.join("reference");
+    let o = optimize(&reference, 0);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let want: Vec<Vec<u8>> = COMPARED.iter().map(|f| std::fs::read(reference.join(f)).expect(f)).collect();
+    let mut kills = 0;
+    let mut mismatches = Vec::new();
+    for n in 1..200 {
+        let dir = base.join(format!("kill{n}"));
+        let o = optimize(&dir, n);
+        if o.status.success() {
+            break; // fewer than n renames: every kill point has been tried
+        }
+        assert!(!o.status.code().is_some_and(|c| c == 1), "kill {n}: a refusal, not a kill: {}", String::from_utf8_lossy(&o.stderr));
+        kills += 1;
+        // killed before its settings were recorded: the folder is started again, as the
+        // refusal to resume says; otherwise resumed
+        let r = if dir.join("settings.yaml").exists() { resume(&dir) } else {
+            let refused = resume(&dir);
+            assert!(!refused.status.success() && String::from_utf8_lossy(&refused.stderr).contains("again"), "kill {n}: {}",
+                String::from_utf8_lossy(&refused.stderr));
+            optimize(&dir, 0)
+        };
+        assert!(r.status.success(), "kill {n}: resume failed: {}", String::from_utf8_lossy(&r.stderr));
+        for (f, w) in COMPARED.iter().zip(&want) {
+            if std::fs::read(dir.join(f)).ok().as_ref() != Some(w) {
+                mismatches.push(format!("kill at rename {n}: {f} differs"));
+            }
+        }
+        let t = temporaries(&dir);
+        assert!(t.is_empty(), "kill {n}: temporary files left: {t:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    eprintln!("kill points tried: {kills}, mismatches: {}", mismatches.len());
+    assert!(kills >= 10, "only {kills} renames: the hook is not reached");
+    assert!(mismatches.is_empty(), "{mismatches:#?}");
+    let _ = std::fs::remove_dir_all(&base);
+}
