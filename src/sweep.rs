@@ -22,7 +22,7 @@ pub struct SweepFile {
     /// Protocol settings for every case (override the scenarios' `optimizer:` blocks).
     pub optimize: Option<scenario::OptimizerBlock>,
     /// Cases optimized at the same time (each gets threads / parallel worker threads).
-    pub parallel: Option<usize>,
+    pub parallel: Option<Spanned<usize>>,
     pub cases: Vec<CaseSpec>,
 }
 
@@ -107,7 +107,11 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
             Some(o) => o.validate(path).map_err(|mut e| { e.field = e.field.replacen("optimizer.", "optimize.", 1); e })?,
             None => OptimizerSpec::default(),
         },
-        parallel: sf.parallel.unwrap_or(1).max(1),
+        parallel: match sf.parallel {
+            None => 1,
+            Some(p) if (1..=crate::scenario::MAX_RUNS).contains(&p.value) => p.value,
+            Some(p) => return Err(InputError::new(path, Some(p.referenced.line()), "parallel", format!("must be within [1, {}]", crate::scenario::MAX_RUNS))),
+        },
         file,
         cases,
     })

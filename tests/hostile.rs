@@ -193,7 +193,7 @@ fn judge(c: &Case, o: &Outcome) -> Verdict {
     let missing: Vec<String> = c.want.iter().filter(|w| !matches!(w, Want::Not(_))).filter_map(|w| w.missing(err)).collect();
     let forbidden: Vec<String> = c.want.iter().filter(|w| matches!(w, Want::Not(_))).filter_map(|w| w.missing(err)).collect();
     let succeeded = matches!(o.exit, Exit::Code(0));
-    if !c.must_succeed && !(succeeded && c.success_ok_if.is_some()) {
+    if !(c.must_succeed || succeeded && c.success_ok_if.is_some()) {
         if clean_refusal && !missing.is_empty() {
             v.no_location = true;
         }
@@ -746,8 +746,7 @@ fn hostile_inputs_are_refused_with_a_location() {
         let next = AtomicUsize::new(0);
         std::thread::scope(|scope| {
             for _ in 0..jobs {
-                scope.spawn(|| loop {
-                    let Some(&i) = order.get(next.fetch_add(1, Ordering::SeqCst)) else { break };
+                scope.spawn(|| while let Some(&i) = order.get(next.fetch_add(1, Ordering::SeqCst)) {
                     let case = &cases[i];
                     let o = run(case, &logs);
                     let v = judge(case, &o);

@@ -12,7 +12,7 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 /// The smoke optimization into `out`, killed at rename `kill_at` (0: never).
 fn optimize(out: &Path, kill_at: usize) -> std::process::Output {
     let mut c = Command::new(BIN);
-    c.current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--threads", "2", "--seed", "3", "--max-generations", "3", "--quiet", "--out"])
+    c.current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--threads", "2", "--seed", "3", "--quiet", "--out"])
         .arg(out);
     if kill_at > 0 {
         c.env("GAITSIM_FAULT_KILL_AT_RENAME", kill_at.to_string());
@@ -58,7 +58,7 @@ fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
         if o.status.success() {
             break; // fewer than n renames: every kill point has been tried
         }
-        assert!(!o.status.code().is_some_and(|c| c == 1), "kill {n}: a refusal, not a kill: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(o.status.code().is_none_or(|c| c != 1), "kill {n}: a refusal, not a kill: {}", String::from_utf8_lossy(&o.stderr));
         kills += 1;
         // killed before its settings were recorded: the folder is started again, as the
         // refusal to resume says; otherwise resumed

@@ -72,7 +72,7 @@ fn open_loop(a: Args) -> CmdResult {
     if let Some(i) = integrator {
         model.integrator = parse_integrator(&i)?;
     }
-    let duration = positive_arg(duration, "--duration")?;
+    let duration = duration_arg(duration)?;
     let step = positive_arg(step.unwrap_or(model.step), "--step")?;
     let exc = Excitation::Demo;
     let fresh = || crate::simulate::grounded_state(&model);

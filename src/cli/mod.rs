@@ -86,6 +86,15 @@ pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
     Ok(v)
 }
 
+/// `--duration`: positive and at most the scenario limit (`scenario::MAX_DURATION`).
+pub(crate) fn duration_arg(v: f64) -> Result<f64, InputError> {
+    let d = positive_arg(v, "--duration")?;
+    if d > scenario::MAX_DURATION {
+        return Err(InputError::new("command line", None, "--duration", format!("must be at most {} s, not {d}", scenario::MAX_DURATION)));
+    }
+    Ok(d)
+}
+
 pub(crate) fn check_overwrite(path: &std::path::Path, force: bool) -> Result<(), InputError> {
     if path.is_dir() {
         return Err(InputError::new("command line", None, "--out", format!("{} is a directory; name a file", path.display())));

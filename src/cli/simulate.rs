@@ -41,10 +41,7 @@ pub struct Args {
 pub fn run(a: Args) -> CmdResult {
     let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
     let model = model_arg(&model)?;
-    let duration = positive_arg(duration, "--duration")?;
-    if duration > crate::scenario::MAX_DURATION {
-        return Err(InputError::new("command line", None, "--duration", format!("must be at most {} s", crate::scenario::MAX_DURATION)).into());
-    }
+    let duration = duration_arg(duration)?;
     let step = positive_arg(step.unwrap_or(model.step), "--step")?;
     let output_interval = positive_arg(output_interval, "--output-interval")?;
     // Rows must fall on steps: use the largest step <= the requested one that divides

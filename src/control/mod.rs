@@ -291,7 +291,6 @@ fn leg_muscles(model: &Model, leg: usize) -> Vec<String> {
     model.muscles.iter().filter_map(|m| m.name.strip_suffix(sfx).map(str::to_string)).collect()
 }
 
-#[allow(clippy::too_many_arguments)]
 /// Longest neural delay (s): human reflex delays are 5 to 40 ms (Ong 2019's controller);
 /// the sensor histories are sized by the longest, so a typo must not size them.
 pub const MAX_DELAY: f64 = 1.0;
@@ -324,6 +323,7 @@ fn channel_index(channels: &mut Vec<Channel>, c: Channel) -> usize {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname: &str, clip: &ClipSpec, leg: usize,
     symmetric: bool, mask_name: &str, mask: u8, field: &str) -> Result<Law<ParamRef>, InputError> {
     let model = ctx.model;

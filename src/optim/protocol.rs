@@ -48,13 +48,13 @@ impl Settings {
     /// caller can blame the flag or the file.
     pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Result<Settings, SettingsError> {
         let st = Settings {
-            runs: over.runs.or(base.runs).unwrap_or(4),
-            max_generations: over.max_generations.or(base.max_generations).unwrap_or(200),
-            max_sets: over.max_sets.or(base.max_sets).unwrap_or(3),
-            min_improvement: over.min_improvement.or(base.min_improvement).unwrap_or(0.05),
+            runs: over.runs.or(base.runs).unwrap_or(DEFAULT_RUNS),
+            max_generations: over.max_generations.or(base.max_generations).unwrap_or(DEFAULT_MAX_GENERATIONS),
+            max_sets: over.max_sets.or(base.max_sets).unwrap_or(DEFAULT_MAX_SETS),
+            min_improvement: over.min_improvement.or(base.min_improvement).unwrap_or(DEFAULT_MIN_IMPROVEMENT),
             lambda: over.lambda.or(base.lambda),
             mu: over.mu.or(base.mu),
-            seed: over.seed.or(base.seed).unwrap_or(1),
+            seed: over.seed.or(base.seed).unwrap_or(DEFAULT_SEED),
             threads,
             quiet,
             stop_after: None,
@@ -132,6 +132,17 @@ pub struct Progress {
 fn mix(a: u64, b: u64) -> u64 {
     crate::optim::cmaes::splitmix_finalise(a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
+
+/// Protocol defaults when neither the command line nor the scenario sets them: a short
+/// version of Ong et al.'s (10 runs, 1500 generations per set, sets until the best improves
+/// by less than 5 %), sized for a workstation; scenarios for the study set their own.
+pub const DEFAULT_RUNS: usize = 4;
+pub const DEFAULT_MAX_GENERATIONS: usize = 200;
+pub const DEFAULT_MAX_SETS: usize = 3;
+pub const DEFAULT_MIN_IMPROVEMENT: f64 = 0.05;
+pub const DEFAULT_SEED: u64 = 1;
+/// A run whose largest step size falls below this has converged (its set ends early).
+const CONVERGED_STD: f64 = 1e-12;
 
 /// Whether runs use active CMA unless a scenario says otherwise (measured: docs/optimization.md).
 pub const DEFAULT_ACTIVE_CMA: bool = false;
@@ -356,7 +367,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         done_here += 1;
         let rate = run_generation(sc, &pool, &mut progress, &mut call);
         let generation = progress.generation() as usize;
-        let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < 1e-12);
+        let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < CONVERGED_STD);
         let ended_set = progress.set;
         if set_done {
             end_set(sc, st, &mut progress);
