@@ -183,8 +183,8 @@ pub struct FiberEval {
     pub tendon_force: f64,
     /// Fiber lengthening velocity (m/s) that satisfies equilibrium.
     pub fiber_velocity: f64,
-    pub active_fl: f64,
-    pub force_velocity: f64,
+    pub(crate) active_fl: f64,
+    pub(crate) force_velocity: f64,
     /// d(fiber velocity)/d(fiber length) (1/s), analytic, at fixed MTU length and
     /// activation (the force-length term of the active curve is left out).
     pub velocity_slope: f64,

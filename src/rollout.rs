@@ -91,6 +91,11 @@ fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: 
 }
 
 /// SCONE's Model::initial_equilibration_activation default (scone-core Model.cpp).
+/// The ground load search lowers the pelvis in 5 cm steps down to 50 cm below contact
+/// (far deeper than any load a stance can carry), then bisects.
+const GROUND_LOAD_SEARCH_STEP: f64 = 0.05;
+const GROUND_LOAD_SEARCH_DEPTH: f64 = 0.5;
+
 pub const INITIAL_EQUILIBRATION_ACTIVATION: f64 = 0.05;
 
 /// Set pelvis_ty so the ground carries `load` x body weight (bisection; the force grows
@@ -103,10 +108,10 @@ pub fn set_ground_load(model: &Model, st: &mut State, load: f64) {
         return;
     }
     let top = st.q[ty];
-    let (mut hi, mut lo) = (top, top - 0.05);
+    let (mut hi, mut lo) = (top, top - GROUND_LOAD_SEARCH_STEP);
     st.q[ty] = lo;
-    while static_ground_force(model, st) < target && lo > top - 0.5 {
-        lo -= 0.05;
+    while static_ground_force(model, st) < target && lo > top - GROUND_LOAD_SEARCH_DEPTH {
+        lo -= GROUND_LOAD_SEARCH_STEP;
         st.q[ty] = lo;
     }
     for _ in 0..60 {
@@ -155,8 +160,8 @@ pub struct RolloutSummary {
     pub speed: f64,
     /// Foot strikes (entries into early stance) over both legs.
     pub steps: u32,
-    pub initial_com_height: f64,
-    pub integration_steps: u64,
+    pub(crate) initial_com_height: f64,
+    pub(crate) integration_steps: u64,
     /// Objective terms and J.
     pub terms: Terms,
 }

@@ -95,7 +95,7 @@ pub struct InitFile {
     #[serde(default)]
     pub speeds: HashMap<Spanned<String>, f64>,
     #[serde(default)]
-    pub activations: HashMap<Spanned<String>, f64>,
+    pub(crate) activations: HashMap<Spanned<String>, f64>,
 }
 
 pub fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
@@ -180,12 +180,12 @@ pub fn place_on_ground(model: &Model, st: &mut State) {
 pub struct SimOptions {
     pub duration: f64,
     pub step: f64,
-    pub output_interval: f64,
+    pub(crate) output_interval: f64,
 }
 
 pub struct SimSummary {
     pub steps: u64,
-    pub simulated_time: f64,
+    pub(crate) simulated_time: f64,
     pub diverged: bool,
 }
 
@@ -253,7 +253,7 @@ const FLUSH_BYTES: usize = 4 << 20;
 /// Where `run` writes its rows: the text so far, and what to do with it when it grows.
 pub struct Rows<'a> {
     pub text: String,
-    pub flush: &'a mut dyn FnMut(&str) -> std::io::Result<()>,
+    pub(crate) flush: &'a mut dyn FnMut(&str) -> std::io::Result<()>,
     /// The first failed flush (the run stops at it).
     pub error: Option<std::io::Error>,
 }

@@ -221,7 +221,7 @@ pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std:
             rows.push(vec![c.name.clone(), c.scenario.display().to_string(), st.to_string()]);
             continue;
         }
-        let (tr, sc, cot) = crate::results::resolve_result(&dir.display().to_string(), &dir.join("analysis").join("evaluate"))?;
+        let (tr, sc, cot) = crate::results::resolve_result(&dir.display().to_string(), &dir.join("analysis").join("evaluate"), say)?;
         let a = match analysis::analyse(&tr, &sc.model, &Options::default(), cot) {
             Ok(a) => Some(a),
             Err(e) => {

@@ -227,20 +227,20 @@ pub struct Analysis {
     pub source: String,
     pub model: String,
     pub options: Options,
-    pub body_mass: f64,
-    pub leg_length: f64,
+    pub(crate) body_mass: f64,
+    pub(crate) leg_length: f64,
     pub events: [LegEvents; 2],
     /// Per curve: per leg (r, l) and both legs pooled; mean and SD at 101 and at 51 points.
     pub curves: HashMap<String, CurveStats>,
-    pub curves51: HashMap<String, CurveStats>,
+    pub(crate) curves51: HashMap<String, CurveStats>,
     pub spatiotemporal: Vec<(String, f64, &'static str)>,
-    pub discrete: Vec<(String, f64, &'static str)>,
+    pub(crate) discrete: Vec<(String, f64, &'static str)>,
     pub reference: Option<Group>,
-    pub dimensionless_speed: f64,
+    pub(crate) dimensionless_speed: f64,
     /// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference.
-    pub comparison: Vec<(String, f64, f64)>,
+    pub(crate) comparison: Vec<(String, f64, f64)>,
     /// Per discrete measure: (normative mean, SD, Z).
-    pub discrete_z: HashMap<String, (f64, f64, f64)>,
+    pub(crate) discrete_z: HashMap<String, (f64, f64, f64)>,
 }
 
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in

@@ -26,9 +26,9 @@ pub struct Group {
     pub name: String,
     /// Per curve name: mean and SD at 0, 2, ..., 100 % (51 points).
     pub curves: HashMap<String, (Vec<f64>, Vec<f64>)>,
-    pub dimensionless_speed: (f64, f64),
+    pub(crate) dimensionless_speed: (f64, f64),
     /// Ipsilateral foot off (% cycle) and double support (% cycle): mean, SD.
-    pub foot_off: (f64, f64),
+    pub(crate) foot_off: (f64, f64),
     pub double_support: (f64, f64),
     /// Discrete parameters by Schwartz's name: mean, SD.
     pub parameters: HashMap<String, (f64, f64)>,

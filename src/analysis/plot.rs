@@ -18,19 +18,19 @@ fn fonts() {
 
 /// One curve to draw: label, 101-point mean (0..100 %) and optional SD.
 pub struct Series<'a> {
-    pub label: String,
+    pub(crate) label: String,
     pub mean: &'a [f64],
     pub sd: Option<&'a [f64]>,
 }
 
 pub struct Panel<'a> {
-    pub title: String,
+    pub(crate) title: String,
     pub unit: &'static str,
     /// Normative 51-point mean and SD.
-    pub band: Option<(&'a [f64], &'a [f64])>,
-    pub series: Vec<Series<'a>>,
+    pub(crate) band: Option<(&'a [f64], &'a [f64])>,
+    pub(crate) series: Vec<Series<'a>>,
     /// Vertical line at foot off (% cycle) of the first series.
-    pub foot_off: Option<f64>,
+    pub(crate) foot_off: Option<f64>,
 }
 
 const COLORS: [RGBColor; 6] = [RGBColor(200, 30, 30), RGBColor(30, 90, 200), RGBColor(20, 140, 60), RGBColor(150, 60, 170),

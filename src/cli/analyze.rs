@@ -20,10 +20,10 @@ pub struct Args {
     pub out: Option<PathBuf>,
     /// Vertical ground reaction threshold for contact, in body weights.
     #[arg(long, default_value_t = 0.02)]
-    pub grf_threshold: f64,
+    pub(crate) grf_threshold: f64,
     /// Degrees added to hip flexion (Ong et al. 2019 used 11.6 for the pelvis definition).
     #[arg(long, default_value_t = 0.0)]
-    pub hip_offset: f64,
+    pub(crate) hip_offset: f64,
     /// Steps skipped at the start.
     #[arg(long, default_value_t = 2)]
     pub skip_steps: usize,
@@ -41,7 +41,7 @@ pub fn run(a: Args) -> CmdResult {
     if let Some(r) = result {
         let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));
         prepare_out(&out, force)?;
-        let (tr, sc, cot) = resolve_result(&r, &out.join("evaluate"))?;
+        let (tr, sc, cot) = resolve_result(&r, &out.join("evaluate"), &|l| eprintln!("{l}"))?;
         let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
         let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
         outln!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
@@ -58,7 +58,7 @@ pub fn run(a: Args) -> CmdResult {
         prepare_out(&out, force)?;
         let mut items = Vec::new();
         for (i, r) in compare.iter().enumerate() {
-            let (tr, sc, cot) = resolve_result(r, &out.join(format!("evaluate{}", i + 1)))?;
+            let (tr, sc, cot) = resolve_result(r, &out.join(format!("evaluate{}", i + 1)), &|l| eprintln!("{l}"))?;
             let a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
             items.push((r.clone(), a));
         }

@@ -15,7 +15,7 @@ pub struct Args {
     pub out: PathBuf,
     /// Trajectory row interval in seconds (rounded to whole integration steps).
     #[arg(long, default_value_t = 0.01)]
-    pub output_interval: f64,
+    pub(crate) output_interval: f64,
     /// Replace existing output files.
     #[arg(long)]
     pub force: bool,

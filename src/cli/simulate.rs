@@ -17,7 +17,7 @@ pub struct Args {
     pub excitation: Option<f64>,
     /// CSV with a `time` column and one column per muscle.
     #[arg(long)]
-    pub excitation_csv: Option<String>,
+    pub(crate) excitation_csv: Option<String>,
     /// Initial state YAML (coordinates, speeds, activations by name).
     #[arg(long)]
     pub init: Option<String>,
@@ -29,7 +29,7 @@ pub struct Args {
     pub step: Option<f64>,
     /// Output row interval in seconds.
     #[arg(long, default_value_t = 0.001)]
-    pub output_interval: f64,
+    pub(crate) output_interval: f64,
     /// Output CSV.
     #[arg(long, default_value = "run.csv")]
     pub out: PathBuf,

@@ -9,10 +9,10 @@ pub struct Args {
     pub sweep: String,
     /// Print the plan (order, seeds, which results exist) and stop.
     #[arg(long)]
-    pub dry_run: bool,
+    pub(crate) dry_run: bool,
     /// Only analyse the finished cases and write the summary (run nothing).
     #[arg(long, conflicts_with = "dry_run")]
-    pub summarise_only: bool,
+    pub(crate) summarise_only: bool,
     #[arg(long)]
     pub threads: Option<usize>,
     #[arg(long)]

@@ -16,29 +16,29 @@ pub struct GaitStateSpec {
     /// One parameter set for both legs (default true).
     pub symmetric: Option<bool>,
     /// std of `~mean<min,max>` declarations is max(auto_std_factor |mean|, 0.01); default 0.1.
-    pub auto_std_factor: Option<f64>,
+    pub(crate) auto_std_factor: Option<f64>,
     /// Lower clamp of the summed excitation; default 0.01.
     pub minimum_excitation: Option<f64>,
     /// Delay of the leg-load sensor used by the state machine (s); default 0.
-    pub leg_load_sensor_delay: Option<f64>,
+    pub(crate) leg_load_sensor_delay: Option<f64>,
     /// Body whose centre of mass is the foot position; default `calcn`;
     /// `upper_body_grandchild`: the upper body's first child's first child (SCONE's OpenSim 3 legs).
-    pub foot_body: Option<Spanned<String>>,
+    pub(crate) foot_body: Option<Spanned<String>>,
     /// Upper-leg body; its parent is the reference (pelvis); default `femur`.
-    pub upper_body: Option<Spanned<String>>,
+    pub(crate) upper_body: Option<Spanned<String>>,
     /// Shared values referenced as `$name` from any law (fixed or free).
     #[serde(default)]
     pub parameters: OrderedMap<Spanned<String>, Value>,
     /// LandingPreparation/Swing -> EarlyStance when leg load exceeds this (body weights).
     pub stance_load_threshold: Option<Value>,
     /// PreSwing -> Swing when leg load drops to this; default = stance_load_threshold.
-    pub swing_load_threshold: Option<Value>,
+    pub(crate) swing_load_threshold: Option<Value>,
     /// EarlyStance -> MidStance when foot minus pelvis x drops below this x leg length.
-    pub late_stance_threshold: Option<Value>,
+    pub(crate) late_stance_threshold: Option<Value>,
     /// MidStance -> PreSwing when foot minus pelvis x drops below this x leg length (default -1: off).
-    pub liftoff_threshold: Option<Value>,
+    pub(crate) liftoff_threshold: Option<Value>,
     /// Swing -> LandingPreparation when foot minus pelvis x exceeds this x leg length.
-    pub landing_threshold: Option<Value>,
+    pub(crate) landing_threshold: Option<Value>,
     /// Clipping defaults for every law (SCONE's: L, F and P may go negative, V may not).
     pub reflex_defaults: Option<ClipSpec>,
     #[serde(default)]
@@ -50,9 +50,9 @@ pub struct GaitStateSpec {
 #[serde(deny_unknown_fields)]
 pub struct ClipSpec {
     pub allow_neg_L: Option<bool>,
-    pub allow_neg_V: Option<bool>,
-    pub allow_neg_F: Option<bool>,
-    pub allow_neg_P: Option<bool>,
+    pub(crate) allow_neg_V: Option<bool>,
+    pub(crate) allow_neg_F: Option<bool>,
+    pub(crate) allow_neg_P: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -75,28 +75,28 @@ pub struct ReflexSpec {
     pub source: Option<Spanned<String>>,
     pub delay: Option<Value>,
     #[serde(rename = "C0")]
-    pub c0: Option<Value>,
+    pub(crate) c0: Option<Value>,
     #[serde(rename = "KL")]
-    pub kl: Option<Value>,
+    pub(crate) kl: Option<Value>,
     #[serde(rename = "L0")]
     pub l0: Option<Value>,
     #[serde(rename = "KV")]
-    pub kv: Option<Value>,
+    pub(crate) kv: Option<Value>,
     #[serde(rename = "V0")]
-    pub v0: Option<Value>,
+    pub(crate) v0: Option<Value>,
     #[serde(rename = "KF")]
-    pub kf: Option<Value>,
+    pub(crate) kf: Option<Value>,
     #[serde(rename = "F0")]
-    pub f0: Option<Value>,
+    pub(crate) f0: Option<Value>,
     #[serde(rename = "KP")]
-    pub kp: Option<Value>,
+    pub(crate) kp: Option<Value>,
     #[serde(rename = "P0")]
     pub p0: Option<Value>,
     pub allow_neg_L: Option<bool>,
-    pub allow_neg_V: Option<bool>,
-    pub allow_neg_F: Option<bool>,
-    pub allow_neg_P: Option<bool>,
+    pub(crate) allow_neg_V: Option<bool>,
+    pub(crate) allow_neg_F: Option<bool>,
+    pub(crate) allow_neg_P: Option<bool>,
     /// Clamp of this reflex's own output (SCONE); default unbounded.
-    pub min_control_value: Option<Value>,
-    pub max_control_value: Option<Value>,
+    pub(crate) min_control_value: Option<Value>,
+    pub(crate) max_control_value: Option<Value>,
 }

@@ -89,12 +89,12 @@ pub struct Thresholds<T> {
 pub struct Leg {
     /// Index into `State::grf` (0 right, 1 left).
     pub side: usize,
-    pub foot_body: usize,
-    pub base_body: usize,
+    pub(crate) foot_body: usize,
+    pub(crate) base_body: usize,
     /// SCONE's leg length: summed distances between body origins from foot to upper leg,
     /// at the model's default pose; position thresholds are in units of it.
     pub length: f64,
-    pub thresholds: Thresholds<ParamRef>,
+    pub(crate) thresholds: Thresholds<ParamRef>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,10 +107,10 @@ pub enum TermKind {
 
 #[derive(Debug, Clone)]
 pub struct Term<T> {
-    pub channel: usize,
-    pub gain: T,
+    pub(crate) channel: usize,
+    pub(crate) gain: T,
     pub offset: T,
-    pub allow_negative: bool,
+    pub(crate) allow_negative: bool,
     pub kind: TermKind,
 }
 
@@ -118,15 +118,15 @@ pub struct Term<T> {
 pub struct Law<T> {
     pub leg: usize,
     /// Bit `s` set: active in GaitState `s`.
-    pub mask: u8,
+    pub(crate) mask: u8,
     pub target: usize,
     pub delay: T,
     pub constant: T,
     pub terms: Vec<Term<T>>,
     /// Clamp of this law's own output before it is added to the muscle (SCONE's
     /// min_control_value / max_control_value; default unbounded).
-    pub min_output: T,
-    pub max_output: T,
+    pub(crate) min_output: T,
+    pub(crate) max_output: T,
 }
 
 /// The compiled controller, shared by all rollouts of a scenario.
@@ -134,11 +134,11 @@ pub struct Law<T> {
 pub struct GaitController {
     pub legs: Vec<Leg>,
     pub laws: Vec<Law<ParamRef>>,
-    pub channels: Vec<Channel>,
+    pub(crate) channels: Vec<Channel>,
     pub minimum_excitation: f64,
-    pub leg_load_delay: f64,
+    pub(crate) leg_load_delay: f64,
     /// Upper bound of every delay (s), sizing the sensor histories.
-    pub max_delay: f64,
+    pub(crate) max_delay: f64,
     pub symmetric: bool,
 }
 
@@ -221,7 +221,7 @@ impl GaitController {
         if !(ctx.auto_std > 0.0) {
             return Err(InputError::new(file, None, "auto_std_factor", "must be positive"));
         }
-        let minimum_excitation = spec.minimum_excitation.unwrap_or(0.01);
+        let minimum_excitation = spec.minimum_excitation.unwrap_or(MINIMUM_EXCITATION);
         if !(0.0..1.0).contains(&minimum_excitation) {
             return Err(InputError::new(file, None, "minimum_excitation", "must be within [0, 1)"));
         }
@@ -290,6 +290,12 @@ fn leg_muscles(model: &Model, leg: usize) -> Vec<String> {
     let sfx = side_suffix(leg);
     model.muscles.iter().filter_map(|m| m.name.strip_suffix(sfx).map(str::to_string)).collect()
 }
+
+/// Excitation floor (OpenSim 3.3 clamps excitations to [0.01, 1]; docs/controller.md).
+pub const MINIMUM_EXCITATION: f64 = 0.01;
+/// Leg load (fraction of body weight) above which a leg is in stance, when the controller
+/// does not declare `stance_load_threshold` (Ong et al.'s declares a free one per leg).
+pub const STANCE_LOAD_THRESHOLD: f64 = 0.1;
 
 /// Longest neural delay (s): human reflex delays are 5 to 40 ms (Ong 2019's controller);
 /// the sensor histories are sized by the longest, so a typo must not size them.
@@ -427,7 +433,7 @@ fn coordinate_terms(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, 
 /// Numbers of one controller instance (one candidate of the optimizer).
 #[derive(Debug, Clone)]
 pub struct ControllerParams {
-    pub thresholds: Vec<Thresholds<f64>>,
+    pub(crate) thresholds: Vec<Thresholds<f64>>,
     pub laws: Vec<Law<f64>>,
 }
 
@@ -436,9 +442,9 @@ pub struct ControllerParams {
 pub struct ControllerState {
     /// Current state per leg; None until the first update.
     pub leg_state: [Option<GaitState>; 2],
-    pub leg_load: [f64; 2],
+    pub(crate) leg_load: [f64; 2],
     /// Foot centre of mass minus reference body centre of mass, x (m).
-    pub sagittal_pos: [f64; 2],
+    pub(crate) sagittal_pos: [f64; 2],
     /// Number of entries into EarlyStance after the initial state (foot strikes) per leg.
     pub strikes: [u32; 2],
     history: Vec<f64>,
@@ -642,7 +648,7 @@ fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<
                 None => Ok(default),
             }
         };
-        let stance_load = th("stance_load_threshold", &spec.stance_load_threshold, ParamRef::Fixed(0.1))?;
+        let stance_load = th("stance_load_threshold", &spec.stance_load_threshold, ParamRef::Fixed(STANCE_LOAD_THRESHOLD))?;
         let thresholds = Thresholds {
             stance_load,
             swing_load: th("swing_load_threshold", &spec.swing_load_threshold, stance_load)?,

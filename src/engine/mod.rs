@@ -32,13 +32,13 @@ pub(crate) use passive::{contact_forces, ligament_forces};
 #[derive(Debug, Clone, Default)]
 pub struct SegmentKin {
     pub origin: Vector2<f64>,
-    pub angle: f64,
-    pub rot: Matrix2<f64>,
-    pub jx: VecN,
-    pub jy: VecN,
-    pub jt: VecN,
+    pub(crate) angle: f64,
+    pub(crate) rot: Matrix2<f64>,
+    pub(crate) jx: VecN,
+    pub(crate) jy: VecN,
+    pub(crate) jt: VecN,
     pub vel: Vector2<f64>,
-    pub omega: f64,
+    pub(crate) omega: f64,
     /// Origin acceleration when all generalized accelerations are zero.
     pub bias: Vector2<f64>,
 }
@@ -82,7 +82,7 @@ pub struct State {
     // --- outputs of the last evaluation ---
     pub seg: Vec<SegmentKin>,
     pub mtu_length: Vec<f64>,
-    pub mtu_speed: Vec<f64>,
+    pub(crate) mtu_speed: Vec<f64>,
     /// d(mtu length)/dq; the moment arm is its negative.
     pub dl_dq: Vec<VecN>,
     pub fiber: Vec<FiberEval>,
@@ -91,8 +91,8 @@ pub struct State {
     pub grf: [Vector2<f64>; 2],
     pub sphere_force: Vec<Vector2<f64>>,
     pub ligament_torque: VecN,
-    pub muscle_torque: VecN,
-    pub udot: VecN,
+    pub(crate) muscle_torque: VecN,
+    pub(crate) udot: VecN,
     rhs: VecN,
     // --- RK4 scratch ---
     rk_q: VecN,

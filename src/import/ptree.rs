@@ -11,7 +11,7 @@ pub struct PNode {
     pub key: String,
     /// Empty for blocks.
     pub value: String,
-    pub children: Vec<PNode>,
+    pub(crate) children: Vec<PNode>,
     pub file: PathBuf,
     pub line: u64,
 }

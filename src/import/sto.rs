@@ -11,7 +11,7 @@ type R<T> = Result<T, InputError>;
 /// One state: column name -> (value, line).
 pub struct StoState {
     pub values: BTreeMap<String, (f64, u64)>,
-    pub in_degrees: bool,
+    pub(crate) in_degrees: bool,
 }
 
 pub fn read_first_row(text: &str, file: &str) -> R<StoState> {

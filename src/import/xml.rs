@@ -15,7 +15,7 @@ pub const DISPLAY_ONLY: &[&str] = &[
 ];
 
 pub struct Xml<'a> {
-    pub doc: &'a Document<'a>,
+    pub(crate) doc: &'a Document<'a>,
     pub file: &'a str,
 }
 

@@ -8,13 +8,7 @@ use std::path::{Path, PathBuf};
 /// Write `contents` to `path` atomically: readers see the old file or the new one, never
 /// half of one. A failed write leaves no temporary file behind.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    if path.is_dir() {
-        return Err(std::io::Error::other(format!("{} is a directory", path.display())));
-    }
-    std::fs::create_dir_all(dir).map_err(|e| with_path(e, dir))?;
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
-    let tmp = dir.join(format!("{TMP_PREFIX}{name}{TMP_INFIX}{}", std::process::id()));
+    let tmp = temporary_for(path)?;
     let written = (|| {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(contents)?;
@@ -41,13 +35,7 @@ pub struct AtomicFile {
 
 impl AtomicFile {
     pub fn create(path: &Path) -> std::io::Result<AtomicFile> {
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        if path.is_dir() {
-            return Err(std::io::Error::other(format!("{} is a directory", path.display())));
-        }
-        std::fs::create_dir_all(dir).map_err(|e| with_path(e, dir))?;
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
-        let tmp = dir.join(format!("{TMP_PREFIX}{name}{TMP_INFIX}{}", std::process::id()));
+        let tmp = temporary_for(path)?;
         let f = std::fs::File::create(&tmp).map_err(|e| with_path(e, &tmp))?;
         Ok(AtomicFile { path: path.to_path_buf(), tmp, file: Some(std::io::BufWriter::new(f)) })
     }
@@ -77,6 +65,18 @@ impl Drop for AtomicFile {
             let _ = std::fs::remove_file(&self.tmp);
         }
     }
+}
+
+/// The temporary file next to `path` that is renamed onto it; creates the folder. Refuses a
+/// `path` that is a directory.
+fn temporary_for(path: &Path) -> std::io::Result<PathBuf> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if path.is_dir() {
+        return Err(std::io::Error::other(format!("{} is a directory", path.display())));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| with_path(e, dir))?;
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    Ok(dir.join(format!("{TMP_PREFIX}{name}{TMP_INFIX}{}", std::process::id())))
 }
 
 /// Temporary files of `write_atomic` are `.<name>.tmp<pid>`.

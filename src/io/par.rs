@@ -117,7 +117,8 @@ pub enum RestartStd {
 }
 
 /// How an optimization seeded from a `.par` starts (SCONE's init_file keys).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SeedOptions {
     pub mean: InitMean,
     pub std: InitStd,

@@ -16,13 +16,13 @@ pub struct ModelFile {
     pub gravity: S<[f64; 2]>,
     pub muscle_model: S<String>,
     #[serde(default)]
-    pub rigid_tendon: bool,
+    pub(crate) rigid_tendon: bool,
     #[serde(default)]
-    pub integration: Option<IntegrationFile>,
+    pub(crate) integration: Option<IntegrationFile>,
     pub bodies: Vec<BodyFile>,
     pub joints: Vec<JointFile>,
     #[serde(default)]
-    pub muscle_defaults: MuscleParamsFile,
+    pub(crate) muscle_defaults: MuscleParamsFile,
     #[serde(default)]
     pub muscles: Vec<MuscleFile>,
     #[serde(default)]
@@ -30,7 +30,7 @@ pub struct ModelFile {
     #[serde(default)]
     pub ligaments: Vec<LigamentFile>,
     #[serde(default)]
-    pub head_point: Option<PointFile>,
+    pub(crate) head_point: Option<PointFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -77,10 +77,10 @@ pub struct JointFile {
     #[serde(default)]
     pub parent_offset: Vec<f64>,
     #[serde(default)]
-    pub child_offset: Vec<f64>,
+    pub(crate) child_offset: Vec<f64>,
     /// Weld only: fixed rotation of the child relative to the parent (rad).
     #[serde(default)]
-    pub angle: f64,
+    pub(crate) angle: f64,
     /// Planar root only, in the order rotation, x, y.
     #[serde(default)]
     pub coordinates: Vec<CoordinateFile>,
@@ -88,22 +88,22 @@ pub struct JointFile {
     #[serde(default)]
     pub coordinate: Option<CoordinateFile>,
     #[serde(default)]
-    pub translation_x: Option<S<SplineFile>>,
+    pub(crate) translation_x: Option<S<SplineFile>>,
     #[serde(default)]
-    pub translation_y: Option<S<SplineFile>>,
+    pub(crate) translation_y: Option<S<SplineFile>>,
 }
 
 /// Muscle parameters that may be given once in `muscle_defaults` and overridden per muscle.
 #[derive(Debug, Deserialize, Default, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct MuscleParamsFile {
-    pub max_contraction_velocity: Option<S<f64>>,
-    pub activation_time_constant: Option<S<f64>>,
-    pub deactivation_time_constant: Option<S<f64>>,
+    pub(crate) max_contraction_velocity: Option<S<f64>>,
+    pub(crate) activation_time_constant: Option<S<f64>>,
+    pub(crate) deactivation_time_constant: Option<S<f64>>,
     pub minimum_activation: Option<S<f64>>,
     pub tendon_strain_at_max_force: Option<S<f64>>,
     pub passive_strain_at_max_force: Option<S<f64>>,
-    pub passive_shape: Option<S<f64>>,
+    pub(crate) passive_shape: Option<S<f64>>,
     pub active_shape: Option<S<f64>>,
     pub force_velocity_af: Option<S<f64>>,
     pub force_velocity_flen: Option<S<f64>>,
@@ -134,7 +134,7 @@ pub struct PathPointFile {
     pub pos: Option<Vec<f64>>,
     /// Moving points: constant out-of-plane offset.
     #[serde(default)]
-    pub z: Option<f64>,
+    pub(crate) z: Option<f64>,
     /// Conditional points: active while `coordinate` is inside `range`.
     /// Moving points: the coordinate the splines `x`, `y` depend on.
     #[serde(default)]
@@ -151,7 +151,7 @@ pub struct PathPointFile {
 #[serde(deny_unknown_fields)]
 pub struct ContactFile {
     #[serde(default)]
-    pub ground_height: f64,
+    pub(crate) ground_height: f64,
     #[serde(default)]
     pub material: Option<MaterialFile>,
     #[serde(default)]
@@ -164,12 +164,12 @@ pub struct MaterialFile {
     /// k in F = k d^1.5 (1 + 1.5 c v), N/m^1.5, per sphere.
     pub stiffness: Option<S<f64>>,
     /// Alternatively an effective modulus E (Pa): k = 4/3 sqrt(R) E.
-    pub modulus: Option<S<f64>>,
+    pub(crate) modulus: Option<S<f64>>,
     pub dissipation: S<f64>,
     pub static_friction: S<f64>,
     pub dynamic_friction: S<f64>,
     #[serde(default)]
-    pub viscous_friction: f64,
+    pub(crate) viscous_friction: f64,
     pub transition_velocity: S<f64>,
 }
 
@@ -193,11 +193,11 @@ pub struct LigamentFile {
     /// `linear` (default): -k x - c u beyond the limit (OpenSim CoordinateLimitForce-like);
     /// `proportional`: -k x (1 + c x_dot), damping scaled by the limit torque (Hyfydy joint limits);
     /// `coordinate_limit_force`: OpenSim's CoordinateLimitForce (docs/models.md).
-    pub damping_model: Option<S<String>>,
+    pub(crate) damping_model: Option<S<String>>,
     /// `coordinate_limit_force` only: stiffness below the lower limit (default: `stiffness`,
     /// which then is the upper one) and the width of OpenSim's smooth onset (rad).
-    pub lower_stiffness: Option<S<f64>>,
-    pub transition: Option<S<f64>>,
+    pub(crate) lower_stiffness: Option<S<f64>>,
+    pub(crate) transition: Option<S<f64>>,
 }
 
 #[derive(Debug, Deserialize)]

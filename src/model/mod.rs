@@ -52,7 +52,7 @@ pub struct Coordinate {
     pub default: f64,
     pub range: [f64; 2],
     /// true for angles (output in degrees in .mot files later, limits in rad here)
-    pub rotational: bool,
+    pub(crate) rotational: bool,
 }
 
 // Built once per model and shared; the size of the spline variant does not matter.
@@ -79,7 +79,7 @@ pub struct Segment {
     pub name: String,
     /// None = ground.
     pub parent: Option<usize>,
-    pub mobilizer: Mobilizer,
+    pub(crate) mobilizer: Mobilizer,
     pub mass: f64,
     /// Centre of mass in the segment frame.
     pub com: Vector2<f64>,
@@ -95,10 +95,10 @@ pub struct BodyFrame {
     pub name: String,
     pub segment: usize,
     pub origin: Vector2<f64>,
-    pub angle: f64,
+    pub(crate) angle: f64,
     pub mass: f64,
     /// Out-of-plane position of the body origin (planar motion keeps it constant).
-    pub z: f64,
+    pub(crate) z: f64,
     /// Centre of mass in the body's own frame.
     pub com: Vector2<f64>,
     /// Parent body in the model file's joint tree (None for the root).
@@ -118,31 +118,31 @@ pub enum PathPointKind {
 pub struct PathPoint {
     pub segment: usize,
     /// Body frame inside the segment (moving points are given in body coordinates).
-    pub frame_origin: Vector2<f64>,
-    pub frame_angle: f64,
+    pub(crate) frame_origin: Vector2<f64>,
+    pub(crate) frame_angle: f64,
     /// Position in the segment frame (fixed and conditional points).
     pub pos: Vector2<f64>,
     /// Out-of-plane coordinate; path segments are measured in 3-D like OpenSim's.
-    pub z: f64,
+    pub(crate) z: f64,
     pub kind: PathPointKind,
 }
 
 #[derive(Debug, Clone, Copy)]
 pub struct MuscleParams {
-    pub max_contraction_velocity: f64,
-    pub activation_time_constant: f64,
-    pub deactivation_time_constant: f64,
+    pub(crate) max_contraction_velocity: f64,
+    pub(crate) activation_time_constant: f64,
+    pub(crate) deactivation_time_constant: f64,
     pub minimum_activation: f64,
     pub tendon_strain_at_max_force: f64,
     pub passive_strain_at_max_force: f64,
-    pub passive_shape: f64,
+    pub(crate) passive_shape: f64,
     pub active_shape: f64,
     pub force_velocity_af: f64,
     pub force_velocity_flen: f64,
     pub force_velocity_extrapolation: f64,
     pub fiber_damping: f64,
     /// exp(passive_shape) - 1, cached at compile time (Thelen passive curve).
-    pub passive_denominator: f64,
+    pub(crate) passive_denominator: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -153,7 +153,7 @@ pub struct Muscle {
     pub tendon_slack_length: f64,
     pub pennation_angle: f64,
     /// sin(pennation_angle), cached; the fiber width is optimal_fiber_length * this.
-    pub sin_pennation: f64,
+    pub(crate) sin_pennation: f64,
     pub params: MuscleParams,
     pub path: Vec<PathPoint>,
     /// Coordinates whose motion changes this muscle's length.
@@ -165,7 +165,7 @@ pub struct ContactMaterial {
     pub dissipation: f64,
     pub static_friction: f64,
     pub dynamic_friction: f64,
-    pub viscous_friction: f64,
+    pub(crate) viscous_friction: f64,
     pub transition_velocity: f64,
 }
 
@@ -210,7 +210,7 @@ pub struct Model {
     pub name: String,
     pub gravity: Vector2<f64>,
     pub muscle_model: MuscleModel,
-    pub rigid_tendon: bool,
+    pub(crate) rigid_tendon: bool,
     pub integrator: Integrator,
     pub step: f64,
     pub coordinates: Vec<Coordinate>,
@@ -218,9 +218,9 @@ pub struct Model {
     pub bodies: Vec<BodyFrame>,
     pub muscles: Vec<Muscle>,
     pub spheres: Vec<ContactSphere>,
-    pub ground_height: f64,
+    pub(crate) ground_height: f64,
     pub ligaments: Vec<Ligament>,
-    pub head_point: Option<(usize, Vector2<f64>)>,
+    pub(crate) head_point: Option<(usize, Vector2<f64>)>,
     pub total_mass: f64,
 }
 

@@ -8,15 +8,15 @@ use super::*;
 pub struct CotSpec {
     pub weight: Option<f64>,
     /// Basal rate coefficient (W/kg of body mass); OpenSim default 1.2.
-    pub basal_rate: Option<f64>,
+    pub(crate) basal_rate: Option<f64>,
     /// Fraction of slow-twitch fibers by muscle name without side; default 0.5.
     #[serde(default)]
-    pub slow_twitch: HashMap<Spanned<String>, f64>,
+    pub(crate) slow_twitch: HashMap<Spanned<String>, f64>,
     /// Orderly recruitment, slow fibers first (Bhargava et al. 2004, as Uchida et al. 2016,
     /// OpenSim's UchidaUmbergerMuscleMetabolics and SCONE's Uchida2016 measure); default true.
-    pub bhargava_recruitment: Option<bool>,
+    pub(crate) bhargava_recruitment: Option<bool>,
     /// Pa, for muscle mass = F_max / tension * density * l_opt; default 0.25e6 (OpenSim).
-    pub specific_tension: Option<f64>,
+    pub(crate) specific_tension: Option<f64>,
 }
 
 /// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.

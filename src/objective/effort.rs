@@ -7,13 +7,13 @@ use super::*;
 pub struct EffortSpec {
     pub weight: f64,
     /// Mean over time of the sum over muscles of activation^exponent (SCONE's effort); default 3.
-    pub exponent: Option<f64>,
+    pub(crate) exponent: Option<f64>,
     /// `activation` (default: sum of activation^exponent) or `total_force` (SCONE's
     /// TotalForce: 1 + the sum of muscle forces, N).
-    pub measure: Option<Spanned<String>>,
+    pub(crate) measure: Option<Spanned<String>>,
     /// Divide the integral by body mass and max(1 m, distance) instead of taking the time
     /// average (SCONE's use_cost_of_transport); default false.
-    pub cost_of_transport: Option<bool>,
+    pub(crate) cost_of_transport: Option<bool>,
 }
 
 pub(crate) fn effort_measure(file: &str, spec: Option<&EffortSpec>) -> Result<bool, InputError> {

@@ -7,12 +7,12 @@ use super::*;
 pub struct HeadSpec {
     pub weight: Option<f64>,
     /// Allowed |a_x| and |a_y| in units of g (Ong 2019: 0.25 and 0.5).
-    pub limit_x: Option<f64>,
-    pub limit_y: Option<f64>,
+    pub(crate) limit_x: Option<f64>,
+    pub(crate) limit_y: Option<f64>,
     /// `g` (default) or `m/s2` (SCONE's BodyMeasure), for the limits and the penalty.
     pub unit: Option<Spanned<String>>,
     /// Time average instead of the integral (SCONE's RangePenalty mode average); default false.
-    pub average: Option<bool>,
+    pub(crate) average: Option<bool>,
 }
 
 pub(crate) fn head_unit(model: &Model, file: &str, spec: Option<&HeadSpec>) -> Result<f64, InputError> {

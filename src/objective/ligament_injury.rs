@@ -7,7 +7,7 @@ use super::*;
 pub struct InjurySpec {
     pub weight: f64,
     /// Time average instead of the integral (SCONE's DofLimitMeasure); default false.
-    pub average: Option<bool>,
+    pub(crate) average: Option<bool>,
     /// Only the ligaments of these coordinates; default all.
     pub coordinates: Option<Vec<Spanned<String>>>,
 }

@@ -31,41 +31,41 @@ use std::collections::HashMap;
 #[derive(Debug, Deserialize, Default, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectiveSpec {
-    pub cost_of_transport: Option<CotSpec>,
+    pub(crate) cost_of_transport: Option<CotSpec>,
     pub speed: Option<SpeedSpec>,
-    pub ligament_injury: Option<InjurySpec>,
-    pub head_acceleration: Option<HeadSpec>,
-    pub effort: Option<EffortSpec>,
+    pub(crate) ligament_injury: Option<InjurySpec>,
+    pub(crate) head_acceleration: Option<HeadSpec>,
+    pub(crate) effort: Option<EffortSpec>,
 }
 
 // ---------------------------------------------------------------- compiled objective
 
 #[derive(Debug, Clone)]
 pub struct Objective {
-    pub w_cot: f64,
-    pub w_speed: f64,
-    pub w_injury: f64,
-    pub w_head: f64,
-    pub w_effort: f64,
-    pub effort_exponent: f64,
+    pub(crate) w_cot: f64,
+    pub(crate) w_speed: f64,
+    pub(crate) w_injury: f64,
+    pub(crate) w_head: f64,
+    pub(crate) w_effort: f64,
+    pub(crate) effort_exponent: f64,
     pub speed_min: f64,
     pub speed_max: f64,
     /// g-multiples.
-    pub head_limit: [f64; 2],
-    pub basal_rate: f64,
+    pub(crate) head_limit: [f64; 2],
+    pub(crate) basal_rate: f64,
     /// Per muscle: mass (kg) and slow-twitch fraction.
-    pub muscle_mass: Vec<f64>,
-    pub slow_twitch: Vec<f64>,
-    pub bhargava_recruitment: bool,
-    pub speed_scone: bool,
-    pub injury_average: bool,
+    pub(crate) muscle_mass: Vec<f64>,
+    pub(crate) slow_twitch: Vec<f64>,
+    pub(crate) bhargava_recruitment: bool,
+    pub(crate) speed_scone: bool,
+    pub(crate) injury_average: bool,
     /// Per coordinate: whether its ligament torque counts in the injury term.
-    pub injury_coordinates: Vec<bool>,
+    pub(crate) injury_coordinates: Vec<bool>,
     /// m/s^2 per unit of the head limits and penalty (g, or 1 for m/s^2).
-    pub head_unit: f64,
-    pub head_average: bool,
-    pub effort_total_force: bool,
-    pub effort_cot: bool,
+    pub(crate) head_unit: f64,
+    pub(crate) head_average: bool,
+    pub(crate) effort_total_force: bool,
+    pub(crate) effort_cot: bool,
 }
 
 impl Objective {
@@ -89,17 +89,17 @@ impl Objective {
         let head = spec.head_acceleration.clone();
         let slow_twitch = cost_of_transport::slow_twitch_fractions(model, file, cot.as_ref())?;
         let o = Objective {
-            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight).unwrap_or(1.0), "cost_of_transport.weight")?,
-            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight).unwrap_or(10000.0), "speed.weight")?,
-            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| w.weight).unwrap_or(0.1), "ligament_injury.weight")?,
-            w_head: nonneg(head.as_ref().and_then(|h| h.weight).unwrap_or(0.25), "head_acceleration.weight")?,
+            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight).unwrap_or(W_COT), "cost_of_transport.weight")?,
+            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight).unwrap_or(W_SPEED), "speed.weight")?,
+            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| w.weight).unwrap_or(W_INJURY), "ligament_injury.weight")?,
+            w_head: nonneg(head.as_ref().and_then(|h| h.weight).unwrap_or(W_HEAD), "head_acceleration.weight")?,
             w_effort: nonneg(spec.effort.as_ref().map(|e| e.weight).unwrap_or(0.0), "effort.weight")?,
-            effort_exponent: spec.effort.as_ref().and_then(|e| e.exponent).unwrap_or(3.0),
+            effort_exponent: spec.effort.as_ref().and_then(|e| e.exponent).unwrap_or(EFFORT_EXPONENT),
             speed_min: speed.as_ref().and_then(|s| s.min).unwrap_or(f64::NEG_INFINITY),
             speed_max: speed.as_ref().and_then(|s| s.max).unwrap_or(f64::INFINITY),
-            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(0.25), "head_acceleration.limit_x")?,
-                nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(0.5), "head_acceleration.limit_y")?],
-            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(1.2), "cost_of_transport.basal_rate")?,
+            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(HEAD_LIMIT[0]), "head_acceleration.limit_x")?,
+                nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(HEAD_LIMIT[1]), "head_acceleration.limit_y")?],
+            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(BASAL_RATE), "cost_of_transport.basal_rate")?,
             muscle_mass: {
                 let tension = cot.as_ref().and_then(|c| c.specific_tension).unwrap_or(SPECIFIC_TENSION);
                 if !(tension > 0.0 && tension.is_finite()) {
@@ -129,10 +129,10 @@ impl Objective {
 /// Accumulators over a rollout.
 #[derive(Debug, Clone, Default)]
 pub struct Measures {
-    pub metabolic_energy: f64,
-    pub ligament_integral: f64,
-    pub head_integral: f64,
-    pub effort_integral: f64,
+    pub(crate) metabolic_energy: f64,
+    pub(crate) ligament_integral: f64,
+    pub(crate) head_integral: f64,
+    pub(crate) effort_integral: f64,
     /// (time, centre-of-mass x) at the start and at every foot strike.
     pub strikes: Vec<(f64, f64)>,
 }
@@ -156,16 +156,16 @@ impl Measures {
 /// Terms of J for one rollout.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Terms {
-    pub cost_of_transport: f64,
+    pub(crate) cost_of_transport: f64,
     pub speed: f64,
-    pub ligament_injury: f64,
-    pub head_acceleration: f64,
-    pub effort: f64,
+    pub(crate) ligament_injury: f64,
+    pub(crate) head_acceleration: f64,
+    pub(crate) effort: f64,
     pub total: f64,
     /// Gross metabolic energy (J).
-    pub metabolic_energy: f64,
+    pub(crate) metabolic_energy: f64,
     /// Step speeds (m/s) between successive foot strikes.
-    pub step_speeds: Vec<f64>,
+    pub(crate) step_speeds: Vec<f64>,
 }
 
 impl Objective {
@@ -175,7 +175,7 @@ impl Objective {
         let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
         // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
         // backwards cannot make the cost of transport small or negative.
-        let d_eff = distance.max(0.1 * duration).max(1e-3);
+        let d_eff = distance.max(MIN_COT_SPEED * duration).max(1e-3);
         let cot = m.metabolic_energy / (model.total_mass * d_eff);
         let (spd, speeds) = if self.speed_scone {
             scone_speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max)
@@ -207,16 +207,31 @@ impl Objective {
 /// its value and weight, and the digits shown on the progress line.
 pub struct TermInfo {
     pub key: &'static str,
-    pub label: &'static str,
+    pub(crate) label: &'static str,
     pub unit: fn(&Objective) -> &'static str,
     pub value: fn(&Terms) -> f64,
     pub weight: fn(&Objective) -> f64,
     pub digits: usize,
     /// Only reported when weighted (effort is off in Ong's objective).
-    pub optional: bool,
+    pub(crate) optional: bool,
 }
 
 /// The terms of J in output order (history.csv columns, summary.yaml, progress line).
+/// Ong et al. 2019's weights (eq. 6): J = J_cot + 10000 J_speed + 0.1 J_inj + 0.25 J_head.
+pub const W_COT: f64 = 1.0;
+pub const W_SPEED: f64 = 10000.0;
+pub const W_INJURY: f64 = 0.1;
+pub const W_HEAD: f64 = 0.25;
+/// Head acceleration limits (g), fore-aft and vertical (Ong et al. 2019, eq. 12).
+pub const HEAD_LIMIT: [f64; 2] = [0.25, 0.5];
+/// Basal metabolic rate (W/kg) added to the muscles' heat and work (OpenSim default, Umberger 2003).
+pub const BASAL_RATE: f64 = 1.2;
+/// Exponent of the optional effort term: SCONE's EffortMeasure default (activation cubed).
+pub const EFFORT_EXPONENT: f64 = 3.0;
+/// Slowest average speed (m/s) the cost of transport divides by, so standing still or
+/// walking backwards cannot make it small or negative.
+pub const MIN_COT_SPEED: f64 = 0.1;
+
 pub const TERMS: [TermInfo; 5] = [
     TermInfo { key: "cost_of_transport", label: "cot", unit: |_| "J/(kg m)", value: |t| t.cost_of_transport, weight: |o| o.w_cot, digits: 3, optional: false },
     TermInfo { key: "speed", label: "spd", unit: |_| "1", value: |t| t.speed, weight: |o| o.w_speed, digits: 4, optional: false },

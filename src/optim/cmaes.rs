@@ -17,12 +17,12 @@ pub struct CmaParams {
     pub weights: Vec<f64>,
     pub mu_eff: f64,
     pub c_sigma: f64,
-    pub d_sigma: f64,
-    pub c_c: f64,
+    pub(crate) d_sigma: f64,
+    pub(crate) c_c: f64,
     pub c_1: f64,
     pub c_mu: f64,
     /// E||N(0, I)||.
-    pub chi_n: f64,
+    pub(crate) chi_n: f64,
     /// Active CMA (tutorial eq. 53): negative weights of ranks mu+1..lambda for the
     /// covariance update; empty when off.
     pub negative_weights: Vec<f64>,
@@ -84,10 +84,10 @@ pub struct Cmaes {
     pub mean: DVector<f64>,
     pub sigma: f64,
     pub cov: DMatrix<f64>,
-    pub p_sigma: DVector<f64>,
-    pub p_c: DVector<f64>,
-    pub lower: Vec<f64>,
-    pub upper: Vec<f64>,
+    pub(crate) p_sigma: DVector<f64>,
+    pub(crate) p_c: DVector<f64>,
+    pub(crate) lower: Vec<f64>,
+    pub(crate) upper: Vec<f64>,
     // eigen decomposition of cov, refreshed after each tell
     b: DMatrix<f64>,
     d: DVector<f64>,

@@ -18,7 +18,10 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-#[derive(Debug, Clone)]
+/// Protocol settings. The serialised form (without threads, quiet and stop_after, which do
+/// not change results) is what a result folder records (results::run).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Settings {
     pub runs: usize,
     pub max_generations: usize,
@@ -27,10 +30,13 @@ pub struct Settings {
     pub lambda: Option<usize>,
     pub mu: Option<usize>,
     pub seed: u64,
+    #[serde(skip)]
     pub threads: usize,
+    #[serde(skip)]
     pub quiet: bool,
     /// Return after this many generations in this call, as if the process were stopped
     /// right after a checkpoint (tests of resuming use it).
+    #[serde(skip)]
     pub stop_after: Option<u64>,
     /// How a run seeded from a `.par` takes its mean and width.
     pub seeding: SeedOptions,
@@ -86,7 +92,7 @@ impl Settings {
 #[derive(Debug, Clone)]
 pub struct SettingsError {
     pub key: &'static str,
-    pub overridden: bool,
+    pub(crate) overridden: bool,
     pub message: String,
 }
 
@@ -120,11 +126,11 @@ pub fn score(sc: &Scenario, x: &[f64]) -> Score {
 pub struct Progress {
     pub set: usize,
     pub runs: Vec<Cmaes>,
-    pub previous_set_best: f64,
+    pub(crate) previous_set_best: f64,
     pub best_x: Vec<f64>,
     pub best_f: f64,
     /// Index of the run that found best_x (for the .par mean and std columns).
-    pub best_run: usize,
+    pub(crate) best_run: usize,
     pub evaluations: u64,
     pub finished: bool,
 }
@@ -307,7 +313,7 @@ pub struct GenerationReport<'a> {
     pub best_f: f64,
     /// The best rollout found in this call (None right after a resume).
     pub best: Option<&'a RolloutSummary>,
-    pub rollouts_per_s: f64,
+    pub(crate) rollouts_per_s: f64,
 }
 
 impl GenerationReport<'_> {

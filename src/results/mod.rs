@@ -73,7 +73,8 @@ pub fn timestamp() -> String {
 /// Find the trajectory, the scenario (for the model) and the cost of transport of a result
 /// folder. An optimize folder's best.par is evaluated into `cache` (an `evaluate/` folder
 /// under the caller's output), reused only while best.par and the scenario are unchanged.
-pub fn resolve_result(dir: &str, cache: &std::path::Path) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
+/// `say` hears whether the cached evaluation was used or made (the library prints nothing).
+pub fn resolve_result(dir: &str, cache: &std::path::Path, say: &dyn Fn(String)) -> Result<(crate::analysis::Trajectory, Scenario, Option<f64>), Box<dyn std::error::Error>> {
     let d = std::path::Path::new(dir);
     let (eval_dir, sc) = if d.join("trajectory.csv").exists() && d.join("summary.yaml").exists() {
         let sp = d.join("summary.yaml");
@@ -89,7 +90,7 @@ pub fn resolve_result(dir: &str, cache: &std::path::Path) -> Result<(crate::anal
         let digest = evaluation_digest(&par, &sc)?;
         let cached = Summary::read(&cache.join("summary.yaml")).ok().and_then(|s| s.inputs_digest);
         if cache.join("trajectory.csv").exists() && cached.as_deref() == Some(digest.as_str()) {
-            eprintln!("using the evaluation of the same best.par in {}", cache.display());
+            say(format!("using the evaluation of the same best.par in {}", cache.display()));
         } else {
             let x = values_from_par("best.par", &entries, &sc.params)?.0;
             let p = std::path::absolute(&par).unwrap_or(par.clone());
@@ -97,7 +98,7 @@ pub fn resolve_result(dir: &str, cache: &std::path::Path) -> Result<(crate::anal
             let mut s = Summary::read(&cache.join("summary.yaml"))?;
             s.inputs_digest = Some(digest);
             write_atomic(&cache.join("summary.yaml"), s.to_yaml().as_bytes())?;
-            eprintln!("evaluated {} into {}", par.display(), cache.display());
+            say(format!("evaluated {} into {}", par.display(), cache.display()));
         }
         (cache.to_path_buf(), sc)
     } else {

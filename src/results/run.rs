@@ -3,7 +3,7 @@
 //! that was started, whatever flags or files have changed since.
 
 use crate::error::InputError;
-use crate::io::par::{InitMean, InitStd, RestartStd, Seed, SeedOptions};
+use crate::io::par::{InitMean, InitStd, Seed, SeedOptions};
 use crate::io::write_atomic;
 use crate::optim::protocol::{Progress, Settings};
 use crate::scenario::{self, OptimizerSpec, Scenario};
@@ -14,8 +14,8 @@ pub const SETTINGS_FILE: &str = "settings.yaml";
 pub const CHECKPOINT_FILE: &str = "checkpoint.txt";
 pub const INIT_FILE: &str = "init.par";
 
-/// The settings an optimization started with. Threads are not recorded: results are the
-/// same at any thread count.
+/// The settings an optimization started with, and the scenario copy it runs. Threads are
+/// not recorded: results are the same at any thread count.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Recorded {
@@ -23,60 +23,31 @@ pub struct Recorded {
     /// The scenario copy the optimization runs, relative to the folder.
     pub scenario: String,
     /// Digest of the scenario's files when it started (`io::digest`).
-    pub inputs_digest: String,
-    pub runs: usize,
-    pub max_generations: usize,
-    pub max_sets: usize,
-    pub min_improvement: f64,
-    pub lambda: Option<usize>,
-    pub mu: Option<usize>,
-    pub seed: u64,
-    pub init_mean: InitMean,
-    pub init_std: InitStd,
-    pub init_std_factor: f64,
-    pub init_std_offset: f64,
-    pub restart_std: RestartStd,
-    pub active_cma: bool,
+    pub(crate) inputs_digest: String,
+    pub settings: Settings,
 }
 
 impl Recorded {
-    fn new(st: &Settings, scenario: String, inputs_digest: String) -> Recorded {
-        Recorded {
-            gaitsim: crate::VERSION.to_string(), scenario, inputs_digest,
-            runs: st.runs, max_generations: st.max_generations, max_sets: st.max_sets, min_improvement: st.min_improvement,
-            lambda: st.lambda, mu: st.mu, seed: st.seed, init_mean: st.seeding.mean, init_std: st.seeding.std,
-            init_std_factor: st.seeding.std_factor, init_std_offset: st.seeding.std_offset, restart_std: st.restart_std,
-            active_cma: st.active_cma,
-        }
-    }
-
-    fn settings(&self, threads: usize, quiet: bool) -> Settings {
-        Settings {
-            runs: self.runs, max_generations: self.max_generations, max_sets: self.max_sets, min_improvement: self.min_improvement,
-            lambda: self.lambda, mu: self.mu, seed: self.seed, threads, quiet, stop_after: None,
-            seeding: SeedOptions { mean: self.init_mean, std: self.init_std, std_factor: self.init_std_factor, std_offset: self.init_std_offset },
-            restart_std: self.restart_std, active_cma: self.active_cma,
-        }
-    }
-
     /// Refuse a setting given now (flag or sweep file) that differs from the recorded one.
-    fn check_unchanged(&self, over: &OptimizerSpec, file: &Path) -> Result<(), String> {
-        let rec = file.display();
+    /// The error names the setting's flag (`--max-generations`).
+    fn check_unchanged(&self, over: &OptimizerSpec, file: &Path) -> Result<(), InputError> {
+        let (st, rec) = (&self.settings, file.display());
         let same = |key: &str, given: Option<String>, recorded: String| match given {
-            Some(g) if g != recorded => Err(format!("{key} {g} differs from the {recorded} this optimization started with ({rec}); \
-                a resumed optimization keeps its settings: drop the option, or start a new one with --out")),
+            Some(g) if g != recorded => Err(InputError::new("command line", None, format!("--{}", key.replace('_', "-")), format!("{g} differs from the {recorded} this optimization started with ({rec}); \
+                a resumed optimization keeps its settings: drop the option, or start a new one with --out"))),
             _ => Ok(()),
         };
         let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "default".into());
-        same("runs", over.runs.map(|v| v.to_string()), self.runs.to_string())?;
-        same("max_generations", over.max_generations.map(|v| v.to_string()), self.max_generations.to_string())?;
-        same("max_sets", over.max_sets.map(|v| v.to_string()), self.max_sets.to_string())?;
-        same("min_improvement", over.min_improvement.map(|v| v.to_string()), self.min_improvement.to_string())?;
-        same("lambda", over.lambda.map(|v| v.to_string()), opt(self.lambda))?;
-        same("mu", over.mu.map(|v| v.to_string()), opt(self.mu))?;
-        same("seed", over.seed.map(|v| v.to_string()), self.seed.to_string())?;
-        same("init_mean", over.init_mean.map(|v| format!("{v:?}").to_lowercase()), format!("{:?}", self.init_mean).to_lowercase())?;
-        same("init_std", over.init_std.map(|v| format!("{v:?}").to_lowercase()), format!("{:?}", self.init_std).to_lowercase())
+        let name = |v: &dyn std::fmt::Debug| format!("{v:?}").to_lowercase();
+        same("runs", over.runs.map(|v| v.to_string()), st.runs.to_string())?;
+        same("max_generations", over.max_generations.map(|v| v.to_string()), st.max_generations.to_string())?;
+        same("max_sets", over.max_sets.map(|v| v.to_string()), st.max_sets.to_string())?;
+        same("min_improvement", over.min_improvement.map(|v| v.to_string()), st.min_improvement.to_string())?;
+        same("lambda", over.lambda.map(|v| v.to_string()), opt(st.lambda))?;
+        same("mu", over.mu.map(|v| v.to_string()), opt(st.mu))?;
+        same("seed", over.seed.map(|v| v.to_string()), st.seed.to_string())?;
+        same("init_mean", over.init_mean.map(|v| name(&v)), name(&st.seeding.mean))?;
+        same("init_std", over.init_std.map(|v| name(&v)), name(&st.seeding.std))
     }
 }
 
@@ -119,7 +90,7 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
     };
     crate::io::par::write_par(&dir.join(INIT_FILE), &sc.params, &seed.mean, &seed.mean, &seed.std)?;
     let rel = copy.strip_prefix(dir).unwrap_or(&copy).display().to_string();
-    let rec = Recorded::new(st, rel, sources_digest(sc)?);
+    let rec = Recorded { gaitsim: crate::VERSION.to_string(), scenario: rel, inputs_digest: sources_digest(sc)?, settings: st.clone() };
     write_atomic(&dir.join(SETTINGS_FILE), serde_saphyr::to_string(&rec)?.as_bytes())?;
     Ok(Progress::start(sc, st, seed))
 }
@@ -172,9 +143,9 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
                 copy.display())));
         }
     }
-    rec.check_unchanged(over, &sfile).map_err(|m| InputError::new(&label, None, "--resume", m))?;
+    rec.check_unchanged(over, &sfile)?;
     crate::io::remove_temporaries(dir).map_err(|e| InputError::new(&dir.display().to_string(), None, "--resume", e.to_string()))?;
-    let settings = rec.settings(threads, quiet);
+    let settings = Settings { threads, quiet, stop_after: None, ..rec.settings.clone() };
     let ck = dir.join(CHECKPOINT_FILE);
     let progress = if ck.exists() {
         let ckl = ck.display().to_string();

@@ -21,8 +21,8 @@ pub struct ObjectiveSummary {
     #[serde(flatten)]
     pub terms: OrderedMap<String, TermSummary>,
     #[serde(rename = "metabolic_energy_J")]
-    pub metabolic_energy: f64,
-    pub step_speeds_m_s: Vec<f64>,
+    pub(crate) metabolic_energy: f64,
+    pub(crate) step_speeds_m_s: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -30,7 +30,7 @@ pub struct Summary {
     /// gaitsim version and commit that wrote it.
     pub gaitsim: String,
     pub scenario: String,
-    pub scenario_file: String,
+    pub(crate) scenario_file: String,
     pub model: String,
     /// The parameter file evaluated, relative to this summary (none: the declared means).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -38,7 +38,7 @@ pub struct Summary {
     /// Digest of the parameter file and the scenario's files, so a cached evaluation is
     /// reused only for the same inputs (`io::digest`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub inputs_digest: Option<String>,
+    pub(crate) inputs_digest: Option<String>,
     pub duration_s: f64,
     pub fell: bool,
     pub fall_time_s: Option<f64>,
@@ -46,9 +46,9 @@ pub struct Summary {
     pub distance_m: f64,
     pub speed_m_s: f64,
     pub steps: u32,
-    pub initial_com_height_m: f64,
-    pub integration_step_s: f64,
-    pub integration_steps: u64,
+    pub(crate) initial_com_height_m: f64,
+    pub(crate) integration_step_s: f64,
+    pub(crate) integration_steps: u64,
     pub objective: ObjectiveSummary,
 }
 

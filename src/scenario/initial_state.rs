@@ -24,7 +24,7 @@ pub struct InitialStateSpec {
     /// initial_state_offset); parameter `<coordinate>.offset` or `<coordinate>_u.offset`.
     pub offset: Option<Spanned<ParamValue>>,
     /// Offset for speeds, if different from `offset`.
-    pub speed_offset: Option<Spanned<ParamValue>>,
+    pub(crate) speed_offset: Option<Spanned<ParamValue>>,
     /// `;`-separated patterns with `*` (SCONE's initial_state_offset_exclude); speeds are
     /// named `<coordinate>_u`.
     pub offset_exclude: Option<Spanned<String>>,
@@ -52,7 +52,7 @@ pub struct InitialState {
     pub ground_load: Option<f64>,
     /// SCONE's initialisation: ground load found as ModelOpenSim3::FixTkState does, and
     /// activations from the controller's first output (rollout.rs).
-    pub scone_init: bool,
+    pub(crate) scone_init: bool,
 }
 
 impl InitialState {

@@ -66,7 +66,7 @@ pub struct Scenario {
     pub optimizer: OptimizerSpec,
     /// Every file the scenario was built from (scenario, includes, model, init), for copying
     /// into result folders.
-    pub sources: Vec<PathBuf>,
+    pub(crate) sources: Vec<PathBuf>,
 }
 
 /// `p` relative to the folder of `base` (absolute paths stay as they are).

@@ -25,7 +25,7 @@ pub struct OptimizerBlock {
     pub max_sets: Option<Spanned<usize>>,
     pub min_improvement: Option<Spanned<f64>>,
     pub seed: Option<Spanned<u64>>,
-    pub init_file: Option<Spanned<String>>,
+    pub(crate) init_file: Option<Spanned<String>>,
     pub init_std: Option<Spanned<InitStd>>,
     pub init_std_factor: Option<Spanned<f64>>,
     pub init_std_offset: Option<Spanned<f64>>,
@@ -50,7 +50,7 @@ pub struct OptimizerSpec {
     pub seed: Option<u64>,
     /// Initial guess (.par, relative to the scenario file) when no `--init` is given
     /// (SCONE's init_file with use_init_file).
-    pub init_file: Option<String>,
+    pub(crate) init_file: Option<String>,
     /// Initial width of a run seeded from a `.par`: `file` (its std column, SCONE's
     /// use_init_file_std) or `scenario` (the declared std).
     pub init_std: Option<InitStd>,

@@ -27,15 +27,15 @@ pub struct SimulationSpec {
     /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
     pub control_step: Option<Spanned<f64>>,
     /// The model has fallen when its centre of mass is below this fraction of its initial height.
-    pub fall_height: Option<Spanned<f64>>,
+    pub(crate) fall_height: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Clone)]
 pub struct Simulation {
     pub duration: f64,
     pub step: f64,
-    pub control_every: u64,
-    pub fall_height: f64,
+    pub(crate) control_every: u64,
+    pub(crate) fall_height: f64,
 }
 
 /// Check the block and set the model's integrator and step from it.
