@@ -182,29 +182,76 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
 /// Run every case not yet done, in dependency order; `parallel` ready cases at a time.
 /// `say` hears every progress line (the library prints nothing).
 pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
-    let n = sw.cases.len();
-    let mut done: Vec<bool> = sw.cases.iter().map(|c| status(&sw.out.join(&c.name)) == "done").collect();
-    for (c, d) in sw.cases.iter().zip(&done) {
-        if *d {
+    let state: Vec<CaseState> = sw.cases.iter().map(|c| if status(&sw.out.join(&c.name)) == "done" { CaseState::Done } else { CaseState::Todo }).collect();
+    for (c, st) in sw.cases.iter().zip(&state) {
+        if *st == CaseState::Done {
             say(format!("[{}] {}: result exists, skipped", sw.name, c.name));
         }
     }
-    while done.iter().any(|d| !d) {
-        let ready: Vec<usize> = (0..n).filter(|&i| !done[i] && sw.cases[i].seed_from.is_none_or(|d| done[d])).take(sw.parallel).collect();
-        if ready.is_empty() {
-            return Err("no case can start (a seed case failed?)".into());
+    let queue = Queue { state: std::sync::Mutex::new((state, None)), changed: std::sync::Condvar::new() };
+    let per = (threads / sw.parallel).max(1);
+    std::thread::scope(|s| {
+        for _ in 0..sw.parallel {
+            s.spawn(|| queue.work(sw, per, quiet, say));
         }
-        let per = (threads / ready.len()).max(1);
-        let results: Vec<Result<(), String>> = std::thread::scope(|s| {
-            let hs: Vec<_> = ready.iter().map(|&k| s.spawn(move || run_case(sw, k, per, quiet, say))).collect();
-            hs.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("case panicked".into()))).collect()
-        });
-        for (k, r) in ready.iter().zip(results) {
-            r.map_err(|e| format!("case {}: {e}", sw.cases[*k].name))?;
-            done[*k] = true;
-        }
+    });
+    let (state, error) = queue.state.into_inner().map_err(|_| "a sweep worker panicked")?;
+    if let Some(e) = error {
+        return Err(e.into());
+    }
+    if state.iter().any(|s| *s != CaseState::Done) {
+        return Err("no case can start (a seed case failed?)".into());
     }
     Ok(())
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum CaseState {
+    Todo,
+    Running,
+    Done,
+}
+
+/// The sweep's work queue: each worker takes the next case whose seed case is done, so a
+/// finished case frees its worker at once (no worker waits for another's slower case).
+struct Queue {
+    /// Every case's state, and the first failure (which stops new cases from starting).
+    state: std::sync::Mutex<(Vec<CaseState>, Option<String>)>,
+    changed: std::sync::Condvar,
+}
+
+impl Queue {
+    fn work(&self, sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) {
+        let Ok(mut g) = self.state.lock() else { return };
+        loop {
+            if g.1.is_some() {
+                return;
+            }
+            let ready = (0..sw.cases.len()).find(|&i| g.0[i] == CaseState::Todo
+                && sw.cases[i].seed_from.is_none_or(|d| g.0[d] == CaseState::Done));
+            match ready {
+                Some(k) => {
+                    g.0[k] = CaseState::Running;
+                    drop(g);
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(sw, k, threads, quiet, say)))
+                        .unwrap_or_else(|_| Err("case panicked".into()));
+                    let Ok(mut g2) = self.state.lock() else { return };
+                    match r {
+                        Ok(()) => g2.0[k] = CaseState::Done,
+                        Err(e) => g2.1 = Some(format!("case {}: {e}", sw.cases[k].name)),
+                    }
+                    self.changed.notify_all();
+                    g = g2;
+                }
+                // a case that could seed the rest is still running: wait for it
+                None if g.0.contains(&CaseState::Running) => match self.changed.wait(g) {
+                    Ok(next) => g = next,
+                    Err(_) => return,
+                },
+                None => return,
+            }
+        }
+    }
 }
 
 /// Analyse every finished case and write sweep_summary.csv and the Z-score figure.
