@@ -42,20 +42,29 @@ pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
 }
 
 /// Mass matrix and gravity/velocity-product terms; adds the latter to `rhs`.
+/// Each segment's Jacobian columns are computed once, and each off-diagonal dot product
+/// once for both (i, j) and (j, i) (products commute exactly; the inertia term is formed
+/// in each entry's own order, since (I a) b and (I b) a may differ in the last bit).
 pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
     let mut m = MatN::zeros();
     let g = model.gravity;
+    let mut jc = [Vector2::zeros(); MAX_DOF];
     for (si, s) in model.segments.iter().enumerate() {
         let k = &st.seg[si];
         let r = k.rot * s.com;
         let bc = k.bias - k.omega * k.omega * r;
         let deps = &s.dependencies;
-        for &i in deps {
-            let jci = k.offset_jacobian(&r, i);
-            st.rhs[i] += s.mass * jci.dot(&(g - bc));
-            for &j in deps {
-                let jcj = k.offset_jacobian(&r, j);
-                m[(i, j)] += s.mass * jci.dot(&jcj) + s.inertia * k.jt[i] * k.jt[j];
+        for (a, &i) in deps.iter().enumerate() {
+            jc[a] = k.offset_jacobian(&r, i);
+            st.rhs[i] += s.mass * jc[a].dot(&(g - bc));
+        }
+        for (a, &i) in deps.iter().enumerate() {
+            for (b, &j) in deps.iter().enumerate().skip(a) {
+                let translational = s.mass * jc[a].dot(&jc[b]);
+                m[(i, j)] += translational + s.inertia * k.jt[i] * k.jt[j];
+                if i != j {
+                    m[(j, i)] += translational + s.inertia * k.jt[j] * k.jt[i];
+                }
             }
         }
     }
