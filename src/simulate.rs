@@ -260,7 +260,7 @@ pub struct Rows<'a> {
 
 impl Rows<'_> {
     fn maybe_flush(&mut self, force: bool) {
-        if self.error.is_none() && (force || self.text.len() >= FLUSH_BYTES) {
+        if self.error.is_none() && !self.text.is_empty() && (force || self.text.len() >= FLUSH_BYTES) {
             if let Err(e) = (self.flush)(&self.text) {
                 self.error = Some(e);
             }
@@ -305,6 +305,10 @@ pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, m
         if st.diverged {
             break;
         }
+    }
+    // every exit (end, divergence, a failed write) hands over the rows gathered so far
+    if let Some(r) = rows.as_deref_mut() {
+        r.maybe_flush(true);
     }
     SimSummary { steps, simulated_time: st.time, diverged: st.diverged }
 }

@@ -62,7 +62,7 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
     let sf: SweepFile = serde_saphyr::from_str(&text).map_err(|e| yaml_error(path, &text, &e))?;
     let mut index: HashMap<String, usize> = HashMap::new();
     for (i, c) in sf.cases.iter().enumerate() {
-        scenario::check_name(path, &c.name).map_err(|mut e| { e.field = "cases.name".into(); e })?;
+        scenario::check_name(path, Some(c.name.referenced.line()), &c.name.value).map_err(|mut e| { e.field = "cases.name".into(); e })?;
         if index.insert(c.name.value.clone(), i).is_some() {
             return Err(InputError::new(path, Some(c.name.referenced.line()), "cases.name", format!("case `{}` is listed twice", c.name.value)));
         }
@@ -238,7 +238,9 @@ impl Queue {
                     let Ok(mut g2) = self.state.lock() else { return };
                     match r {
                         Ok(()) => g2.0[k] = CaseState::Done,
-                        Err(e) => g2.1 = Some(format!("case {}: {e}", sw.cases[k].name)),
+                        Err(e) => {
+                            g2.1.get_or_insert(format!("case {}: {e}", sw.cases[k].name));
+                        }
                     }
                     self.changed.notify_all();
                     g = g2;
@@ -276,7 +278,13 @@ pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std:
                 None
             }
         };
-        let summary = crate::results::Summary::read(&dir.join("summary.yaml"))?;
+        let summary = match crate::results::Summary::read(&dir.join("summary.yaml")) {
+            Ok(s) => s,
+            Err(e) => {
+                say(format!("{}: {e}", c.name));
+                crate::results::Summary::default()
+            }
+        };
         let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), summary.objective.total.to_string(),
             summary.duration_s.to_string(), summary.fell.to_string()];
         if let Some(a) = &a {

@@ -42,10 +42,14 @@ impl AtomicFile {
 
     pub fn finish(mut self) -> std::io::Result<()> {
         let f = self.file.take().ok_or_else(|| std::io::Error::other("finished twice"))?;
-        let f = f.into_inner().map_err(|e| e.into_error())?;
-        f.sync_all()?;
-        fault_point();
-        std::fs::rename(&self.tmp, &self.path).map_err(|e| with_path(e, &self.path))
+        let done = f.into_inner().map_err(|e| e.into_error()).and_then(|f| f.sync_all()).and_then(|()| {
+            fault_point();
+            std::fs::rename(&self.tmp, &self.path)
+        });
+        if done.is_err() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+        done.map_err(|e| with_path(e, &self.path))
     }
 }
 

@@ -53,13 +53,27 @@ impl<'a> Fields<'a> {
 
     /// `n` finite numbers.
     pub fn vec(&self, key: &str, n: usize) -> Result<Vec<f64>, InputError> {
+        let v = self.numbers(key, n)?;
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err(self.err(key, "holds a non-finite value"));
+        }
+        Ok(v)
+    }
+
+    /// `n` numbers that may be infinite (bounds of unbounded parameters), never NaN.
+    pub fn bounds(&self, key: &str, n: usize) -> Result<Vec<f64>, InputError> {
+        let v = self.numbers(key, n)?;
+        if v.iter().any(|x| x.is_nan()) {
+            return Err(self.err(key, "holds NaN"));
+        }
+        Ok(v)
+    }
+
+    fn numbers(&self, key: &str, n: usize) -> Result<Vec<f64>, InputError> {
         let v: Vec<f64> = self.text(key)?.split_whitespace().map(|t| t.parse::<f64>())
             .collect::<Result<_, _>>().map_err(|e| self.err(key, format!("not a number: {e}")))?;
         if v.len() != n {
             return Err(self.err(key, format!("has {} values, expected {n}", v.len())));
-        }
-        if v.iter().any(|x| !x.is_finite()) {
-            return Err(self.err(key, "holds a non-finite value"));
         }
         Ok(v)
     }

@@ -274,7 +274,10 @@ impl Cmaes {
         }
         let mean = f.vec("mean", n)?;
         let cov = f.vec("cov", n * n)?;
-        let (lower, upper) = (f.vec("lower", n)?, f.vec("upper", n)?);
+        let (lower, upper) = (f.bounds("lower", n)?, f.bounds("upper", n)?);
+        if lower.iter().zip(&upper).any(|(l, u)| l > u) {
+            return Err(f.err("upper", "a bound lies below its lower bound"));
+        }
         let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(lambda), Some(mu), f.int("seed")?);
         c.p = c.p.with_active(f.has("active") && f.text("active")? == "1");
         c.generation = f.int("generation")?;

@@ -224,9 +224,10 @@ impl Progress {
         let mut line = 1 + head_text.lines().count() as u64;
         for p in parts {
             let body = p.split_once('\n').map(|(_, b)| b).unwrap_or("");
-            let c = Cmaes::from_fields(&Fields::parse(file, body, line + 1))?;
+            let fields = Fields::parse(file, body, line + 1);
+            let c = Cmaes::from_fields(&fields)?;
             if c.p.n != names.len() {
-                return Err(InputError::new(file, Some(line + 1), "n", format!("the run has {} parameters, the scenario {}", c.p.n, names.len())));
+                return Err(fields.err("n", format!("the run has {} parameters, the scenario {}", c.p.n, names.len())));
             }
             runs.push(c);
             line += 1 + body.lines().count() as u64;

@@ -47,39 +47,55 @@ impl Recorded {
         same("mu", over.mu.map(|v| v.to_string()), opt(st.mu))?;
         same("seed", over.seed.map(|v| v.to_string()), st.seed.to_string())?;
         same("init_mean", over.init_mean.map(|v| name(&v)), name(&st.seeding.mean))?;
-        same("init_std", over.init_std.map(|v| name(&v)), name(&st.seeding.std))
+        same("init_std", over.init_std.map(|v| name(&v)), name(&st.seeding.std))?;
+        same("init_std_factor", over.init_std_factor.map(|v| v.to_string()), st.seeding.std_factor.to_string())?;
+        same("init_std_offset", over.init_std_offset.map(|v| v.to_string()), st.seeding.std_offset.to_string())?;
+        same("restart_std", over.restart_std.map(|v| name(&v)), name(&st.restart_std))?;
+        same("active_cma", over.active_cma.map(|v| v.to_string()), st.active_cma.to_string())
     }
 }
 
-/// Whether an optimization has run in `dir` (it has a checkpoint or a best.par).
-pub fn has_run(dir: &Path) -> bool {
-    dir.join(CHECKPOINT_FILE).exists() || dir.join("best.par").exists()
+/// Written first when a folder is started and removed once settings.yaml is in place: a
+/// folder with this marker and no settings.yaml is a start that was interrupted.
+const STARTING_MARKER: &str = ".gaitsim-starting";
+
+/// Whether `dir` exists and holds nothing but temporary files of killed writers.
+fn only_temporaries(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|rd| rd.flatten().all(|e| crate::io::is_temporary(&e.file_name().to_string_lossy())))
 }
 
-/// Files a folder holds before its first checkpoint: a folder with nothing else may be
-/// started again (its start was interrupted).
+/// Whether `dir` is an interrupted start: the marker, no settings.yaml, and nothing but
+/// what a start writes. Such a folder may be started again (its contents are copies).
 fn unstarted_only(dir: &Path) -> bool {
-    let Ok(rd) = std::fs::read_dir(dir) else { return true };
-    rd.flatten().all(|e| {
-        let n = e.file_name().to_string_lossy().to_string();
-        n == "inputs" || n == SETTINGS_FILE || n == INIT_FILE || crate::io::is_temporary(&n)
-    })
+    let Ok(rd) = std::fs::read_dir(dir) else { return false };
+    let names: Vec<String> = rd.flatten().map(|e| e.file_name().to_string_lossy().to_string()).collect();
+    names.iter().any(|n| n == STARTING_MARKER)
+        && names.iter().all(|n| n == STARTING_MARKER || n == "inputs" || n == INIT_FILE || crate::io::is_temporary(n))
 }
 
 /// Start an optimization in `dir`: refused if `dir` holds anything but an interrupted
 /// start. Writes inputs/ (the scenario's files, or the built-in ones), init.par (the
 /// starting distribution) and, last, settings.yaml.
 pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<Progress, Box<dyn std::error::Error>> {
-    if dir.exists() && !unstarted_only(dir) {
+    let empty = only_temporaries(dir);
+    if dir.exists() && !empty && !unstarted_only(dir) {
         return Err(InputError::new("command line", None, "--out", format!(
             "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
     }
     if dir.exists() {
-        // an interrupted start: nothing of value, only copies; begin again
-        let _ = std::fs::remove_dir_all(dir.join("inputs"));
+        // an interrupted start: nothing of value, only its own copies; begin again
+        std::fs::remove_dir_all(dir.join("inputs")).or_else(|e| if e.kind() == std::io::ErrorKind::NotFound { Ok(()) } else { Err(e) })?;
         crate::io::remove_temporaries(dir)?;
     }
-    std::fs::create_dir_all(dir).map_err(|e| crate::io::with_path(e, dir))?;
+    if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| crate::io::with_path(e, parent))?;
+    }
+    match std::fs::create_dir(dir) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir() => {}
+        Err(e) => return Err(crate::io::with_path(e, dir).into()),
+    }
+    write_atomic(&dir.join(STARTING_MARKER), b"")?;
     let copy = if embedded {
         for (k, v) in scenario::embedded_files() {
             write_atomic(&dir.join("inputs").join(k), v.as_bytes())?;
@@ -92,6 +108,7 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
     let rel = copy.strip_prefix(dir).unwrap_or(&copy).display().to_string();
     let rec = Recorded { gaitsim: crate::VERSION.to_string(), scenario: rel, inputs_digest: sources_digest(sc)?, settings: st.clone() };
     write_atomic(&dir.join(SETTINGS_FILE), serde_saphyr::to_string(&rec)?.as_bytes())?;
+    std::fs::remove_file(dir.join(STARTING_MARKER))?;
     Ok(Progress::start(sc, st, seed))
 }
 
@@ -123,7 +140,7 @@ pub struct Resumed {
 pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, threads: usize, quiet: bool) -> Result<Resumed, InputError> {
     let sfile = dir.join(SETTINGS_FILE);
     let label = sfile.display().to_string();
-    if !sfile.exists() && dir.is_dir() && unstarted_only(dir) {
+    if !sfile.exists() && (unstarted_only(dir) || only_temporaries(dir)) {
         return Err(InputError::new(&dir.display().to_string(), None, "--resume", format!(
             "its start was interrupted before the settings were recorded: run the same `gaitsim optimize ... --out {}` again", dir.display())));
     }
@@ -145,6 +162,7 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
     }
     rec.check_unchanged(over, &sfile)?;
     crate::io::remove_temporaries(dir).map_err(|e| InputError::new(&dir.display().to_string(), None, "--resume", e.to_string()))?;
+    let _ = std::fs::remove_file(dir.join(STARTING_MARKER)); // a kill right after settings.yaml
     let settings = Settings { threads, quiet, stop_after: None, ..rec.settings.clone() };
     let ck = dir.join(CHECKPOINT_FILE);
     let progress = if ck.exists() {

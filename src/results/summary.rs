@@ -5,15 +5,33 @@ use crate::rollout::RolloutSummary;
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 
-/// One term of J as reported: its unweighted value, weight and unit.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// One term of J as reported: its unweighted value, weight and unit. Summaries written
+/// before units were recorded (results/ of 2026-11) lack `unit`, or give `1` as a number.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct TermSummary {
     pub value: f64,
     pub weight: f64,
+    #[serde(deserialize_with = "text_or_number")]
     pub unit: String,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+fn text_or_number<'de, D: serde::Deserializer<'de>>(d: D) -> Result<String, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Scalar {
+        Text(String),
+        Number(f64),
+    }
+    Ok(match Scalar::deserialize(d)? {
+        Scalar::Text(t) => t,
+        Scalar::Number(x) => x.to_string(),
+    })
+}
+
+/// Fields missing from an older summary.yaml read as their defaults (0, false, empty).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct ObjectiveSummary {
     #[serde(rename = "J")]
     pub total: f64,
@@ -25,14 +43,16 @@ pub struct ObjectiveSummary {
     pub(crate) step_speeds_m_s: Vec<f64>,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct Summary {
     /// gaitsim version and commit that wrote it.
     pub gaitsim: String,
     pub scenario: String,
     pub(crate) scenario_file: String,
     pub model: String,
-    /// The parameter file evaluated, relative to this summary (none: the declared means).
+    /// The parameter file evaluated: relative to this summary, or absolute for an
+    /// evaluation cached by `analyze` (none: the declared means).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub parameters: Option<String>,
     /// Digest of the parameter file and the scenario's files, so a cached evaluation is

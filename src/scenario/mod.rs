@@ -112,17 +112,16 @@ fn read_with(fs: &dyn Files, path: &Path) -> Result<String, InputError> {
 }
 
 /// The scenario's name: one plain folder name (it names the result folder under results/).
-pub fn check_name(file: &str, name: &Spanned<String>) -> Result<String, InputError> {
-    let n = &name.value;
+pub fn check_name(file: &str, line: Option<u64>, n: &str) -> Result<String, InputError> {
     let bad = n.is_empty() || n.len() > MAX_NAME_LEN || n == "." || n == ".."
         || !n.chars().all(|c| c.is_alphanumeric() || "._-+".contains(c));
     if bad {
         let shown: String = n.chars().take(40).collect();
-        return Err(InputError::new(file, Some(name.referenced.line()), "name", format!(
+        return Err(InputError::new(file, line, "name", format!(
             "`{shown}{}` is not a plain name: use 1 to {MAX_NAME_LEN} letters, digits and . _ - + (it names a folder under results/)",
             if n.chars().count() > 40 { "..." } else { "" })));
     }
-    Ok(n.clone())
+    Ok(n.to_string())
 }
 
 /// The model the scenario names, read relative to the file that names it, deficits applied.
@@ -151,8 +150,11 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let sim_s = sim_s.ok_or_else(|| missing("simulation"))?;
     let ctrl_s = ctrl_s.ok_or_else(|| missing("controller"))?;
     let name = match &name {
-        Some(n) => check_name(path, n)?,
-        None => file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string(),
+        Some(n) => check_name(path, Some(n.referenced.line()), &n.value)?,
+        None => {
+            let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string();
+            check_name(path, None, &stem).map_err(|mut e| { e.message.push_str(" (the name comes from the file name)"); e })?
+        }
     };
     let optimizer = match optimizer {
         Some(o) => o.value.validate(&o.file.display().to_string())?,
