@@ -307,7 +307,7 @@ pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, m
         }
     }
     // every exit (end, divergence, a failed write) hands over the rows gathered so far
-    if let Some(r) = rows.as_deref_mut() {
+    if let Some(r) = rows {
         r.maybe_flush(true);
     }
     SimSummary { steps, simulated_time: st.time, diverged: st.diverged }

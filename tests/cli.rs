@@ -180,3 +180,18 @@ fn conflicting_optimizer_settings_blame_the_flag_or_the_file() {
     assert!(!ok && err.contains("s.yaml") && err.contains("optimizer.mu") && !err.contains("--mu"), "{err}");
     assert!(!dir.join("a").exists() && !dir.join("b").exists(), "nothing written for refused settings");
 }
+
+#[test]
+fn a_diverged_simulation_keeps_the_rows_it_computed() {
+    // a 20 ms step with full excitation diverges within a few steps (docs/engine.md step study)
+    let dir = std::env::temp_dir().join(format!("gaitsim-diverge-{}", std::process::id()));
+    let out = dir.join("run.csv");
+    let (ok, err) = gaitsim(&["simulate", "--duration", "2", "--step", "0.02", "--output-interval", "0.02", "--excitation", "1",
+        "--out", out.to_str().unwrap()]);
+    assert!(ok && err.contains("DIVERGED"), "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows = text.lines().count() - 1;
+    let steps: usize = err.split(" in ").nth(1).and_then(|s| s.split(' ').next()).and_then(|n| n.parse().ok()).unwrap();
+    assert!(rows >= 2 && rows >= steps, "{rows} rows for {steps} steps");
+    let _ = std::fs::remove_dir_all(&dir);
+}
