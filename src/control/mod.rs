@@ -492,13 +492,20 @@ impl ControllerState {
         let latest = self.samples - 1;
         let oldest = self.samples.saturating_sub(self.capacity as u64);
         let x = latest as f64 - back.max(0.0);
-        let at = |j: u64| self.history[channel * self.capacity + (j % self.capacity as u64) as usize];
+        let cap = self.capacity as u64;
+        let row = &self.history[channel * self.capacity..(channel + 1) * self.capacity];
         if x <= oldest as f64 {
-            return at(oldest);
+            return row[(oldest % cap) as usize];
         }
-        let j0 = x.floor() as u64;
+        // x > oldest >= 0 here, so truncation is floor (and needs no libm call)
+        let j0 = x as u64;
         let w = x - j0 as f64;
-        if j0 >= latest { at(latest) } else { at(j0) * (1.0 - w) + at(j0 + 1) * w }
+        if j0 >= latest {
+            return row[(latest % cap) as usize];
+        }
+        let i0 = (j0 % cap) as usize;
+        let i1 = if i0 + 1 == self.capacity { 0 } else { i0 + 1 };
+        row[i0] * (1.0 - w) + row[i1] * w
     }
 }
 
