@@ -21,7 +21,8 @@ pub struct SweepFile {
     pub out: Spanned<String>,
     /// Protocol settings for every case (override the scenarios' `optimizer:` blocks).
     pub optimize: Option<scenario::OptimizerBlock>,
-    /// Cases optimized at the same time (each gets threads / parallel worker threads).
+    /// Cases optimized at the same time; a case gets threads / (cases running or ready)
+    /// worker threads, all of them while it runs alone.
     pub parallel: Option<Spanned<usize>>,
     pub cases: Vec<CaseSpec>,
 }
@@ -189,10 +190,9 @@ pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync
         }
     }
     let queue = Queue { state: std::sync::Mutex::new((state, None)), changed: std::sync::Condvar::new() };
-    let per = (threads / sw.parallel).max(1);
     std::thread::scope(|s| {
         for _ in 0..sw.parallel {
-            s.spawn(|| queue.work(sw, per, quiet, say));
+            s.spawn(|| queue.work(sw, threads, quiet, say));
         }
     });
     let (state, error) = queue.state.into_inner().map_err(|_| "a sweep worker panicked")?;
@@ -221,6 +221,8 @@ struct Queue {
 }
 
 impl Queue {
+    /// `threads` is the sweep's total: a case gets its share among the cases that can run
+    /// now (all of them while it runs alone), since results do not depend on threads.
     fn work(&self, sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) {
         let Ok(mut g) = self.state.lock() else { return };
         loop {
@@ -232,8 +234,11 @@ impl Queue {
             match ready {
                 Some(k) => {
                     g.0[k] = CaseState::Running;
+                    let runnable = (0..sw.cases.len()).filter(|&i| g.0[i] == CaseState::Running || (g.0[i] == CaseState::Todo
+                        && sw.cases[i].seed_from.is_none_or(|d| g.0[d] == CaseState::Done))).count();
+                    let share = (threads / runnable.clamp(1, sw.parallel)).max(1);
                     drop(g);
-                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(sw, k, threads, quiet, say)))
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(sw, k, share, quiet, say)))
                         .unwrap_or_else(|_| Err("case panicked".into()));
                     let Ok(mut g2) = self.state.lock() else { return };
                     match r {
