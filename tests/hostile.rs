@@ -759,12 +759,21 @@ fn hostile_inputs_are_refused_with_a_location() {
     let solo: Vec<usize> = (0..cases.len()).filter(|&i| cases[i].solo).collect();
     run_all(&solo, 1);
     let results: Vec<(Outcome, Verdict)> = results.into_inner().unwrap().into_iter().map(|r| r.unwrap()).collect();
+    let (table, failed) = report(&cases, &results, t0.elapsed().as_secs_f64(), &logs);
+    println!("{table}");
+    if failed == 0 {
+        let _ = fs::remove_dir_all(&root);
+    }
+    assert!(failed == 0, "{failed} of {} hostile inputs were not refused cleanly with a location (table above)", cases.len());
+}
 
-    // the table: every case, failures marked
+/// The table of every case (failures marked, with what is wrong) and a summary line; and
+/// the number of failed cases.
+fn report(cases: &[Case], results: &[(Outcome, Verdict)], secs: f64, logs: &Path) -> (String, usize) {
     let w = cases.iter().map(|c| c.name.len()).max().unwrap_or(4);
     let mut table = format!("\n{:<6} {:<5} {:<w$} {:>7} {:>6}  {}\n", "status", "class", "case", "exit", "secs", "first stderr line / what is wrong");
     let mut failed = 0;
-    for (c, (o, v)) in cases.iter().zip(&results) {
+    for (c, (o, v)) in cases.iter().zip(results) {
         let exit = match o.exit {
             Exit::Code(k) => k.to_string(),
             Exit::Signal(s) => format!("sig{s}"),
@@ -784,10 +793,6 @@ fn hostile_inputs_are_refused_with_a_location() {
     table += &format!(
         "\nsummary: {} classes tried ({:?}), {} cases, {} failed, {} panics, {} aborts, {} hangs, {} errors without location; {:.1} s (logs in {})\n",
         classes.len(), classes, cases.len(), failed, count(|v| v.panic), count(|v| v.abort), count(|v| v.hang), count(|v| v.no_location),
-        t0.elapsed().as_secs_f64(), logs.display());
-    println!("{table}");
-    if failed == 0 {
-        let _ = fs::remove_dir_all(&root);
-    }
-    assert!(failed == 0, "{failed} of {} hostile inputs were not refused cleanly with a location (table above)", cases.len());
+        secs, logs.display());
+    (table, failed)
 }

@@ -30,7 +30,7 @@ pub fn run(a: Args) -> CmdResult {
     let summ = out.join("summary.yaml");
     check_overwrite(&traj, force)?;
     check_overwrite(&summ, force)?;
-    let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref())?;
+    let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref(), None)?;
     match s.fall_time {
         Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
         None => outln!("walked the full {:.3} s", s.duration),

@@ -182,10 +182,7 @@ pub fn read_text(path: &Path) -> Result<String, ReadError> {
         return Err(ReadError::IsDirectory);
     }
     let mut bytes = Vec::new();
-    f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes).map_err(|e| match e.raw_os_error() {
-        Some(21) => ReadError::IsDirectory, // EISDIR
-        _ => ReadError::Other(e),
-    })?;
+    f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes).map_err(ReadError::Other)?;
     if bytes.len() as u64 > MAX_INPUT_BYTES {
         return Err(ReadError::TooLarge);
     }

@@ -98,9 +98,9 @@ pub struct SettingsError {
 
 /// A refusal of a setting from the scenario's `optimizer:` block, at the key's line.
 pub fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
-    let (file, line) = sc.optimizer.blame(e.key);
-    let file = if file == "-" { sc.file.display().to_string() } else { file };
-    InputError::new(&file, line, format!("optimizer.{}", e.key), e.message.clone())
+    let scenario_file = sc.file.display().to_string();
+    let (file, line) = sc.optimizer.blame(e.key).unwrap_or((&scenario_file, None));
+    InputError::new(file, line, format!("optimizer.{}", e.key), e.message.clone())
 }
 
 /// Result of one candidate rollout as the optimizer sees it.

@@ -18,7 +18,9 @@ use std::time::Instant;
 
 /// One recorded rollout into `dir`: trajectory.csv (a row every `output_interval` s,
 /// rounded to whole steps) and summary.yaml. Returns the summary and the wall time.
-pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interval: f64, par: Option<&str>) -> std::io::Result<(RolloutSummary, f64)> {
+/// `digest` (of the inputs, for a cached evaluation) is recorded in the summary.
+pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interval: f64, par: Option<&str>,
+    digest: Option<String>) -> std::io::Result<(RolloutSummary, f64)> {
     let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
     let mut table = rollout::header(&sc.model);
     table.push('\n');
@@ -26,7 +28,8 @@ pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_int
     let s = rollout::rollout(sc, x, Some((&mut table, every)));
     let wall = t0.elapsed().as_secs_f64();
     write_atomic(&dir.join("trajectory.csv"), table.as_bytes())?;
-    write_atomic(&dir.join("summary.yaml"), Summary::new(sc, &s, par).to_yaml().as_bytes())?;
+    let summary = Summary { inputs_digest: digest, ..Summary::new(sc, &s, par) };
+    write_atomic(&dir.join("summary.yaml"), summary.to_yaml().as_bytes())?;
     Ok((s, wall))
 }
 
@@ -94,10 +97,7 @@ pub fn resolve_result(dir: &str, cache: &std::path::Path, say: &dyn Fn(String)) 
         } else {
             let x = values_from_par("best.par", &entries, &sc.params)?.0;
             let p = std::path::absolute(&par).unwrap_or(par.clone());
-            evaluate_into(&sc, &x, cache, EVALUATION_INTERVAL, Some(&p.display().to_string()))?;
-            let mut s = Summary::read(&cache.join("summary.yaml"))?;
-            s.inputs_digest = Some(digest);
-            write_atomic(&cache.join("summary.yaml"), s.to_yaml().as_bytes())?;
+            evaluate_into(&sc, &x, cache, EVALUATION_INTERVAL, Some(&p.display().to_string()), Some(digest))?;
             say(format!("evaluated {} into {}", par.display(), cache.display()));
         }
         (cache.to_path_buf(), sc)

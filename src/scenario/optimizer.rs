@@ -70,12 +70,11 @@ pub struct OptimizerSpec {
 }
 
 impl OptimizerSpec {
-    /// The file and line that set `key`, for a refusal that depends on other settings.
-    pub fn blame(&self, key: &str) -> (String, Option<u64>) {
-        match &self.origin {
-            Some((f, lines)) => (f.clone(), lines.iter().find(|(k, _)| *k == key).map(|(_, l)| *l)),
-            None => ("-".to_string(), None),
-        }
+    /// The file and line that set `key`, for a refusal that depends on other settings
+    /// (None: the block was not read from a file).
+    pub fn blame(&self, key: &str) -> Option<(&str, Option<u64>)> {
+        let (f, lines) = self.origin.as_ref()?;
+        Some((f.as_str(), lines.iter().find(|(k, _)| *k == key).map(|(_, l)| *l)))
     }
 }
 
