@@ -36,10 +36,8 @@ pub fn tendon_force_norm(kind: MuscleModel, p: &MuscleParams, strain: f64) -> (f
     match kind {
         MuscleModel::Thelen2003 => {
             // Thelen 2003 with OpenSim's exact toe constants (F_toe = 0.33, k_toe = 3).
-            let e0 = p.tendon_strain_at_max_force;
             let e3 = std::f64::consts::E * std::f64::consts::E * std::f64::consts::E;
-            let e_toe = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
-            let k_lin = 0.67 / (e0 - e_toe);
+            let (e_toe, k_lin) = (p.tendon_toe_strain, p.tendon_linear_slope);
             let f_toe = 0.33;
             if strain > e_toe {
                 (k_lin * (strain - e_toe) + f_toe, k_lin)
@@ -120,7 +118,8 @@ pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f6
         if f <= afl {
             (afl + f / af, 1.0 / af)
         } else {
-            ((2.0 + 2.0 / af) * (afl * flen - f) / (flen - 1.0), -(2.0 + 2.0 / af) / (flen - 1.0))
+            let c = p.force_velocity_lengthening_scale; // 2 + 2 / af
+            (c * (afl * flen - f) / (flen - 1.0), -c / (flen - 1.0))
         }
     };
     if fm > 0.0 && fm < asy_e {

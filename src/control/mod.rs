@@ -269,20 +269,45 @@ impl GaitController {
     /// Resolve every number for one parameter vector.
     pub fn params(&self, x: &[f64]) -> ControllerParams {
         let r = |p: &ParamRef| p.get(x);
+        let laws: Vec<Law<f64>> = self.laws.iter().map(|l| Law {
+            leg: l.leg, mask: l.mask, target: l.target, delay: r(&l.delay).max(0.0), constant: r(&l.constant),
+            min_output: r(&l.min_output), max_output: r(&l.max_output),
+            terms: l.terms.iter().map(|t| Term { channel: t.channel, gain: r(&t.gain), offset: r(&t.offset),
+                allow_negative: t.allow_negative, kind: t.kind }).collect(),
+        }).collect();
         ControllerParams {
+            active: active_laws(&laws),
             thresholds: self.legs.iter().map(|l| {
                 let t = &l.thresholds;
                 Thresholds { stance_load: r(&t.stance_load), swing_load: r(&t.swing_load), late_stance: r(&t.late_stance),
                     liftoff: r(&t.liftoff), landing: r(&t.landing) }
             }).collect(),
-            laws: self.laws.iter().map(|l| Law {
-                leg: l.leg, mask: l.mask, target: l.target, delay: r(&l.delay).max(0.0), constant: r(&l.constant),
-                min_output: r(&l.min_output), max_output: r(&l.max_output),
-                terms: l.terms.iter().map(|t| Term { channel: t.channel, gain: r(&t.gain), offset: r(&t.offset),
-                    allow_negative: t.allow_negative, kind: t.kind }).collect(),
-            }).collect(),
+            laws,
         }
     }
+}
+
+/// Index of a pair of leg states in `ControllerParams::active` (None, before the first
+/// update, counts as a sixth state).
+fn state_pair(legs: [Option<GaitState>; 2]) -> usize {
+    let code = |s: Option<GaitState>| s.map_or(5, |s| s as usize);
+    code(legs[0]) * 6 + code(legs[1])
+}
+
+/// For every pair of leg states, the laws active in it, in law order (so each muscle's
+/// sum is formed in the same order as by testing every law's mask).
+fn active_laws(laws: &[Law<f64>]) -> Vec<Vec<u32>> {
+    let mut active = vec![Vec::new(); 36];
+    for (pair, list) in active.iter_mut().enumerate() {
+        let states = [pair / 6, pair % 6];
+        for (li, law) in laws.iter().enumerate() {
+            let s = states[law.leg];
+            if s < 5 && law.mask & (1 << s) != 0 {
+                list.push(li as u32);
+            }
+        }
+    }
+    active
 }
 
 /// Names without side of the muscles of one leg, in model order.
@@ -435,6 +460,8 @@ fn coordinate_terms(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, 
 pub struct ControllerParams {
     pub(crate) thresholds: Vec<Thresholds<f64>>,
     pub laws: Vec<Law<f64>>,
+    /// Indices of the laws active in each pair of leg states (`state_pair`).
+    active: Vec<Vec<u32>>,
 }
 
 /// Per-rollout controller memory: sensor histories and leg states.
@@ -489,24 +516,47 @@ impl ControllerState {
     /// Channel value `back` sample intervals before the latest sample (interpolated).
     #[inline]
     fn samples_back(&self, channel: usize, back: f64) -> f64 {
+        self.read(channel, self.lookup(back))
+    }
+
+    /// Where `back` sample intervals before the latest sample lies in the ring buffers:
+    /// the same for every channel, so a law with several terms finds it once.
+    #[inline]
+    fn lookup(&self, back: f64) -> Lookup {
         let latest = self.samples - 1;
         let oldest = self.samples.saturating_sub(self.capacity as u64);
         let x = latest as f64 - back.max(0.0);
         let cap = self.capacity as u64;
-        let row = &self.history[channel * self.capacity..(channel + 1) * self.capacity];
         if x <= oldest as f64 {
-            return row[(oldest % cap) as usize];
+            return Lookup { i0: (oldest % cap) as usize, i1: 0, w: None };
         }
         // x > oldest >= 0 here, so truncation is floor (and needs no libm call)
         let j0 = x as u64;
         let w = x - j0 as f64;
         if j0 >= latest {
-            return row[(latest % cap) as usize];
+            return Lookup { i0: (latest % cap) as usize, i1: 0, w: None };
         }
         let i0 = (j0 % cap) as usize;
         let i1 = if i0 + 1 == self.capacity { 0 } else { i0 + 1 };
-        row[i0] * (1.0 - w) + row[i1] * w
+        Lookup { i0, i1, w: Some(w) }
     }
+
+    #[inline]
+    fn read(&self, channel: usize, at: Lookup) -> f64 {
+        let row = &self.history[channel * self.capacity..(channel + 1) * self.capacity];
+        match at.w {
+            None => row[at.i0],
+            Some(w) => row[at.i0] * (1.0 - w) + row[at.i1] * w,
+        }
+    }
+}
+
+/// A position in the sensor ring buffers: one slot, or two slots interpolated with weight `w`.
+#[derive(Clone, Copy)]
+struct Lookup {
+    i0: usize,
+    i1: usize,
+    w: Option<f64>,
 }
 
 /// One controller update at the current state (forces of `st` already evaluated):
@@ -532,32 +582,35 @@ pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &
 fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
     cs.sum.iter_mut().for_each(|s| *s = 0.0);
-    for law in &p.laws {
-        let Some(state) = cs.leg_state[law.leg] else { continue };
-        if law.mask & (1 << state as u8) == 0 {
-            continue;
-        }
-        let mut u = law.constant;
-        let back = law.delay / cs.sample_dt;
-        for t in &law.terms {
-            let x = cs.samples_back(t.channel, back);
-            u += match t.kind {
-                TermKind::Muscle => {
-                    let d = x - t.offset;
-                    t.gain * if t.allow_negative { d } else { d.max(0.0) }
-                }
-                TermKind::Dof => {
-                    let v = t.gain * (t.offset - x);
-                    if t.allow_negative { v } else { v.max(0.0) }
-                }
-            };
-        }
+    for &li in &p.active[state_pair(cs.leg_state)] {
+        let law = &p.laws[li as usize];
+        let u = if law.terms.is_empty() { law.constant } else { add_terms(cs, law) };
         cs.sum[law.target] += u.clamp(law.min_output, law.max_output);
     }
     for (i, s) in cs.sum.iter().enumerate() {
         // NaN sensors (a diverging rollout) become the minimum, never a NaN excitation.
         st.excitation[i] = if s.is_nan() { c.minimum_excitation } else { s.clamp(c.minimum_excitation, 1.0) };
     }
+}
+
+/// A law's constant plus its feedback terms, read at the law's delay (found once for all terms).
+fn add_terms(cs: &ControllerState, law: &Law<f64>) -> f64 {
+    let at = cs.lookup(law.delay / cs.sample_dt);
+    let mut u = law.constant;
+    for t in &law.terms {
+        let x = cs.read(t.channel, at);
+        u += match t.kind {
+            TermKind::Muscle => {
+                let d = x - t.offset;
+                t.gain * if t.allow_negative { d } else { d.max(0.0) }
+            }
+            TermKind::Dof => {
+                let v = t.gain * (t.offset - x);
+                if t.allow_negative { v } else { v.max(0.0) }
+            }
+        };
+    }
+    u
 }
 
 /// Sample the state machine's inputs (leg load, foot position) and advance it.

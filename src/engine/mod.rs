@@ -198,7 +198,7 @@ pub fn mechanical_energy(model: &Model, st: &mut State) -> (f64, f64) {
 /// World position of a point on a body of the model file (after `kinematics`).
 pub fn body_point(model: &Model, st: &State, body: usize, local: Vector2<f64>) -> Vector2<f64> {
     let b = &model.bodies[body];
-    st.seg[b.segment].point(&(b.origin + rot(b.angle) * local))
+    st.seg[b.segment].point(&(b.origin + b.frame_rot * local))
 }
 
 /// Acceleration of a material point (given in the frame of segment `seg`) from the

@@ -25,13 +25,13 @@ pub fn kinematics(model: &Model, st: &mut State) {
                 kin.jt[*rotation] = 1.0;
                 kin
             }
-            Mobilizer::Revolute { coordinate, offset, frame_angle, translation_x, translation_y, child_offset } => {
+            Mobilizer::Revolute { coordinate, offset, frame_angle, frame_rot, translation_x, translation_y, child_offset } => {
                 let c = *coordinate;
                 let qc = st.q[c];
                 let uc = st.u[c];
                 let (tx, tx1, tx2) = translation_x.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
                 let (ty, ty1, ty2) = translation_y.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
-                let rf = rot(*frame_angle);
+                let rf = *frame_rot;
                 let s0 = offset + rf * Vector2::new(tx, ty);
                 let s1 = rf * Vector2::new(tx1, ty1);
                 let s2 = rf * Vector2::new(tx2, ty2);
@@ -90,7 +90,7 @@ pub(crate) fn path_point(st: &State, p: &PathPoint) -> (Vector2<f64>, Option<(us
                 dx = x.eval(qc).1;
                 dy = y.eval(qc).1;
             }
-            let rf = rot(p.frame_angle);
+            let rf = p.frame_rot;
             let local = p.frame_origin + rf * Vector2::new(vx, vy);
             let dlocal = k.rot * (rf * Vector2::new(dx, dy));
             (k.point(&local), Some((*coordinate, dlocal)))

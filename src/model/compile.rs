@@ -112,6 +112,9 @@ fn defaults_for(model: MuscleModel) -> MuscleParams {
             force_velocity_extrapolation: 0.95,
             fiber_damping: 0.0,
             passive_denominator: 0.0,
+            tendon_toe_strain: 0.0,
+            tendon_linear_slope: 0.0,
+            force_velocity_lengthening_scale: 0.0,
         },
         MuscleModel::M2012Fast => MuscleParams {
             max_contraction_velocity: 10.0,
@@ -127,6 +130,9 @@ fn defaults_for(model: MuscleModel) -> MuscleParams {
             force_velocity_extrapolation: 0.95,
             fiber_damping: 0.1,
             passive_denominator: 0.0,
+            tendon_toe_strain: 0.0,
+            tendon_linear_slope: 0.0,
+            force_velocity_lengthening_scale: 0.0,
         },
     }
 }
@@ -374,7 +380,7 @@ fn place_planar(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
             dependencies: vec![rotation, tx, ty],
         });
         tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: tree.segments.len() - 1,
-            origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: 0.0, com: Vector2::zeros(), parent: None });
+            origin: Vector2::zeros(), angle: 0.0, frame_rot: rot(0.0), mass: 0.0, z: 0.0, com: Vector2::zeros(), parent: None });
     Ok(())
 }
 
@@ -398,13 +404,13 @@ fn place_revolute(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
         tree.segments.push(Segment {
             name: j.child.value.clone(), parent: pseg,
             mobilizer: Mobilizer::Revolute {
-                coordinate: ci, offset: origin + rot(angle) * po, frame_angle: angle,
+                coordinate: ci, offset: origin + rot(angle) * po, frame_angle: angle, frame_rot: rot(angle),
                 translation_x: tx, translation_y: ty, child_offset: co,
             },
             mass: 0.0, com: Vector2::zeros(), inertia: 0.0, dependencies: deps,
         });
         tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: tree.segments.len() - 1,
-            origin: Vector2::zeros(), angle: 0.0, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
+            origin: Vector2::zeros(), angle: 0.0, frame_rot: rot(0.0), mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
     Ok(())
 }
 
@@ -420,7 +426,7 @@ fn place_weld(tree: &mut Tree, jp: &JointPlacement) -> R<()> {
         // child frame = parent frame * (offset, angle) * (-child_offset)
         let a = f.angle + j.angle;
         let origin = f.origin + rot(f.angle) * po - rot(a) * co;
-        tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
+        tree.frames[child_i] = Some(BodyFrame { name: j.child.value.clone(), segment: f.segment, origin, angle: a, frame_rot: rot(a), mass: 0.0, z: child_z, com: Vector2::zeros(), parent: parent_body });
     Ok(())
 }
 
@@ -531,11 +537,11 @@ fn compile_muscles(mf: &ModelFile, muscle_model: MuscleModel, refs: &Refs) -> R<
                 Some(v) => vec23(file, line(&p.body), &format!("muscles[{mname}].path.pos"), v)?,
                 None => (Vector2::zeros(), p.z.unwrap_or(0.0)),
             };
-            path.push(PathPoint { segment: f.segment, frame_origin: f.origin, frame_angle: f.angle,
+            path.push(PathPoint { segment: f.segment, frame_origin: f.origin, frame_rot: rot(f.angle),
                 pos: f.origin + rot(f.angle) * local, z: f.z + pz, kind });
         }
         let crossed = crossed_coordinates(&path, segments);
-        params.passive_denominator = params.passive_shape.exp() - 1.0;
+        params.cache_derived();
         muscles.push(Muscle { name: mname.clone(), max_isometric_force: fmax, optimal_fiber_length: lopt,
             tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: penn.sin(), params, path, crossed });
     }

@@ -68,6 +68,8 @@ pub enum Mobilizer {
         coordinate: usize,
         offset: Vector2<f64>,
         frame_angle: f64,
+        /// `rot(frame_angle)`, computed once (the angle is constant).
+        frame_rot: nalgebra::Matrix2<f64>,
         translation_x: Option<Spline>,
         translation_y: Option<Spline>,
         child_offset: Vector2<f64>,
@@ -96,6 +98,8 @@ pub struct BodyFrame {
     pub segment: usize,
     pub origin: Vector2<f64>,
     pub(crate) angle: f64,
+    /// `rot(angle)`, computed once.
+    pub(crate) frame_rot: nalgebra::Matrix2<f64>,
     pub mass: f64,
     /// Out-of-plane position of the body origin (planar motion keeps it constant).
     pub(crate) z: f64,
@@ -119,7 +123,8 @@ pub struct PathPoint {
     pub segment: usize,
     /// Body frame inside the segment (moving points are given in body coordinates).
     pub(crate) frame_origin: Vector2<f64>,
-    pub(crate) frame_angle: f64,
+    /// Rotation of that body frame in the segment (constant, so computed once).
+    pub(crate) frame_rot: nalgebra::Matrix2<f64>,
     /// Position in the segment frame (fixed and conditional points).
     pub pos: Vector2<f64>,
     /// Out-of-plane coordinate; path segments are measured in 3-D like OpenSim's.
@@ -143,6 +148,24 @@ pub struct MuscleParams {
     pub fiber_damping: f64,
     /// exp(passive_shape) - 1, cached at compile time (Thelen passive curve).
     pub(crate) passive_denominator: f64,
+    /// Thelen tendon: strain where the exponential toe region ends, and the slope of the
+    /// linear region beyond it (OpenSim's Thelen2003Muscle constants), cached.
+    pub(crate) tendon_toe_strain: f64,
+    pub(crate) tendon_linear_slope: f64,
+    /// Thelen force-velocity: 2 + 2 / af, cached.
+    pub(crate) force_velocity_lengthening_scale: f64,
+}
+
+impl MuscleParams {
+    /// Fill the cached constants from the parameters; call after any parameter changes.
+    pub(crate) fn cache_derived(&mut self) {
+        self.passive_denominator = self.passive_shape.exp() - 1.0;
+        let e0 = self.tendon_strain_at_max_force;
+        let e3 = std::f64::consts::E * std::f64::consts::E * std::f64::consts::E;
+        self.tendon_toe_strain = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
+        self.tendon_linear_slope = 0.67 / (e0 - self.tendon_toe_strain);
+        self.force_velocity_lengthening_scale = 2.0 + 2.0 / self.force_velocity_af;
+    }
 }
 
 #[derive(Debug, Clone)]
