@@ -14,8 +14,10 @@ initial_state:
   scone: true        # SCONE's initialisation (docs/scone.md)
 simulation:
   duration: 2
-  step: 0.001          # stands in for SemiExplicitEuler2 at accuracy 1e-3 (docs/scone.md)
-  control_step: 0.001  # published fixed_control_step_size
+  # 2 ms: J within 0.6 % of the converged rollout (step study, docs/engine.md); the control
+  # interval must then be 2 ms too (published fixed_control_step_size 1 ms; effect on J 0.02 %)
+  step: 0.002
+  control_step: 0.002
   fall_height: 0.8
 controller:
   include: ong2019/controller.yaml

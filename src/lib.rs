@@ -9,6 +9,7 @@ pub mod convert;
 pub mod control;
 pub mod engine;
 pub mod error;
+pub mod fastmath;
 pub mod import;
 pub mod io;
 pub mod model;

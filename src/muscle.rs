@@ -187,6 +187,9 @@ pub struct FiberEval {
     /// d(fiber velocity)/d(fiber length) (1/s), analytic, at fixed MTU length and
     /// activation (the force-length term of the active curve is left out).
     pub velocity_slope: f64,
+    /// d(fiber velocity)/d(MTU length) (1/s), analytic, at fixed fiber length and activation:
+    /// how fast the equilibrium moves as the MTU lengthens (the stiff-fiber update uses it).
+    pub velocity_mtu_slope: f64,
 }
 
 /// Compliant tendon: tendon force from the fiber length and the velocity that keeps the
@@ -225,6 +228,7 @@ pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, 
         active_fl: fal,
         force_velocity: fv,
         velocity_slope: vscale * dvn_dfce * dfce_dl,
+        velocity_mtu_slope: vscale * dvn_dfce * dft / (cosp * m.tendon_slack_length),
     }
 }
 
@@ -255,7 +259,7 @@ pub fn eval_rigid(kind: MuscleModel, m: &Muscle, a: f64, mtu_length: f64, mtu_sp
         }
     };
     let f = (a * fal * fv + fpe + damp) * cosp * m.max_isometric_force;
-    (FiberEval { tendon_force: f.max(0.0), fiber_velocity: v, active_fl: fal, force_velocity: fv, velocity_slope: 0.0 }, l)
+    (FiberEval { tendon_force: f.max(0.0), fiber_velocity: v, active_fl: fal, force_velocity: fv, velocity_slope: 0.0, velocity_mtu_slope: 0.0 }, l)
 }
 
 /// Fiber length at which tendon and fiber forces balance with zero fiber velocity

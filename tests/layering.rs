@@ -3,7 +3,7 @@
 //! comments) counts as a use.
 
 const LAYERS: &[&str] = &[
-    "error", "param", "spline", "io", "import", "model", "contact", "muscle", "engine", "simulate", "control",
+    "error", "fastmath", "param", "spline", "io", "import", "model", "contact", "muscle", "engine", "simulate", "control",
     "objective", "scenario", "rollout", "optim", "analysis", "results", "sweep", "convert", "cli",
 ];
 

@@ -127,3 +127,44 @@ fn analytic_fiber_velocity_slope_matches_finite_difference() {
         }
     }
 }
+
+/// Tendon force (N) of `m` at activation `a` over 50 ms while its MTU lengthens at `speed`
+/// m/s from equilibrium, sampled every 1 ms: stepping the fiber with `fiber_change` at
+/// `h`, passing `forcing_speed` as the MTU speed it is told about.
+fn lengthening_forces(kind: MuscleModel, m: &Muscle, a: f64, speed: f64, h: f64, forcing_speed: f64) -> Vec<f64> {
+    let l_mtu0 = m.tendon_slack_length + m.optimal_fiber_length * 0.95;
+    let mut l = equilibrium_fiber_length(kind, m, a, l_mtu0);
+    let n = (0.001 / h).round() as usize;
+    let mut out = Vec::new();
+    for k in 0..50 * n {
+        let l_mtu = l_mtu0 + speed * h * k as f64;
+        let f = eval_compliant(kind, m, a, l, l_mtu);
+        if k % n == 0 {
+            out.push(f.tendon_force);
+        }
+        l += gaitsim::engine::fiber_change(&f, f.velocity_slope, forcing_speed, h);
+    }
+    out
+}
+
+#[test]
+fn stiff_fibers_follow_their_moving_equilibrium() {
+    // A relaxed tibialis anterior (activation 0.01) is stretched at 0.3 m/s, as in swing.
+    // Its fiber is stiff (s dt < -1.5 at 1 ms), so the update is exponential; with the MTU
+    // lengthening included in it, 1 ms steps track the converged force (1 us forward Euler
+    // steps). Told the MTU is still, the same update lags a step behind: 8 N, 13 % of the force.
+    let model = model("ong2019");
+    let m = &model.muscles[model.muscle_index("tib_ant_r").unwrap()];
+    let kind = model.muscle_model;
+    let (a, w) = (0.01, 0.3);
+    let reference = lengthening_forces(kind, m, a, w, 1e-6, w);
+    // from 5 ms on: the onset of the stretch is a kink that any one-step method smooths
+    let error = |f: &[f64]| f.iter().zip(&reference).skip(5).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let with = error(&lengthening_forces(kind, m, a, w, 1e-3, w));
+    let without = error(&lengthening_forces(kind, m, a, w, 1e-3, 0.0));
+    let peak = reference.iter().cloned().fold(0.0, f64::max);
+    println!("peak {peak:.1} N, error with MTU motion {with:.3} N, without {without:.3} N");
+    assert!(peak > 10.0, "the stretch must load the tendon ({peak} N)");
+    assert!(with < 0.01 * peak, "1 ms error {with} N of {peak} N");
+    assert!(with < 0.1 * without, "{with} N with the MTU motion, {without} N without");
+}

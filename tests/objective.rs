@@ -4,7 +4,7 @@
 mod common;
 
 use gaitsim::engine::{forward, point_acceleration, State};
-use gaitsim::objective::{out_of_range, pow_0_6, quarter_turn_sin_versine, recruited_slow_fraction, speed_term, umberger_power};
+use gaitsim::objective::{out_of_range, recruited_slow_fraction, speed_term, umberger_power};
 
 const MASS: f64 = 0.5; // kg
 const VMAX: f64 = 10.0; // l_opt/s
@@ -35,29 +35,6 @@ fn metabolic_power_limits() {
     // on the descending limb the maintenance heat scales with 0.4 + 0.6 f_iso
     let p = umberger_power(MASS, 0.5, 1.0, 1.0, 1.3, 0.0, 0.5, 500.0, 0.0, VMAX);
     assert!((p - am * (0.4 + 0.6 * 0.5) * MASS).abs() < 1e-9);
-}
-
-#[test]
-fn metabolic_shortcuts_match_libm() {
-    // A^0.6 and the recruitment's sin / 1 - cos replace libm calls in the step loop; they must
-    // agree with libm to a few ulp over every value an activation or excitation can take.
-    let mut worst_pow = 0.0f64;
-    for k in 0..=20000 {
-        let x = 10f64.powf(-8.0 + 9.0 * k as f64 / 20000.0); // 1e-8 .. 10
-        worst_pow = worst_pow.max((pow_0_6(x) / x.powf(0.6) - 1.0).abs());
-    }
-    assert!(worst_pow < 1e-15, "pow_0_6 relative error {worst_pow:e}");
-    assert_eq!(pow_0_6(0.0), 0.0);
-    assert_eq!(pow_0_6(1.0), 1.0);
-    assert!((pow_0_6(1e-100) / 1e-60 - 1.0).abs() < 1e-12); // outside the fast range: powf
-    let mut worst_trig = 0.0f64;
-    for k in 0..=10000 {
-        let u = k as f64 / 10000.0;
-        let x = std::f64::consts::FRAC_PI_2 * u;
-        let (s, v) = quarter_turn_sin_versine(u);
-        worst_trig = worst_trig.max((s - x.sin()).abs()).max((v - 2.0 * (0.5 * x).sin().powi(2)).abs());
-    }
-    assert!(worst_trig < 1e-15, "sin / versine error {worst_trig:e}");
 }
 
 #[test]

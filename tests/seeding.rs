@@ -130,9 +130,11 @@ fn seeding_options_round_trip_through_scenario_sweep_and_scone_files() {
     assert_eq!(st.seeding, SeedOptions { mean: InitMean::Best, std: InitStd::Scenario, std_factor: 1.5, std_offset: 0.002 });
     assert_eq!(st.restart_std, RestartStd::Previous);
     // a bad value names the file and line
-    let text = std::fs::read_to_string(&smoke).unwrap() + "  init_std: wide\n";
+    let base = std::fs::read_to_string(&smoke).unwrap();
+    let line = base.lines().count() + 1; // the appended line
+    let text = base + "  init_std: wide\n";
     let err = scenario::load_from(&smoke.display().to_string(), &Overlay { path: &smoke, text }).unwrap_err().to_string();
-    assert!(err.contains("smoke.yaml:31") && err.contains("init_std"), "{err}");
+    assert!(err.contains(&format!("smoke.yaml:{line}")) && err.contains("init_std"), "{err}");
     // a sweep file's optimize block overrides the scenario's
     let dir = std::env::temp_dir().join(format!("gaitsim-seeding-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -43,18 +43,30 @@ pub(crate) fn advance_semi_implicit(model: &Model, st: &mut State, dt: f64) {
         let a = st.activation[mi];
         st.activation[mi] = muscle::step_activation(&m.params, st.excitation[mi], a, dt);
         if !model.rigid_tendon {
-            // Forward Euler while the fiber is soft (most accurate here, see docs/engine.md);
-            // exponential Euler on the linearised ODE l' = v + s (l - l_n) once s dt is large,
-            // which relaxes stiff low-activation Thelen fibers to equilibrium without overshoot.
-            let v = st.fiber[mi].fiber_velocity;
-            let z = dt * st.fiber_slope[mi].min(0.0);
-            let phi1 = if z > -STIFF_FIBER { 1.0 } else { z.exp_m1() / z };
-            let l = st.fiber_length[mi] + dt * v * phi1;
+            let l = st.fiber_length[mi] + fiber_change(&st.fiber[mi], st.fiber_slope[mi], st.mtu_speed[mi], dt);
             st.fiber_length[mi] = l.max(muscle::min_fiber_length(m));
         }
     }
     st.time += dt;
     check_finite(model, st);
+}
+
+/// Fiber length change over a step of `dt`. Forward Euler with the equilibrium velocity while
+/// the fiber is soft (most accurate there, see docs/engine.md). Once s dt is large (stiff
+/// low-activation Thelen fibers), the exact solution of the linearised ODE
+/// l' = v + s (l - l_n) + c w t, with c = dv/d(MTU length) and w the MTU lengthening speed:
+/// dl = v dt phi1(s dt) + c w dt^2 phi2(s dt). Such a fiber follows its moving equilibrium;
+/// leaving out the c w term made it lag one step of MTU motion behind, and the stiff tendon
+/// turned that lag into a force error (16 deg of joint angle within 1 s at 1 ms steps).
+pub fn fiber_change(f: &FiberEval, slope: f64, mtu_speed: f64, dt: f64) -> f64 {
+    let z = dt * slope.min(0.0);
+    if z > -STIFF_FIBER {
+        return dt * f.fiber_velocity;
+    }
+    let e = z.exp_m1();
+    let phi1 = e / z;
+    let phi2 = (e - z) / (z * z);
+    dt * f.fiber_velocity * phi1 + f.velocity_mtu_slope * mtu_speed * dt * dt * phi2
 }
 
 /// |s dt| above which a fiber counts as stiff and gets the exponential update.

@@ -23,7 +23,7 @@ mod position;
 
 pub use acceleration::mass_matrix;
 pub use actuation::equilibrate_fibers;
-pub use integrate::{advance, prepare, step, step_rk4};
+pub use integrate::{advance, fiber_change, prepare, step, step_rk4};
 pub use passive::{ligament_torque, sphere_contact};
 pub use position::{kinematics, muscle_geometry};
 pub(crate) use actuation::muscle_forces;

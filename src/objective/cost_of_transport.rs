@@ -71,59 +71,10 @@ pub fn recruited_slow_fraction(slow: f64, u: f64) -> f64 {
     if u <= 0.0 {
         return 1.0;
     }
-    let (sin, versine) = quarter_turn_sin_versine(u.min(1.0));
+    let (sin, versine) = crate::fastmath::quarter_turn_sin_versine(u.min(1.0));
     let us = slow * sin;
     let uf = (1.0 - slow) * versine;
     us / (us + uf)
-}
-
-/// 1 / n! for n = 0..=21.
-const INV_FACTORIAL: [f64; 22] = {
-    let mut f = [1.0; 22];
-    let mut n = 1;
-    while n < 22 {
-        f[n] = f[n - 1] / n as f64;
-        n += 1;
-    }
-    f
-};
-
-/// sin(x) and 1 - cos(x) at x = pi/2 u for u in [0, 1], by their Taylor series through x^19
-/// and x^20 (remainders below 3e-16 at x = pi/2). The metabolic model evaluates this for
-/// every muscle at every step, where libm's general sincos cost more than the rest of the
-/// muscle's metabolic power; the series also gives 1 - cos without cancellation at small u.
-#[inline]
-pub fn quarter_turn_sin_versine(u: f64) -> (f64, f64) {
-    let x = std::f64::consts::FRAC_PI_2 * u;
-    let x2 = x * x;
-    // Horner in x^2 from the smallest term up.
-    let (mut sin, mut versine) = (0.0, 0.0);
-    for k in (0..10).rev() {
-        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
-        sin = sin * x2 + sign * INV_FACTORIAL[2 * k + 1];
-        versine = versine * x2 + sign * INV_FACTORIAL[2 * k + 2];
-    }
-    (sin * x, versine * x2)
-}
-
-/// x^0.6 for x >= 0: Newton's method on y^5 = x^3 from a bit-level first guess (within 7 %),
-/// four iterations to full precision (a few ulp). libm's general pow was the costliest call
-/// of the metabolic model (Umberger's activation-maintenance heat, A^0.6, every muscle and
-/// step). Values outside [1e-60, 1e60] (never reached by activations) fall back to powf.
-#[inline]
-pub fn pow_0_6(x: f64) -> f64 {
-    if !(x > 1e-60 && x < 1e60) {
-        return if x == 0.0 { 0.0 } else { x.powf(0.6) };
-    }
-    // log2 of a positive double is roughly linear in its bits: bits(x^0.6) ~ 0.6 bits(x) + 0.4 bits(1)
-    let one = 1.0f64.to_bits() as f64;
-    let mut y = f64::from_bits((0.6 * x.to_bits() as f64 + 0.4 * one) as u64);
-    let x3 = x * x * x;
-    for _ in 0..4 {
-        let y2 = y * y;
-        y = 0.8 * y + 0.2 * x3 / (y2 * y2);
-    }
-    y
 }
 
 /// Metabolic power of one muscle (W): Umberger et al. 2003 as in OpenSim's
@@ -140,7 +91,7 @@ pub fn umberger_power(mass: f64, slow: f64, u: f64, a: f64, l: f64, v: f64, f_is
     const S: f64 = 1.5; // aerobic
     let big_a = if u > a { u } else { 0.5 * (u + a) };
     let h_am = 128.0 * (1.0 - slow) + 25.0;
-    let am = S * pow_0_6(big_a) * if l <= 1.0 { h_am } else { 0.4 * h_am + 0.6 * h_am * f_iso };
+    let am = S * crate::fastmath::pow_0_6(big_a) * if l <= 1.0 { h_am } else { 0.4 * h_am + 0.6 * h_am * f_iso };
     let alpha_ft = 153.0 / vmax;
     let alpha_st = 100.0 / (vmax / 2.5);
     let mut sl = if v <= 0.0 {

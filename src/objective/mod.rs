@@ -10,7 +10,7 @@ mod head_acceleration;
 mod ligament_injury;
 mod speed;
 
-pub use cost_of_transport::{pow_0_6, quarter_turn_sin_versine, recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
+pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
 pub use effort::EffortSpec;
 pub use head_acceleration::HeadSpec;
 pub use ligament_injury::InjurySpec;
