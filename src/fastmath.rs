@@ -24,8 +24,9 @@ pub fn pow_0_6(x: f64) -> f64 {
         return if x == 0.0 { 0.0 } else { x.powf(0.6) };
     }
     // log2 of a positive double is roughly linear in its bits: bits(x^0.6) ~ 0.6 bits(x) + 0.4 bits(1)
-    let one = 1.0f64.to_bits() as f64;
-    let mut y = f64::from_bits((0.6 * x.to_bits() as f64 + 0.4 * one) as u64);
+    // (the bits of a positive double fit an i64, whose conversions are single instructions)
+    let one = 1.0f64.to_bits() as i64 as f64;
+    let mut y = f64::from_bits((0.6 * x.to_bits() as i64 as f64 + 0.4 * one) as i64 as u64);
     let x3 = x * x * x;
     for _ in 0..4 {
         let y2 = y * y;

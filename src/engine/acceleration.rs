@@ -42,9 +42,9 @@ pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
 }
 
 /// Mass matrix and gravity/velocity-product terms; adds the latter to `rhs`.
-/// Each segment's Jacobian columns are computed once, and each off-diagonal dot product
-/// once for both (i, j) and (j, i) (products commute exactly; the inertia term is formed
-/// in each entry's own order, since (I a) b and (I b) a may differ in the last bit).
+/// Each segment's Jacobian columns are computed once, and only the lower triangle is summed,
+/// then mirrored: each upper entry would receive the same terms in the same order (the
+/// angular Jacobian entries are 0 or 1, so the inertia products are exact either way).
 pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
     let mut m = MatN::zeros();
     let g = model.gravity;
@@ -61,11 +61,14 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
         for (a, &i) in deps.iter().enumerate() {
             for (b, &j) in deps.iter().enumerate().skip(a) {
                 let translational = s.mass * jc[a].dot(&jc[b]);
-                m[(i, j)] += translational + s.inertia * k.jt[i] * k.jt[j];
-                if i != j {
-                    m[(j, i)] += translational + s.inertia * k.jt[j] * k.jt[i];
-                }
+                let (row, col) = if i > j { (i, j) } else { (j, i) };
+                m[(row, col)] += translational + s.inertia * k.jt[i] * k.jt[j];
             }
+        }
+    }
+    for i in 0..model.ndof() {
+        for j in 0..i {
+            m[(j, i)] = m[(i, j)];
         }
     }
     m
