@@ -7,18 +7,17 @@
 
 use crate::model::{Muscle, MuscleModel, MuscleParams};
 
-/// Largest pennation the fixed-width model allows (OpenSim: acos(0.1)).
-const MAX_PENNATION_SIN: f64 = 0.994_987_437_106_62; // sin(acos(0.1))
-
+/// l_opt sin(pennation at l_opt): the fixed width of the pennation model (cached).
 #[inline]
 pub fn fiber_width(m: &Muscle) -> f64 {
-    m.optimal_fiber_length * m.sin_pennation
+    m.fiber_width
 }
 
-/// Shortest fiber the pennation model admits.
+/// Shortest fiber the pennation model admits (at OpenSim's largest pennation, acos(0.1);
+/// cached in `Muscle::refresh_derived`).
 #[inline]
 pub fn min_fiber_length(m: &Muscle) -> f64 {
-    (fiber_width(m) / MAX_PENNATION_SIN).max(0.01 * m.optimal_fiber_length)
+    m.min_fiber_length
 }
 
 #[inline]
@@ -43,8 +42,9 @@ pub fn tendon_force_norm(kind: MuscleModel, p: &MuscleParams, strain: f64) -> (f
                 (k_lin * (strain - e_toe) + f_toe, k_lin)
             } else {
                 let c = f_toe / (e3 - 1.0);
-                let ex = (3.0 * strain / e_toe).exp();
-                (c * (ex - 1.0), c * 3.0 / e_toe * ex)
+                let k = p.tendon_toe_exponent_scale; // 3 / e_toe
+                let ex = (k * strain).exp();
+                (c * (ex - 1.0), c * k * ex)
             }
         }
         MuscleModel::M2012Fast => {
@@ -62,8 +62,8 @@ pub fn active_force_length(kind: MuscleModel, p: &MuscleParams, l: f64) -> (f64,
     match kind {
         MuscleModel::Thelen2003 => {
             let x = l - 1.0;
-            let f = (-x * x / p.active_shape).exp();
-            (f, -2.0 * x / p.active_shape * f)
+            let f = (-x * x * p.inv_active_shape).exp();
+            (f, -2.0 * x * p.inv_active_shape * f)
         }
         MuscleModel::M2012Fast => {
             if l <= 0.469 || l >= 1.805 {
@@ -84,11 +84,10 @@ pub fn passive_force_length(kind: MuscleModel, p: &MuscleParams, l: f64) -> (f64
     }
     match kind {
         MuscleModel::Thelen2003 => {
-            let k = p.passive_shape;
-            let e0 = p.passive_strain_at_max_force;
-            let den = p.passive_denominator;
-            let ex = (k * (l - 1.0) / e0).exp();
-            ((ex - 1.0) / den, k / e0 * ex / den)
+            let k = p.passive_exponent_scale; // passive_shape / strain at F_max
+            let inv_den = p.inv_passive_denominator;
+            let ex = (k * (l - 1.0)).exp();
+            ((ex - 1.0) * inv_den, k * ex * inv_den)
         }
         MuscleModel::M2012Fast => {
             // Polynomial gives 1.0 near strain 0.6; other strains rescale the abscissa.
@@ -109,27 +108,31 @@ pub fn thelen_velocity(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> f64 {
 /// Velocity and its derivative with respect to `fm`.
 #[inline]
 pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f64, f64) {
-    let af = p.force_velocity_af;
+    let inv_af = p.inv_force_velocity_af;
     let flen = p.force_velocity_flen;
     let afl = (a * fal).max(1e-6);
     let asy_e = p.force_velocity_extrapolation * flen * afl;
     let k = 0.25 + 0.75 * a;
     let b_of = |f: f64| -> (f64, f64) {
         if f <= afl {
-            (afl + f / af, 1.0 / af)
+            (afl + f * inv_af, inv_af)
         } else {
-            let c = p.force_velocity_lengthening_scale; // 2 + 2 / af
-            (c * (afl * flen - f) / (flen - 1.0), -c / (flen - 1.0))
+            let c = p.force_velocity_lengthening_scale * p.inv_force_velocity_flen_minus_one; // (2 + 2/af) / (flen - 1)
+            (c * (afl * flen - f), -c)
         }
     };
+    // v = k (f - afl) / b(f) and its slope, with one division
+    let velocity = |f: f64| -> (f64, f64) {
+        let (b, db) = b_of(f);
+        let inv_b = 1.0 / b;
+        let v = k * (f - afl) * inv_b;
+        (v, (k - v * db) * inv_b)
+    };
     if fm > 0.0 && fm < asy_e {
-        let (b, db) = b_of(fm);
-        (k * (fm - afl) / b, k / b - k * (fm - afl) / (b * b) * db)
+        velocity(fm)
     } else {
         let f0 = if fm <= 0.0 { 0.0 } else { asy_e };
-        let (b, db) = b_of(f0);
-        let v0 = k * (f0 - afl) / b;
-        let slope = k / b - k * (f0 - afl) / (b * b) * db;
+        let (v0, slope) = velocity(f0);
         (v0 + slope * (fm - f0), slope)
     }
 }
@@ -198,17 +201,19 @@ pub struct FiberEval {
 pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, mtu_length: f64) -> FiberEval {
     let p = &m.params;
     let lopt = m.optimal_fiber_length;
+    let (inv_lopt, inv_lslack) = (m.inv_optimal_fiber_length, m.inv_tendon_slack_length);
     let l = fiber_length.max(min_fiber_length(m));
     let cosp = cos_pennation(m, l);
+    let inv_cosp = 1.0 / cosp;
     let tendon_length = mtu_length - l * cosp;
-    let strain = tendon_length / m.tendon_slack_length - 1.0;
+    let strain = tendon_length * inv_lslack - 1.0;
     let (ft, dft) = tendon_force_norm(kind, p, strain);
-    let ln = l / lopt;
+    let ln = l * inv_lopt;
     let (fal, _) = active_force_length(kind, p, ln);
     let (fpe, dfpe) = passive_force_length(kind, p, ln);
-    let fce = ft / cosp - fpe;
+    let fce = ft * inv_cosp - fpe;
     // d(fce)/d(l): d(l cos a)/dl = 1/cos a for the fixed-width pennation model.
-    let dfce_dl = -dft / (cosp * cosp * m.tendon_slack_length) - dfpe / lopt;
+    let dfce_dl = -dft * inv_cosp * inv_cosp * inv_lslack - dfpe * inv_lopt;
     let (vn, dvn_dfce) = match kind {
         MuscleModel::Thelen2003 => thelen_velocity_slope(p, a, fal, fce),
         MuscleModel::M2012Fast => {
@@ -228,7 +233,7 @@ pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, 
         active_fl: fal,
         force_velocity: fv,
         velocity_slope: vscale * dvn_dfce * dfce_dl,
-        velocity_mtu_slope: vscale * dvn_dfce * dft / (cosp * m.tendon_slack_length),
+        velocity_mtu_slope: vscale * dvn_dfce * dft * inv_cosp * inv_lslack,
     }
 }
 

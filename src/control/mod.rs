@@ -66,9 +66,9 @@ impl Channel {
     #[inline]
     fn read(&self, model: &Model, st: &State) -> f64 {
         match *self {
-            Channel::FiberLength(m) => st.fiber_length[m] / model.muscles[m].optimal_fiber_length,
-            Channel::FiberVelocity(m) => st.fiber[m].fiber_velocity / model.muscles[m].optimal_fiber_length,
-            Channel::Force(m) => st.fiber[m].tendon_force / model.muscles[m].max_isometric_force,
+            Channel::FiberLength(m) => st.fiber_length[m] * model.muscles[m].inv_optimal_fiber_length,
+            Channel::FiberVelocity(m) => st.fiber[m].fiber_velocity * model.muscles[m].inv_optimal_fiber_length,
+            Channel::Force(m) => st.fiber[m].tendon_force * model.muscles[m].inv_max_isometric_force,
             Channel::CoordinatePosition(c) => st.q[c],
             Channel::CoordinateVelocity(c) => st.u[c],
             Channel::LegLoad(leg) => st.grf[leg].norm() / (model.total_mass * model.gravity.norm()),

@@ -115,6 +115,12 @@ fn defaults_for(model: MuscleModel) -> MuscleParams {
             tendon_toe_strain: 0.0,
             tendon_linear_slope: 0.0,
             force_velocity_lengthening_scale: 0.0,
+            inv_active_shape: 0.0,
+            inv_force_velocity_af: 0.0,
+            inv_force_velocity_flen_minus_one: 0.0,
+            passive_exponent_scale: 0.0,
+            inv_passive_denominator: 0.0,
+            tendon_toe_exponent_scale: 0.0,
         },
         MuscleModel::M2012Fast => MuscleParams {
             max_contraction_velocity: 10.0,
@@ -133,6 +139,12 @@ fn defaults_for(model: MuscleModel) -> MuscleParams {
             tendon_toe_strain: 0.0,
             tendon_linear_slope: 0.0,
             force_velocity_lengthening_scale: 0.0,
+            inv_active_shape: 0.0,
+            inv_force_velocity_af: 0.0,
+            inv_force_velocity_flen_minus_one: 0.0,
+            passive_exponent_scale: 0.0,
+            inv_passive_denominator: 0.0,
+            tendon_toe_exponent_scale: 0.0,
         },
     }
 }
@@ -541,9 +553,12 @@ fn compile_muscles(mf: &ModelFile, muscle_model: MuscleModel, refs: &Refs) -> R<
                 pos: f.origin + rot(f.angle) * local, z: f.z + pz, kind });
         }
         let crossed = crossed_coordinates(&path, segments);
-        params.cache_derived();
-        muscles.push(Muscle { name: mname.clone(), max_isometric_force: fmax, optimal_fiber_length: lopt,
-            tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: penn.sin(), params, path, crossed });
+        let mut muscle = Muscle { name: mname.clone(), max_isometric_force: fmax, optimal_fiber_length: lopt,
+            tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: 0.0, params, path, crossed,
+            inv_optimal_fiber_length: 0.0, inv_tendon_slack_length: 0.0, inv_max_isometric_force: 0.0,
+            fiber_width: 0.0, min_fiber_length: 0.0 };
+        muscle.refresh_derived();
+        muscles.push(muscle);
     }
 
     Ok(muscles)

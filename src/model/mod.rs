@@ -154,6 +154,16 @@ pub struct MuscleParams {
     pub(crate) tendon_linear_slope: f64,
     /// Thelen force-velocity: 2 + 2 / af, cached.
     pub(crate) force_velocity_lengthening_scale: f64,
+    /// Reciprocals and quotients of the parameters above, cached so that the step loop
+    /// multiplies instead of dividing (a division costs several multiplications).
+    pub(crate) inv_active_shape: f64,
+    pub(crate) inv_force_velocity_af: f64,
+    pub(crate) inv_force_velocity_flen_minus_one: f64,
+    /// passive_shape / passive_strain_at_max_force, and 1 / passive_denominator.
+    pub(crate) passive_exponent_scale: f64,
+    pub(crate) inv_passive_denominator: f64,
+    /// 3 / tendon_toe_strain (OpenSim's k_toe = 3 over the toe strain).
+    pub(crate) tendon_toe_exponent_scale: f64,
 }
 
 impl MuscleParams {
@@ -165,8 +175,17 @@ impl MuscleParams {
         self.tendon_toe_strain = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
         self.tendon_linear_slope = 0.67 / (e0 - self.tendon_toe_strain);
         self.force_velocity_lengthening_scale = 2.0 + 2.0 / self.force_velocity_af;
+        self.inv_active_shape = 1.0 / self.active_shape;
+        self.inv_force_velocity_af = 1.0 / self.force_velocity_af;
+        self.inv_force_velocity_flen_minus_one = 1.0 / (self.force_velocity_flen - 1.0);
+        self.passive_exponent_scale = self.passive_shape / self.passive_strain_at_max_force;
+        self.inv_passive_denominator = 1.0 / self.passive_denominator;
+        self.tendon_toe_exponent_scale = 3.0 / self.tendon_toe_strain;
     }
 }
+
+/// Largest pennation the fixed-width model allows (OpenSim: acos(0.1)).
+pub(crate) const MAX_PENNATION_SIN: f64 = 0.994_987_437_106_62; // sin(acos(0.1))
 
 #[derive(Debug, Clone)]
 pub struct Muscle {
@@ -181,6 +200,28 @@ pub struct Muscle {
     pub path: Vec<PathPoint>,
     /// Coordinates whose motion changes this muscle's length.
     pub crossed: Vec<usize>,
+    /// Cached by `refresh_derived` from the fields above: reciprocals for the step loop, the
+    /// fiber width (l_opt sin(pennation)) and the shortest fiber the pennation model admits.
+    pub(crate) inv_optimal_fiber_length: f64,
+    pub(crate) inv_tendon_slack_length: f64,
+    pub(crate) inv_max_isometric_force: f64,
+    pub(crate) fiber_width: f64,
+    pub(crate) min_fiber_length: f64,
+}
+
+impl Muscle {
+    /// Recompute every cached value; call after changing any of the muscle's parameters
+    /// (compilation does, and so do deficits).
+    pub(crate) fn refresh_derived(&mut self) {
+        self.sin_pennation = self.pennation_angle.sin();
+        self.params.cache_derived();
+        let lopt = self.optimal_fiber_length;
+        self.inv_optimal_fiber_length = 1.0 / lopt;
+        self.inv_tendon_slack_length = 1.0 / self.tendon_slack_length;
+        self.inv_max_isometric_force = 1.0 / self.max_isometric_force;
+        self.fiber_width = lopt * self.sin_pennation;
+        self.min_fiber_length = (self.fiber_width / MAX_PENNATION_SIN).max(0.01 * lopt);
+    }
 }
 
 #[derive(Debug, Clone, Copy)]

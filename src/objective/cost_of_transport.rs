@@ -52,15 +52,33 @@ pub(crate) fn metabolic_power(model: &Model, obj: &Objective, st: &State) -> f64
     let mut power = obj.basal_rate * model.total_mass;
     for (i, m) in model.muscles.iter().enumerate() {
         let f = &st.fiber[i];
-        let lopt = m.optimal_fiber_length;
+        let inv_lopt = m.inv_optimal_fiber_length;
         let a = st.activation[i];
         let f_active = m.max_isometric_force * a * f.active_fl * f.force_velocity;
         let u = st.excitation[i];
         let slow = if obj.bhargava_recruitment { recruited_slow_fraction(obj.slow_twitch[i], u) } else { obj.slow_twitch[i] };
-        power += umberger_power(obj.muscle_mass[i], slow, u, a, st.fiber_length[i] / lopt,
-            f.fiber_velocity / lopt, f.active_fl, f_active, f.fiber_velocity, m.params.max_contraction_velocity);
+        let c = &obj.metabolic_constants[i];
+        power += heat_and_work(c, slow, u, a, st.fiber_length[i] * inv_lopt, f.fiber_velocity * inv_lopt, f.active_fl,
+            f_active, f.fiber_velocity);
     }
     power
+}
+
+/// Per-muscle constants of `umberger_power`, computed once per scenario.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct MetabolicConstants {
+    mass: f64,
+    inv_mass: f64,
+    /// Shortening heat coefficients of slow and fast fibers (W/kg per l_opt/s).
+    alpha_slow: f64,
+    alpha_fast: f64,
+}
+
+impl MetabolicConstants {
+    /// Umberger 2003: alpha_S,FT = 153 / v_max, alpha_S,ST = 100 / (v_max / 2.5).
+    pub(crate) fn new(mass: f64, vmax: f64) -> MetabolicConstants {
+        MetabolicConstants { mass, inv_mass: 1.0 / mass, alpha_slow: 100.0 / (vmax / 2.5), alpha_fast: 153.0 / vmax }
+    }
 }
 
 /// Fraction of the active fibers that are slow-twitch at excitation `u` when slow fibers are
@@ -88,12 +106,18 @@ pub fn recruited_slow_fraction(slow: f64, u: f64) -> f64 {
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub fn umberger_power(mass: f64, slow: f64, u: f64, a: f64, l: f64, v: f64, f_iso: f64, f_active: f64, v_fiber: f64, vmax: f64) -> f64 {
+    heat_and_work(&MetabolicConstants::new(mass, vmax), slow, u, a, l, v, f_iso, f_active, v_fiber)
+}
+
+/// `umberger_power` with its per-muscle constants computed beforehand.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn heat_and_work(c: &MetabolicConstants, slow: f64, u: f64, a: f64, l: f64, v: f64, f_iso: f64, f_active: f64, v_fiber: f64) -> f64 {
     const S: f64 = 1.5; // aerobic
     let big_a = if u > a { u } else { 0.5 * (u + a) };
     let h_am = 128.0 * (1.0 - slow) + 25.0;
     let am = S * crate::fastmath::pow_0_6(big_a) * if l <= 1.0 { h_am } else { 0.4 * h_am + 0.6 * h_am * f_iso };
-    let alpha_ft = 153.0 / vmax;
-    let alpha_st = 100.0 / (vmax / 2.5);
+    let (alpha_ft, alpha_st) = (c.alpha_fast, c.alpha_slow);
     let mut sl = if v <= 0.0 {
         let st = (-alpha_st * v).min(100.0);
         let ft = -alpha_ft * v;
@@ -104,11 +128,11 @@ pub fn umberger_power(mass: f64, slow: f64, u: f64, a: f64, l: f64, v: f64, f_is
     if l > 1.0 {
         sl *= f_iso;
     }
-    let w = -f_active.max(0.0) * v_fiber / mass;
+    let w = -f_active.max(0.0) * v_fiber * c.inv_mass;
     // Uchida 2016 / OpenSim: the total may not be negative; raise the heat to make it zero
     if am + sl + w < 0.0 {
         sl = -am - w;
     }
     let heat = (am + sl).max(1.0);
-    ((heat + w) * mass).max(0.0)
+    ((heat + w) * c.mass).max(0.0)
 }

@@ -53,8 +53,8 @@ pub struct Objective {
     /// g-multiples.
     pub(crate) head_limit: [f64; 2],
     pub(crate) basal_rate: f64,
-    /// Per muscle: mass (kg) and slow-twitch fraction.
-    pub(crate) muscle_mass: Vec<f64>,
+    /// Per muscle: mass (kg) and the metabolic model's constants, and slow-twitch fraction.
+    pub(crate) metabolic_constants: Vec<cost_of_transport::MetabolicConstants>,
     pub(crate) slow_twitch: Vec<f64>,
     pub(crate) bhargava_recruitment: bool,
     pub(crate) speed_scone: bool,
@@ -100,12 +100,13 @@ impl Objective {
             head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(HEAD_LIMIT[0]), "head_acceleration.limit_x")?,
                 nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(HEAD_LIMIT[1]), "head_acceleration.limit_y")?],
             basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(BASAL_RATE), "cost_of_transport.basal_rate")?,
-            muscle_mass: {
+            metabolic_constants: {
                 let tension = cot.as_ref().and_then(|c| c.specific_tension).unwrap_or(SPECIFIC_TENSION);
                 if !(tension > 0.0 && tension.is_finite()) {
                     return Err(bad("cost_of_transport.specific_tension", "must be positive"));
                 }
-                model.muscles.iter().map(|m| m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length).collect()
+                model.muscles.iter().map(|m| cost_of_transport::MetabolicConstants::new(m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length,
+                    m.params.max_contraction_velocity)).collect()
             },
             slow_twitch,
             bhargava_recruitment: cot.as_ref().and_then(|c| c.bhargava_recruitment).unwrap_or(true),

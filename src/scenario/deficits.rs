@@ -59,6 +59,7 @@ pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -
             if let Some(f) = &d.max_isometric_force { m.max_isometric_force *= f.value; }
             if let Some(f) = &d.optimal_fiber_length { m.optimal_fiber_length *= f.value; }
             if let Some(f) = &d.tendon_slack_length { m.tendon_slack_length *= f.value; }
+            m.refresh_derived();
         }
     }
     Ok(())
