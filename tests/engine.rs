@@ -203,3 +203,31 @@ fn standing_model_carries_its_weight_on_the_feet() {
         assert!((f - s.stiffness * d.powf(1.5)).abs() < 1e-3 * weight, "sphere {}: {f} vs law", s.name);
     }
 }
+
+#[test]
+fn mass_matrix_gives_the_kinetic_energy_of_the_segments() {
+    // 1/2 u^T M u (composite-rigid-body mass matrix) against the sum over segments of
+    // 1/2 m |v_com|^2 + 1/2 I w^2 from their own kinematics, at scattered poses and speeds of
+    // the published model (its knees translate along splines)
+    let m = common::model("ong2019");
+    let mut st = State::new(&m);
+    let mut seed = 12345u64;
+    let mut uniform = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    for _ in 0..20 {
+        for i in 0..m.ndof() {
+            st.q[i] = m.coordinates[i].default + 0.6 * uniform();
+            st.u[i] = 3.0 * uniform();
+        }
+        let (kinetic, _) = mechanical_energy(&m, &mut st);
+        let mut direct = 0.0;
+        for (si, s) in m.segments.iter().enumerate() {
+            let k = &st.seg[si];
+            let v = k.point_velocity(&k.point(&s.com));
+            direct += 0.5 * s.mass * v.norm_squared() + 0.5 * s.inertia * k.omega * k.omega;
+        }
+        assert!((kinetic - direct).abs() < 1e-10 * direct.max(1.0), "{kinetic} J from M, {direct} J from the segments");
+    }
+}

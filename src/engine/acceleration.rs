@@ -3,72 +3,122 @@
 
 use super::*;
 
-/// In-place Cholesky solve of the leading n x n block of `a` (symmetric positive definite).
-/// Returns false if the matrix is not positive definite.
-pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
-    for j in 0..n {
-        let mut d = a[(j, j)];
-        for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
-        }
+/// Solve a x = b in place (x into `b`) for a symmetric positive definite `a` whose (i, j)
+/// entry is zero unless i or j is an ancestor of the other in the coordinate tree, as for the
+/// mass matrix and the implicit contact terms: the L^T L factorisation of Featherstone (Rigid
+/// Body Dynamics Algorithms, 2008, sec. 6.5), which creates no entries outside that pattern,
+/// so each leg is factored without touching the other. L overwrites a's entries (descendant
+/// row, ancestor column). Returns false if `a` is not positive definite.
+pub(crate) fn tree_solve(tree: &CoordinateTree, a: &mut MatN, b: &mut VecN) -> bool {
+    let parent = &tree.parent;
+    let mut inv_diag = [0.0; MAX_DOF];
+    for &k in tree.order.iter().rev() {
+        let d = a[(k, k)];
         if !(d > 0.0) {
             return false;
         }
         let d = d.sqrt();
-        a[(j, j)] = d;
-        for i in (j + 1)..n {
-            let mut s = a[(i, j)];
-            for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+        a[(k, k)] = d;
+        inv_diag[k] = 1.0 / d;
+        let mut i = parent[k];
+        while let Some(ii) = i {
+            a[(k, ii)] *= inv_diag[k];
+            i = parent[ii];
+        }
+        // subtract row k's outer product from the ancestors' block
+        let mut i = parent[k];
+        while let Some(ii) = i {
+            let lki = a[(k, ii)];
+            let mut j = Some(ii);
+            while let Some(jj) = j {
+                a[(ii, jj)] -= lki * a[(k, jj)];
+                j = parent[jj];
             }
-            a[(i, j)] = s / d;
+            i = parent[ii];
         }
     }
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[(i, k)] * b[k];
+    // L^T z = b, leaves first; then L x = z, root first
+    for &i in tree.order.iter().rev() {
+        b[i] *= inv_diag[i];
+        let mut j = parent[i];
+        while let Some(jj) = j {
+            b[jj] -= a[(i, jj)] * b[i];
+            j = parent[jj];
         }
-        b[i] = s / a[(i, i)];
     }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in (i + 1)..n {
-            s -= a[(k, i)] * b[k];
+    for &i in tree.order.iter() {
+        let mut j = parent[i];
+        while let Some(jj) = j {
+            b[i] -= a[(i, jj)] * b[jj];
+            j = parent[jj];
         }
-        b[i] = s / a[(i, i)];
+        b[i] *= inv_diag[i];
     }
     true
 }
 
-/// Mass matrix and gravity/velocity-product terms; adds the latter to `rhs`.
-/// Each segment's Jacobian columns are computed once, and only the lower triangle is summed,
-/// then mirrored: each upper entry would receive the same terms in the same order (the
-/// angular Jacobian entries are 0 or 1, so the inertia products are exact either way).
+/// A subtree's mass, first and second moments about the world origin (m, h = m c,
+/// J = I + m |c|^2), and the gravity-minus-bias force on it with its moment about the origin.
+#[derive(Clone, Copy, Default)]
+struct Composite {
+    mass: f64,
+    first: Vector2<f64>,
+    second: f64,
+    force: Vector2<f64>,
+    moment: f64,
+}
+
+impl std::ops::AddAssign for Composite {
+    fn add_assign(&mut self, o: Composite) {
+        self.mass += o.mass;
+        self.first += o.first;
+        self.second += o.second;
+        self.force += o.force;
+        self.moment += o.moment;
+    }
+}
+
+/// Mass matrix by the composite-rigid-body algorithm in world coordinates, and the gravity
+/// and velocity-product forces, added to `rhs`. Coordinate j moves its segment's subtree
+/// rigidly with the planar twist (w_j, V_j): a point p moves at V_j + w_j perp(p). So
+/// M_ij = m V_i.V_j + (w_i V_j + w_j V_i).perp(h) + w_i w_j J over the composite of the
+/// deeper coordinate's subtree, and the force on coordinate i is V_i.F + w_i N over its own.
 pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
-    let mut m = MatN::zeros();
     let g = model.gravity;
-    let mut jc = [Vector2::zeros(); MAX_DOF];
+    let mut comp = [Composite::default(); MAX_DOF];
     for (si, s) in model.segments.iter().enumerate() {
         let k = &st.seg[si];
         let r = k.rot * s.com;
-        let bc = k.bias - k.omega * k.omega * r;
-        let deps = &s.dependencies;
-        for (a, &i) in deps.iter().enumerate() {
-            jc[a] = k.offset_jacobian(&r, i);
-            st.rhs[i] += s.mass * jc[a].dot(&(g - bc));
-        }
-        for (a, &i) in deps.iter().enumerate() {
-            for (b, &j) in deps.iter().enumerate().skip(a) {
-                let translational = s.mass * jc[a].dot(&jc[b]);
-                let (row, col) = if i > j { (i, j) } else { (j, i) };
-                m[(row, col)] += translational + s.inertia * k.jt[i] * k.jt[j];
-            }
+        let c = k.origin + r;
+        let force = s.mass * (g - (k.bias - k.omega * k.omega * r));
+        comp[si] = Composite { mass: s.mass, first: s.mass * c, second: s.inertia + s.mass * c.norm_squared(), force, moment: perp(c).dot(&force) };
+    }
+    // children come after their parents
+    for si in (0..model.segments.len()).rev() {
+        if let Some(p) = model.segments[si].parent {
+            let c = comp[si];
+            comp[p] += c;
         }
     }
-    for i in 0..model.ndof() {
-        for j in 0..i {
-            m[(j, i)] = m[(i, j)];
+    let tree = &model.tree;
+    let mut twist = [(0.0, Vector2::zeros()); MAX_DOF];
+    for (j, t) in twist.iter_mut().enumerate().take(model.ndof()) {
+        let k = &st.seg[tree.segment[j]];
+        *t = (k.jt[j], Vector2::new(k.jx[j] + k.jt[j] * k.origin.y, k.jy[j] - k.jt[j] * k.origin.x));
+    }
+    let mut m = MatN::zeros();
+    for j in 0..model.ndof() {
+        let c = &comp[tree.segment[j]];
+        let (wj, vj) = twist[j];
+        st.rhs[j] += vj.dot(&c.force) + wj * c.moment;
+        let ph = perp(c.first);
+        let mut i = Some(j);
+        while let Some(ii) = i {
+            let (wi, vi) = twist[ii];
+            let mij = c.mass * vi.dot(&vj) + (wi * vj + wj * vi).dot(&ph) + wi * wj * c.second;
+            m[(j, ii)] = mij;
+            m[(ii, j)] = mij;
+            i = tree.parent[ii];
         }
     }
     m
@@ -90,7 +140,7 @@ pub(crate) fn solve(model: &Model, st: &mut State, a: &mut MatN) {
         }
     }
     let mut x = st.rhs;
-    if cholesky_solve(a, &mut x, n) {
+    if tree_solve(&model.tree, a, &mut x) {
         st.udot = x;
     } else {
         st.udot = VecN::zeros();

@@ -38,7 +38,7 @@ pub struct SegmentKin {
     pub(crate) jy: VecN,
     pub(crate) jt: VecN,
     pub vel: Vector2<f64>,
-    pub(crate) omega: f64,
+    pub omega: f64,
     /// Origin acceleration when all generalized accelerations are zero.
     pub bias: Vector2<f64>,
 }

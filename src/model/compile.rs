@@ -202,6 +202,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         }
         None => None,
     };
+    let tree = CoordinateTree::new(&segments, coordinates.len());
     Ok(Model {
         name: mf.name.clone(),
         gravity: Vector2::new(mf.gravity.value[0], mf.gravity.value[1]),
@@ -218,6 +219,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         ligaments,
         head_point,
         total_mass,
+        tree,
     })
 }
 

@@ -286,6 +286,45 @@ pub struct Model {
     pub ligaments: Vec<Ligament>,
     pub(crate) head_point: Option<(usize, Vector2<f64>)>,
     pub total_mass: f64,
+    /// The coordinate tree: per coordinate, the segment it moves and the coordinate before it
+    /// on the path from the root; and every coordinate after its parent (root first). The
+    /// mass matrix is zero between coordinates on different branches, which its
+    /// factorisation uses.
+    pub(crate) tree: CoordinateTree,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct CoordinateTree {
+    pub(crate) segment: Vec<usize>,
+    pub(crate) parent: Vec<Option<usize>>,
+    pub(crate) order: Vec<usize>,
+}
+
+impl CoordinateTree {
+    /// From the segments' dependency lists (root first, each ending in the segment's own
+    /// coordinates).
+    pub(crate) fn new(segments: &[Segment], n: usize) -> CoordinateTree {
+        let mut t = CoordinateTree { segment: vec![0; n], parent: vec![None; n], order: Vec::with_capacity(n) };
+        for (si, s) in segments.iter().enumerate() {
+            let own = match &s.mobilizer {
+                Mobilizer::Planar { .. } => 3,
+                Mobilizer::Revolute { .. } => 1,
+            };
+            let deps = &s.dependencies;
+            for k in deps.len() - own..deps.len() {
+                t.segment[deps[k]] = si;
+                t.parent[deps[k]] = if k == 0 { None } else { Some(deps[k - 1]) };
+                t.order.push(deps[k]);
+            }
+        }
+        // a coordinate no joint uses has no parent (its mass-matrix row is zero)
+        for c in 0..n {
+            if !t.order.contains(&c) {
+                t.order.push(c);
+            }
+        }
+        t
+    }
 }
 
 impl Model {
