@@ -10,7 +10,6 @@ use super::*;
 /// so each leg is factored without touching the other. L overwrites a's entries (descendant
 /// row, ancestor column). Returns false if `a` is not positive definite.
 pub(crate) fn tree_solve(tree: &CoordinateTree, a: &mut MatN, b: &mut VecN) -> bool {
-    let parent = &tree.parent;
     let mut inv_diag = [0.0; MAX_DOF];
     for &k in tree.order.iter().rev() {
         let d = a[(k, k)];
@@ -20,37 +19,28 @@ pub(crate) fn tree_solve(tree: &CoordinateTree, a: &mut MatN, b: &mut VecN) -> b
         let d = d.sqrt();
         a[(k, k)] = d;
         inv_diag[k] = 1.0 / d;
-        let mut i = parent[k];
-        while let Some(ii) = i {
-            a[(k, ii)] *= inv_diag[k];
-            i = parent[ii];
+        let anc = &tree.ancestors[k];
+        for &i in anc {
+            a[(k, i)] *= inv_diag[k];
         }
-        // subtract row k's outer product from the ancestors' block
-        let mut i = parent[k];
-        while let Some(ii) = i {
-            let lki = a[(k, ii)];
-            let mut j = Some(ii);
-            while let Some(jj) = j {
-                a[(ii, jj)] -= lki * a[(k, jj)];
-                j = parent[jj];
+        // subtract row k's outer product from the ancestors' block (i and its ancestors)
+        for (n, &i) in anc.iter().enumerate() {
+            let lki = a[(k, i)];
+            for &j in &anc[n..] {
+                a[(i, j)] -= lki * a[(k, j)];
             }
-            i = parent[ii];
         }
     }
     // L^T z = b, leaves first; then L x = z, root first
     for &i in tree.order.iter().rev() {
         b[i] *= inv_diag[i];
-        let mut j = parent[i];
-        while let Some(jj) = j {
-            b[jj] -= a[(i, jj)] * b[i];
-            j = parent[jj];
+        for &j in &tree.ancestors[i] {
+            b[j] -= a[(i, j)] * b[i];
         }
     }
     for &i in tree.order.iter() {
-        let mut j = parent[i];
-        while let Some(jj) = j {
-            b[i] -= a[(i, jj)] * b[jj];
-            j = parent[jj];
+        for &j in &tree.ancestors[i] {
+            b[i] -= a[(i, j)] * b[j];
         }
         b[i] *= inv_diag[i];
     }
@@ -112,13 +102,11 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
         let (wj, vj) = twist[j];
         st.rhs[j] += vj.dot(&c.force) + wj * c.moment;
         let ph = perp(c.first);
-        let mut i = Some(j);
-        while let Some(ii) = i {
-            let (wi, vi) = twist[ii];
+        for &i in std::iter::once(&j).chain(&tree.ancestors[j]) {
+            let (wi, vi) = twist[i];
             let mij = c.mass * vi.dot(&vj) + (wi * vj + wj * vi).dot(&ph) + wi * wj * c.second;
-            m[(j, ii)] = mij;
-            m[(ii, j)] = mij;
-            i = tree.parent[ii];
+            m[(j, i)] = mij;
+            m[(i, j)] = mij;
         }
     }
     m

@@ -129,22 +129,17 @@ pub fn muscle_geometry(model: &Model, st: &mut State) {
             let (pos, moving) = path_point(st, p);
             if let Some((ppi, ppos, pmoving)) = prev {
                 let d = pos - ppos;
-                let dz = p.z - m.path[ppi].z;
+                let a = &m.path[ppi];
+                let dz = p.z - a.z;
                 let len = (d.norm_squared() + dz * dz).sqrt();
                 if len > 1e-12 {
                     // d len / d q = (d_xy / len) . d(d_xy)/dq, since dz is constant.
-                    let e = d / len;
+                    let e = d * (1.0 / len);
                     length += len;
-                    let a = &m.path[ppi];
-                    let ka = &st.seg[a.segment];
-                    let kb = &st.seg[p.segment];
                     // Two points on one segment keep their distance under every coordinate
                     // except through moving points (handled below).
-                    let crossed: &[usize] = if a.segment == p.segment { &[] } else { &m.crossed };
-                    for &j in crossed {
-                        let jb = kb.point_jacobian(&pos, j);
-                        let ja = ka.point_jacobian(&ppos, j);
-                        dl[j] += e.dot(&(jb - ja));
+                    if a.segment != p.segment {
+                        add_relative_jacobian(&st.seg[a.segment], &st.seg[p.segment], &ppos, &pos, &e, &m.crossed, &mut dl);
                     }
                     if let Some((c, v)) = moving {
                         dl[c] += e.dot(&v);
@@ -163,5 +158,18 @@ pub fn muscle_geometry(model: &Model, st: &mut State) {
         st.mtu_length[mi] = length;
         st.mtu_speed[mi] = speed;
         st.dl_dq[mi] = dl;
+    }
+}
+
+/// dl[j] += e . (J_b - J_a)_j over the crossed coordinates, for the path segment from `pa`
+/// on segment `ka` to `pb` on `kb` (world points) with unit direction `e`.
+#[inline]
+fn add_relative_jacobian(ka: &SegmentKin, kb: &SegmentKin, pa: &Vector2<f64>, pb: &Vector2<f64>, e: &Vector2<f64>,
+    crossed: &[usize], dl: &mut VecN) {
+    let (ra, rb) = (pa - ka.origin, pb - kb.origin);
+    for &j in crossed {
+        let dx = (kb.jx[j] - kb.jt[j] * rb.y) - (ka.jx[j] - ka.jt[j] * ra.y);
+        let dy = (kb.jy[j] + kb.jt[j] * rb.x) - (ka.jy[j] + ka.jt[j] * ra.x);
+        dl[j] += e.x * dx + e.y * dy;
     }
 }

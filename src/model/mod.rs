@@ -298,13 +298,15 @@ pub struct CoordinateTree {
     pub(crate) segment: Vec<usize>,
     pub(crate) parent: Vec<Option<usize>>,
     pub(crate) order: Vec<usize>,
+    /// Per coordinate, its ancestors from the parent to the root.
+    pub(crate) ancestors: Vec<Vec<usize>>,
 }
 
 impl CoordinateTree {
     /// From the segments' dependency lists (root first, each ending in the segment's own
     /// coordinates).
     pub(crate) fn new(segments: &[Segment], n: usize) -> CoordinateTree {
-        let mut t = CoordinateTree { segment: vec![0; n], parent: vec![None; n], order: Vec::with_capacity(n) };
+        let mut t = CoordinateTree { segment: vec![0; n], parent: vec![None; n], order: Vec::with_capacity(n), ancestors: vec![Vec::new(); n] };
         for (si, s) in segments.iter().enumerate() {
             let own = match &s.mobilizer {
                 Mobilizer::Planar { .. } => 3,
@@ -321,6 +323,11 @@ impl CoordinateTree {
         for c in 0..n {
             if !t.order.contains(&c) {
                 t.order.push(c);
+            }
+            let mut p = t.parent[c];
+            while let Some(a) = p {
+                t.ancestors[c].push(a);
+                p = t.parent[a];
             }
         }
         t
