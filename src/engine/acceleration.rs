@@ -3,46 +3,44 @@
 
 use super::*;
 
-/// Solve a x = b in place (x into `b`) for a symmetric positive definite `a` whose (i, j)
-/// entry is zero unless i or j is an ancestor of the other in the coordinate tree, as for the
-/// mass matrix and the implicit contact terms: the L^T L factorisation of Featherstone (Rigid
-/// Body Dynamics Algorithms, 2008, sec. 6.5), which creates no entries outside that pattern,
-/// so each leg is factored without touching the other. L overwrites a's entries (descendant
-/// row, ancestor column). Returns false if `a` is not positive definite.
-pub(crate) fn tree_solve(tree: &CoordinateTree, a: &mut MatN, b: &mut VecN) -> bool {
+/// In-place Cholesky solve of the leading n x n block of `a` (symmetric positive definite).
+/// Returns false if the matrix is not positive definite. (Featherstone's tree-sparse L^T L
+/// factorisation, which skips the zero blocks between the legs, was measured slower at 9
+/// coordinates: its index lists cost more than the multiplications they save.)
+pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
     let mut inv_diag = [0.0; MAX_DOF];
-    for &k in tree.order.iter().rev() {
-        let d = a[(k, k)];
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= a[(j, k)] * a[(j, k)];
+        }
         if !(d > 0.0) {
             return false;
         }
         let d = d.sqrt();
-        a[(k, k)] = d;
-        inv_diag[k] = 1.0 / d;
-        let anc = &tree.ancestors[k];
-        for &i in anc {
-            a[(k, i)] *= inv_diag[k];
-        }
-        // subtract row k's outer product from the ancestors' block (i and its ancestors)
-        for (n, &i) in anc.iter().enumerate() {
-            let lki = a[(k, i)];
-            for &j in &anc[n..] {
-                a[(i, j)] -= lki * a[(k, j)];
+        a[(j, j)] = d;
+        inv_diag[j] = 1.0 / d;
+        for i in (j + 1)..n {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= a[(i, k)] * a[(j, k)];
             }
+            a[(i, j)] = s * inv_diag[j];
         }
     }
-    // L^T z = b, leaves first; then L x = z, root first
-    for &i in tree.order.iter().rev() {
-        b[i] *= inv_diag[i];
-        for &j in &tree.ancestors[i] {
-            b[j] -= a[(i, j)] * b[i];
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[(i, k)] * b[k];
         }
+        b[i] = s * inv_diag[i];
     }
-    for &i in tree.order.iter() {
-        for &j in &tree.ancestors[i] {
-            b[i] -= a[(i, j)] * b[j];
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..n {
+            s -= a[(k, i)] * b[k];
         }
-        b[i] *= inv_diag[i];
+        b[i] = s * inv_diag[i];
     }
     true
 }
@@ -128,7 +126,7 @@ pub(crate) fn solve(model: &Model, st: &mut State, a: &mut MatN) {
         }
     }
     let mut x = st.rhs;
-    if tree_solve(&model.tree, a, &mut x) {
+    if cholesky_solve(a, &mut x, n) {
         st.udot = x;
     } else {
         st.udot = VecN::zeros();

@@ -286,10 +286,9 @@ pub struct Model {
     pub ligaments: Vec<Ligament>,
     pub(crate) head_point: Option<(usize, Vector2<f64>)>,
     pub total_mass: f64,
-    /// The coordinate tree: per coordinate, the segment it moves and the coordinate before it
-    /// on the path from the root; and every coordinate after its parent (root first). The
-    /// mass matrix is zero between coordinates on different branches, which its
-    /// factorisation uses.
+    /// The coordinate tree: per coordinate, the segment it moves, the coordinate before it
+    /// on the path from the root, and all its ancestors. The mass matrix is zero between
+    /// coordinates on different branches.
     pub(crate) tree: CoordinateTree,
 }
 
@@ -297,7 +296,6 @@ pub struct Model {
 pub struct CoordinateTree {
     pub(crate) segment: Vec<usize>,
     pub(crate) parent: Vec<Option<usize>>,
-    pub(crate) order: Vec<usize>,
     /// Per coordinate, its ancestors from the parent to the root.
     pub(crate) ancestors: Vec<Vec<usize>>,
 }
@@ -306,7 +304,7 @@ impl CoordinateTree {
     /// From the segments' dependency lists (root first, each ending in the segment's own
     /// coordinates).
     pub(crate) fn new(segments: &[Segment], n: usize) -> CoordinateTree {
-        let mut t = CoordinateTree { segment: vec![0; n], parent: vec![None; n], order: Vec::with_capacity(n), ancestors: vec![Vec::new(); n] };
+        let mut t = CoordinateTree { segment: vec![0; n], parent: vec![None; n], ancestors: vec![Vec::new(); n] };
         for (si, s) in segments.iter().enumerate() {
             let own = match &s.mobilizer {
                 Mobilizer::Planar { .. } => 3,
@@ -316,14 +314,10 @@ impl CoordinateTree {
             for k in deps.len() - own..deps.len() {
                 t.segment[deps[k]] = si;
                 t.parent[deps[k]] = if k == 0 { None } else { Some(deps[k - 1]) };
-                t.order.push(deps[k]);
             }
         }
-        // a coordinate no joint uses has no parent (its mass-matrix row is zero)
+        // (a coordinate no joint uses keeps no parent; its mass-matrix row is zero)
         for c in 0..n {
-            if !t.order.contains(&c) {
-                t.order.push(c);
-            }
             let mut p = t.parent[c];
             while let Some(a) = p {
                 t.ancestors[c].push(a);
