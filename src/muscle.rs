@@ -36,13 +36,13 @@ pub fn tendon_force_norm(kind: MuscleModel, p: &MuscleParams, strain: f64) -> (f
         MuscleModel::Thelen2003 => {
             // Thelen 2003 with OpenSim's exact toe constants (F_toe = 0.33, k_toe = 3).
             let e3 = std::f64::consts::E * std::f64::consts::E * std::f64::consts::E;
-            let (e_toe, k_lin) = (p.tendon_toe_strain, p.tendon_linear_slope);
+            let (e_toe, k_lin) = (p.derived.tendon_toe_strain, p.derived.tendon_linear_slope);
             let f_toe = 0.33;
             if strain > e_toe {
                 (k_lin * (strain - e_toe) + f_toe, k_lin)
             } else {
                 let c = f_toe / (e3 - 1.0);
-                let k = p.tendon_toe_exponent_scale; // 3 / e_toe
+                let k = p.derived.tendon_toe_exponent_scale; // 3 / e_toe
                 let ex = (k * strain).exp();
                 (c * (ex - 1.0), c * k * ex)
             }
@@ -62,8 +62,8 @@ pub fn active_force_length(kind: MuscleModel, p: &MuscleParams, l: f64) -> (f64,
     match kind {
         MuscleModel::Thelen2003 => {
             let x = l - 1.0;
-            let f = (-x * x * p.inv_active_shape).exp();
-            (f, -2.0 * x * p.inv_active_shape * f)
+            let f = (-x * x * p.derived.inv_active_shape).exp();
+            (f, -2.0 * x * p.derived.inv_active_shape * f)
         }
         MuscleModel::M2012Fast => {
             if l <= 0.469 || l >= 1.805 {
@@ -84,8 +84,8 @@ pub fn passive_force_length(kind: MuscleModel, p: &MuscleParams, l: f64) -> (f64
     }
     match kind {
         MuscleModel::Thelen2003 => {
-            let k = p.passive_exponent_scale; // passive_shape / strain at F_max
-            let inv_den = p.inv_passive_denominator;
+            let k = p.derived.passive_exponent_scale; // passive_shape / strain at F_max
+            let inv_den = p.derived.inv_passive_denominator;
             let ex = (k * (l - 1.0)).exp();
             ((ex - 1.0) * inv_den, k * ex * inv_den)
         }
@@ -108,7 +108,7 @@ pub fn thelen_velocity(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> f64 {
 /// Velocity and its derivative with respect to `fm`.
 #[inline]
 pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f64, f64) {
-    let inv_af = p.inv_force_velocity_af;
+    let inv_af = p.derived.inv_force_velocity_af;
     let flen = p.force_velocity_flen;
     let afl = (a * fal).max(1e-6);
     let asy_e = p.force_velocity_extrapolation * flen * afl;
@@ -117,7 +117,7 @@ pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f6
         if f <= afl {
             (afl + f * inv_af, inv_af)
         } else {
-            let c = p.force_velocity_lengthening_scale * p.inv_force_velocity_flen_minus_one; // (2 + 2/af) / (flen - 1)
+            let c = p.derived.force_velocity_lengthening_scale * p.derived.inv_force_velocity_flen_minus_one; // (2 + 2/af) / (flen - 1)
             (c * (afl * flen - f), -c)
         }
     };

@@ -146,6 +146,14 @@ pub struct MuscleParams {
     pub force_velocity_flen: f64,
     pub force_velocity_extrapolation: f64,
     pub fiber_damping: f64,
+    /// Constants computed from the parameters above (`cache_derived`).
+    pub(crate) derived: DerivedParams,
+}
+
+/// Quotients and reciprocals of a muscle's parameters, cached so that the step loop multiplies
+/// instead of dividing (a division costs several multiplications).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DerivedParams {
     /// exp(passive_shape) - 1, cached at compile time (Thelen passive curve).
     pub(crate) passive_denominator: f64,
     /// Thelen tendon: strain where the exponential toe region ends, and the slope of the
@@ -154,8 +162,6 @@ pub struct MuscleParams {
     pub(crate) tendon_linear_slope: f64,
     /// Thelen force-velocity: 2 + 2 / af, cached.
     pub(crate) force_velocity_lengthening_scale: f64,
-    /// Reciprocals and quotients of the parameters above, cached so that the step loop
-    /// multiplies instead of dividing (a division costs several multiplications).
     pub(crate) inv_active_shape: f64,
     pub(crate) inv_force_velocity_af: f64,
     pub(crate) inv_force_velocity_flen_minus_one: f64,
@@ -169,18 +175,18 @@ pub struct MuscleParams {
 impl MuscleParams {
     /// Fill the cached constants from the parameters; call after any parameter changes.
     pub(crate) fn cache_derived(&mut self) {
-        self.passive_denominator = self.passive_shape.exp() - 1.0;
+        self.derived.passive_denominator = self.passive_shape.exp() - 1.0;
         let e0 = self.tendon_strain_at_max_force;
         let e3 = std::f64::consts::E * std::f64::consts::E * std::f64::consts::E;
-        self.tendon_toe_strain = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
-        self.tendon_linear_slope = 0.67 / (e0 - self.tendon_toe_strain);
-        self.force_velocity_lengthening_scale = 2.0 + 2.0 / self.force_velocity_af;
-        self.inv_active_shape = 1.0 / self.active_shape;
-        self.inv_force_velocity_af = 1.0 / self.force_velocity_af;
-        self.inv_force_velocity_flen_minus_one = 1.0 / (self.force_velocity_flen - 1.0);
-        self.passive_exponent_scale = self.passive_shape / self.passive_strain_at_max_force;
-        self.inv_passive_denominator = 1.0 / self.passive_denominator;
-        self.tendon_toe_exponent_scale = 3.0 / self.tendon_toe_strain;
+        self.derived.tendon_toe_strain = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
+        self.derived.tendon_linear_slope = 0.67 / (e0 - self.derived.tendon_toe_strain);
+        self.derived.force_velocity_lengthening_scale = 2.0 + 2.0 / self.force_velocity_af;
+        self.derived.inv_active_shape = 1.0 / self.active_shape;
+        self.derived.inv_force_velocity_af = 1.0 / self.force_velocity_af;
+        self.derived.inv_force_velocity_flen_minus_one = 1.0 / (self.force_velocity_flen - 1.0);
+        self.derived.passive_exponent_scale = self.passive_shape / self.passive_strain_at_max_force;
+        self.derived.inv_passive_denominator = 1.0 / self.derived.passive_denominator;
+        self.derived.tendon_toe_exponent_scale = 3.0 / self.derived.tendon_toe_strain;
     }
 }
 
