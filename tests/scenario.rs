@@ -160,6 +160,10 @@ fn deficits_scale_the_named_muscles() {
     assert_eq!(m(&sc.model, "gastroc_l").optimal_fiber_length, 0.7 * m(&base, "gastroc_l").optimal_fiber_length);
     assert_eq!(m(&sc.model, "gastroc_r").optimal_fiber_length, m(&base, "gastroc_r").optimal_fiber_length);
     assert_eq!(m(&sc.model, "soleus_r").optimal_fiber_length, m(&base, "soleus_r").optimal_fiber_length);
+    // the muscle's cached values follow the deficit: the shortest fiber scales with l_opt
+    let (short, long) = (m(&sc.model, "gastroc_l"), m(&base, "gastroc_l"));
+    let ratio = gaitsim::muscle::min_fiber_length(&short) / gaitsim::muscle::min_fiber_length(&long);
+    assert!((ratio - 0.7).abs() < 1e-12, "shortest fiber scaled by {ratio}, not 0.7");
 }
 
 #[test]
