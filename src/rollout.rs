@@ -271,6 +271,9 @@ impl<'a> Rollout<'a> {
         }
         self.measures.accumulate(model, &sc.objective, st, sim.step);
         engine::advance(model, st, sim.step);
+        // time as a multiple of the step, not a running sum: 15 000 additions of 2 ms end
+        // 6e-12 s short of 30 s, which the speed term scored as a tiny shortfall
+        st.time = self.k as f64 * sim.step;
         self.out.integration_steps += 1;
         true
     }
