@@ -117,7 +117,7 @@ pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f6
         if f <= afl {
             (afl + f * inv_af, inv_af)
         } else {
-            let c = p.derived.force_velocity_lengthening_scale * p.derived.inv_force_velocity_flen_minus_one; // (2 + 2/af) / (flen - 1)
+            let c = p.derived.force_velocity_lengthening_slope; // (2 + 2/af) / (flen - 1)
             (c * (afl * flen - f), -c)
         }
     };

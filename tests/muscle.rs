@@ -142,7 +142,7 @@ fn lengthening_forces(kind: MuscleModel, m: &Muscle, a: f64, speed: f64, h: f64,
         if k % n == 0 {
             out.push(f.tendon_force);
         }
-        l += gaitsim::engine::fiber_change(&f, f.velocity_slope, forcing_speed, h);
+        l += gaitsim::engine::fiber_change(&f, forcing_speed, h);
     }
     out
 }

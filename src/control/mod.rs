@@ -584,7 +584,7 @@ fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, 
     cs.sum.iter_mut().for_each(|s| *s = 0.0);
     for &li in &p.active[state_pair(cs.leg_state)] {
         let law = &p.laws[li as usize];
-        let u = if law.terms.is_empty() { law.constant } else { add_terms(cs, law) };
+        let u = add_terms(cs, law);
         cs.sum[law.target] += u.clamp(law.min_output, law.max_output);
     }
     for (i, s) in cs.sum.iter().enumerate() {
@@ -595,6 +595,9 @@ fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, 
 
 /// A law's constant plus its feedback terms, read at the law's delay (found once for all terms).
 fn add_terms(cs: &ControllerState, law: &Law<f64>) -> f64 {
+    if law.terms.is_empty() {
+        return law.constant; // feed-forward: no history to look up
+    }
     let at = cs.lookup(law.delay / cs.sample_dt);
     let mut u = law.constant;
     for t in &law.terms {

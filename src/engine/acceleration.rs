@@ -91,8 +91,9 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
     let tree = &model.tree;
     let mut twist = [(0.0, Vector2::zeros()); MAX_DOF];
     for (j, t) in twist.iter_mut().enumerate().take(model.ndof()) {
+        // V_j: the velocity of the subtree's material point at the world origin
         let k = &st.seg[tree.segment[j]];
-        *t = (k.jt[j], Vector2::new(k.jx[j] + k.jt[j] * k.origin.y, k.jy[j] - k.jt[j] * k.origin.x));
+        *t = (k.jt[j], k.offset_jacobian(&-k.origin, j));
     }
     let mut m = MatN::zeros();
     for j in 0..model.ndof() {

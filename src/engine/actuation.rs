@@ -18,9 +18,8 @@ pub fn equilibrate_fibers(model: &Model, st: &mut State) {
     }
 }
 
-/// Stage 3: tendon forces and fiber velocities; `slope` also estimates d(velocity)/d(length)
-/// for the linearly implicit fiber update.
-pub(crate) fn muscle_forces(model: &Model, st: &mut State, slope: bool) {
+/// Stage 3: tendon forces, fiber velocities and their slopes (for the stiff-fiber update).
+pub(crate) fn muscle_forces(model: &Model, st: &mut State) {
     st.muscle_torque = VecN::zeros();
     for (mi, m) in model.muscles.iter().enumerate() {
         let a = st.activation[mi];
@@ -29,12 +28,7 @@ pub(crate) fn muscle_forces(model: &Model, st: &mut State, slope: bool) {
             st.fiber_length[mi] = l;
             f
         } else {
-            let l = st.fiber_length[mi];
-            let f = muscle::eval_compliant(model.muscle_model, m, a, l, st.mtu_length[mi]);
-            if slope {
-                st.fiber_slope[mi] = f.velocity_slope;
-            }
-            f
+            muscle::eval_compliant(model.muscle_model, m, a, st.fiber_length[mi], st.mtu_length[mi])
         };
         st.fiber[mi] = f;
         for &j in &m.crossed {

@@ -30,12 +30,12 @@ pub fn step(model: &Model, st: &mut State, dt: f64) {
 /// implicit Euler, fibers by exponential Euler on their linearisation (stable for stiff
 /// Thelen fibers at low activation). First order; see docs/engine.md for the step-size study.
 pub(crate) fn step_semi_implicit(model: &Model, st: &mut State, dt: f64) {
-    evaluate(model, st, dt, true);
+    evaluate(model, st, dt);
     advance_semi_implicit(model, st, dt);
 }
 
 /// The update half of `step_semi_implicit`, using the evaluation already in `st`
-/// (`evaluate(model, st, dt, true)`), so output can be read from that same evaluation.
+/// (`evaluate(model, st, dt)`), so output can be read from that same evaluation.
 pub(crate) fn advance_semi_implicit(model: &Model, st: &mut State, dt: f64) {
     st.u += st.udot * dt;
     st.q += st.u * dt;
@@ -43,7 +43,7 @@ pub(crate) fn advance_semi_implicit(model: &Model, st: &mut State, dt: f64) {
         let a = st.activation[mi];
         st.activation[mi] = muscle::step_activation(&m.params, st.excitation[mi], a, dt);
         if !model.rigid_tendon {
-            let l = st.fiber_length[mi] + fiber_change(&st.fiber[mi], st.fiber_slope[mi], st.mtu_speed[mi], dt);
+            let l = st.fiber_length[mi] + fiber_change(&st.fiber[mi], st.mtu_speed[mi], dt);
             st.fiber_length[mi] = l.max(muscle::min_fiber_length(m));
         }
     }
@@ -58,8 +58,8 @@ pub(crate) fn advance_semi_implicit(model: &Model, st: &mut State, dt: f64) {
 /// dl = v dt phi1(s dt) + c w dt^2 phi2(s dt). Such a fiber follows its moving equilibrium;
 /// leaving out the c w term made it lag one step of MTU motion behind, and the stiff tendon
 /// turned that lag into a force error (16 deg of joint angle within 1 s at 1 ms steps).
-pub fn fiber_change(f: &FiberEval, slope: f64, mtu_speed: f64, dt: f64) -> f64 {
-    let z = dt * slope.min(0.0);
+pub fn fiber_change(f: &FiberEval, mtu_speed: f64, dt: f64) -> f64 {
+    let z = dt * f.velocity_slope.min(0.0);
     if z > -STIFF_FIBER {
         return dt * f.fiber_velocity;
     }
@@ -93,7 +93,7 @@ pub fn step_rk4(model: &Model, st: &mut State, dt: f64) {
     let weights = [1.0, 2.0, 2.0, 1.0];
     let offsets = [0.5, 0.5, 1.0];
     for stage in 0..4 {
-        evaluate(model, st, 0.0, false);
+        evaluate(model, st, 0.0);
         let w = weights[stage] / 6.0;
         let qdot = st.u;
         let udot = st.udot;
@@ -134,8 +134,8 @@ pub fn step_rk4(model: &Model, st: &mut State, dt: f64) {
 /// readouts; its stages evaluate again). Sensors and output rows read this evaluation.
 pub fn prepare(model: &Model, st: &mut State, dt: f64) {
     match model.integrator {
-        Integrator::SemiImplicitEuler => evaluate(model, st, dt, true),
-        Integrator::Rk4 => evaluate(model, st, 0.0, false),
+        Integrator::SemiImplicitEuler => evaluate(model, st, dt),
+        Integrator::Rk4 => evaluate(model, st, 0.0),
     }
 }
 

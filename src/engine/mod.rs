@@ -86,7 +86,6 @@ pub struct State {
     /// d(mtu length)/dq; the moment arm is its negative.
     pub dl_dq: Vec<VecN>,
     pub fiber: Vec<FiberEval>,
-    fiber_slope: Vec<f64>,
     /// Ground reaction per side: [right, left].
     pub grf: [Vector2<f64>; 2],
     pub sphere_force: Vec<Vector2<f64>>,
@@ -123,7 +122,6 @@ impl State {
             mtu_speed: vec![0.0; nm],
             dl_dq: vec![VecN::zeros(); nm],
             fiber: vec![FiberEval::default(); nm],
-            fiber_slope: vec![0.0; nm],
             grf: [Vector2::zeros(); 2],
             sphere_force: vec![Vector2::zeros(); model.spheres.len()],
             ligament_torque: VecN::zeros(),
@@ -154,11 +152,10 @@ pub(crate) fn perp(v: Vector2<f64>) -> Vector2<f64> {
 /// All stages in order, then the accelerations. `h` > 0 (requested by the semi-implicit
 /// integrator) makes the contact and ligament forces linearly implicit over a step of that
 /// size ((M - h D - h^2 K) u' = f + h K u); h = 0 gives the explicit accelerations.
-/// `fiber_slope` also estimates each fiber's d(velocity)/d(length) for the stiff-fiber update.
-pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64, fiber_slope: bool) {
+pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64) {
     kinematics(model, st);
     muscle_geometry(model, st);
-    muscle_forces(model, st, fiber_slope);
+    muscle_forces(model, st);
     st.rhs = VecN::zeros();
     let mut a = mass_matrix(model, st);
     contact_forces(model, st, &mut a, h);
@@ -170,7 +167,7 @@ pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64, fiber_slope: bool)
 /// Forces and explicit accelerations at the current state, for reading them out (sensors,
 /// output rows, analyses); stepping goes through `integrate`.
 pub fn forward(model: &Model, st: &mut State) {
-    evaluate(model, st, 0.0, false);
+    evaluate(model, st, 0.0);
 }
 
 /// Whole-body centre of mass (after `kinematics`).

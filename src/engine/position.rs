@@ -168,8 +168,6 @@ fn add_relative_jacobian(ka: &SegmentKin, kb: &SegmentKin, pa: &Vector2<f64>, pb
     crossed: &[usize], dl: &mut VecN) {
     let (ra, rb) = (pa - ka.origin, pb - kb.origin);
     for &j in crossed {
-        let dx = (kb.jx[j] - kb.jt[j] * rb.y) - (ka.jx[j] - ka.jt[j] * ra.y);
-        let dy = (kb.jy[j] + kb.jt[j] * rb.x) - (ka.jy[j] + ka.jt[j] * ra.x);
-        dl[j] += e.x * dx + e.y * dy;
+        dl[j] += e.dot(&(kb.offset_jacobian(&rb, j) - ka.offset_jacobian(&ra, j)));
     }
 }

@@ -538,7 +538,7 @@ fn compile_muscles(mf: &ModelFile, muscle_model: MuscleModel, refs: &Refs) -> R<
         }
         let crossed = crossed_coordinates(&path, segments);
         let mut muscle = Muscle { name: mname.clone(), max_isometric_force: fmax, optimal_fiber_length: lopt,
-            tendon_slack_length: lslack, pennation_angle: penn, sin_pennation: 0.0, params, path, crossed,
+            tendon_slack_length: lslack, pennation_angle: penn, params, path, crossed,
             inv_optimal_fiber_length: 0.0, inv_tendon_slack_length: 0.0, inv_max_isometric_force: 0.0,
             fiber_width: 0.0, min_fiber_length: 0.0 };
         muscle.refresh_derived();

@@ -154,18 +154,16 @@ pub struct MuscleParams {
 /// instead of dividing (a division costs several multiplications).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct DerivedParams {
-    /// exp(passive_shape) - 1, cached at compile time (Thelen passive curve).
-    pub(crate) passive_denominator: f64,
     /// Thelen tendon: strain where the exponential toe region ends, and the slope of the
     /// linear region beyond it (OpenSim's Thelen2003Muscle constants), cached.
     pub(crate) tendon_toe_strain: f64,
     pub(crate) tendon_linear_slope: f64,
-    /// Thelen force-velocity: 2 + 2 / af, cached.
-    pub(crate) force_velocity_lengthening_scale: f64,
+    /// Thelen force-velocity when lengthening: (2 + 2 / af) / (flen - 1).
+    pub(crate) force_velocity_lengthening_slope: f64,
     pub(crate) inv_active_shape: f64,
     pub(crate) inv_force_velocity_af: f64,
-    pub(crate) inv_force_velocity_flen_minus_one: f64,
-    /// passive_shape / passive_strain_at_max_force, and 1 / passive_denominator.
+    /// Thelen passive curve: passive_shape / passive_strain_at_max_force, and
+    /// 1 / (exp(passive_shape) - 1).
     pub(crate) passive_exponent_scale: f64,
     pub(crate) inv_passive_denominator: f64,
     /// 3 / tendon_toe_strain (OpenSim's k_toe = 3 over the toe strain).
@@ -175,17 +173,15 @@ pub struct DerivedParams {
 impl MuscleParams {
     /// Fill the cached constants from the parameters; call after any parameter changes.
     pub(crate) fn cache_derived(&mut self) {
-        self.derived.passive_denominator = self.passive_shape.exp() - 1.0;
         let e0 = self.tendon_strain_at_max_force;
         let e3 = std::f64::consts::E * std::f64::consts::E * std::f64::consts::E;
         self.derived.tendon_toe_strain = 99.0 * e0 * e3 / (166.0 * e3 - 67.0);
         self.derived.tendon_linear_slope = 0.67 / (e0 - self.derived.tendon_toe_strain);
-        self.derived.force_velocity_lengthening_scale = 2.0 + 2.0 / self.force_velocity_af;
         self.derived.inv_active_shape = 1.0 / self.active_shape;
         self.derived.inv_force_velocity_af = 1.0 / self.force_velocity_af;
-        self.derived.inv_force_velocity_flen_minus_one = 1.0 / (self.force_velocity_flen - 1.0);
+        self.derived.force_velocity_lengthening_slope = (2.0 + 2.0 / self.force_velocity_af) * (1.0 / (self.force_velocity_flen - 1.0));
         self.derived.passive_exponent_scale = self.passive_shape / self.passive_strain_at_max_force;
-        self.derived.inv_passive_denominator = 1.0 / self.derived.passive_denominator;
+        self.derived.inv_passive_denominator = 1.0 / (self.passive_shape.exp() - 1.0);
         self.derived.tendon_toe_exponent_scale = 3.0 / self.derived.tendon_toe_strain;
     }
 }
@@ -200,8 +196,6 @@ pub struct Muscle {
     pub optimal_fiber_length: f64,
     pub tendon_slack_length: f64,
     pub pennation_angle: f64,
-    /// sin(pennation_angle), cached; the fiber width is optimal_fiber_length * this.
-    pub(crate) sin_pennation: f64,
     pub params: MuscleParams,
     pub path: Vec<PathPoint>,
     /// Coordinates whose motion changes this muscle's length.
@@ -219,13 +213,12 @@ impl Muscle {
     /// Recompute every cached value; call after changing any of the muscle's parameters
     /// (compilation does, and so do deficits).
     pub(crate) fn refresh_derived(&mut self) {
-        self.sin_pennation = self.pennation_angle.sin();
         self.params.cache_derived();
         let lopt = self.optimal_fiber_length;
         self.inv_optimal_fiber_length = 1.0 / lopt;
         self.inv_tendon_slack_length = 1.0 / self.tendon_slack_length;
         self.inv_max_isometric_force = 1.0 / self.max_isometric_force;
-        self.fiber_width = lopt * self.sin_pennation;
+        self.fiber_width = lopt * self.pennation_angle.sin();
         self.min_fiber_length = (self.fiber_width / MAX_PENNATION_SIN).max(0.01 * lopt);
     }
 }
