@@ -125,3 +125,38 @@ fn one_case_runs_alone_once_its_seed_case_is_done() {
     assert!(ok, "{err}");
     assert_eq!(std::fs::read_to_string(dir.join("out/sweep_summary.csv")).unwrap().lines().count(), 3);
 }
+
+#[test]
+fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-stop-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for out in ["stopped", "whole"] {
+        std::fs::write(dir.join(format!("{out}.yaml")), format!("name: t\nout: {out}\noptimize: {{runs: 1, max_generations: 60, max_sets: 1, lambda: 16, mu: 8}}\ncases:\n\
+  - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n")).unwrap();
+    }
+    let rows = |f: &str| std::fs::read_to_string(dir.join(f)).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
+    let child = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(["sweep", "stopped.yaml", "--case", "a", "--quiet", "--threads", "1"])
+        .current_dir(&dir).stderr(std::process::Stdio::piped()).stdout(std::process::Stdio::null()).spawn().unwrap();
+    let t0 = std::time::Instant::now();
+    while rows("stopped/a/history.csv") < 5 {
+        assert!(t0.elapsed().as_secs() < 60, "no progress");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert!(Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(75), "{err}");
+    let stopped: usize = err.split("stopped after the checkpoint of set 1 generation ").nth(1)
+        .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
+    assert!(stopped < 60, "stopped mid-way");
+    assert_eq!(rows("stopped/a/history.csv"), stopped, "history holds exactly the checkpointed generations");
+    for file in ["stopped.yaml", "whole.yaml"] {
+        let (ok, _, err) = gaitsim(&["sweep", &dir.join(file).display().to_string(), "--case", "a", "--quiet"]);
+        assert!(ok, "{err}");
+    }
+    for f in ["best.par", "history.csv", "checkpoint.txt"] {
+        assert_eq!(std::fs::read_to_string(dir.join("stopped/a").join(f)).unwrap(), std::fs::read_to_string(dir.join("whole/a").join(f)).unwrap(), "{f}");
+    }
+}

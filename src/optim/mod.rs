@@ -4,3 +4,4 @@
 pub mod checkpoint;
 pub mod cmaes;
 pub mod protocol;
+pub mod stop;

@@ -368,7 +368,8 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
     }
     let mut done_here = 0u64;
     while !progress.finished {
-        if st.stop_after.is_some_and(|n| done_here >= n) {
+        // a stop (test hook, or a scheduler's signal) comes right after a checkpoint
+        if st.stop_after.is_some_and(|n| done_here >= n) || crate::optim::stop::requested() {
             return Ok(Outcome { progress, best: None, wall: t0.elapsed().as_secs_f64(), rollouts: call.rollouts });
         }
         done_here += 1;

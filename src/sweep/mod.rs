@@ -13,6 +13,8 @@ use serde_saphyr::Spanned;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+pub mod slurm;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
@@ -222,7 +224,46 @@ pub fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn F
                 format!("`{name}` is seeded from `{seed}`, which has no finished result in {} yet", sw.out.join(seed).display())).into());
         }
     }
-    run_case(sw, k, threads, quiet, say).map_err(|e| format!("case {name}: {e}").into())
+    run_case(sw, k, threads, quiet, say).map_err(|e| format!("case {name}: {e}"))?;
+    if status(&sw.out.join(name)) != "done" {
+        // stopped by a signal between generations: the checkpoint holds all finished work
+        let (set, generation) = last_generation(&sw.out.join(name)).unwrap_or((1, 0));
+        say(format!("[{}] {name}: stopped after the checkpoint of set {set} generation {generation}; the next run resumes it", sw.name));
+        return Err(Box::new(Interrupted { case: name.to_string(), set, generation }));
+    }
+    Ok(())
+}
+
+/// A case stopped on request (a scheduler's signal) after its last checkpoint. The command
+/// exits with [`Interrupted::EXIT_CODE`], so a batch script can tell it from a failure.
+#[derive(Debug)]
+pub struct Interrupted {
+    pub case: String,
+    pub set: u64,
+    pub generation: u64,
+}
+
+impl Interrupted {
+    /// BSD's EX_TEMPFAIL: try again later.
+    pub const EXIT_CODE: i32 = 75;
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "case {} stopped on request after set {} generation {} (checkpointed; run it again to resume)", self.case, self.set, self.generation)
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
+/// (set, generation) of the last row of a result folder's history.csv: how far the case got.
+pub fn last_generation(dir: &Path) -> Option<(u64, u64)> {
+    let text = std::fs::read_to_string(dir.join("history.csv")).ok()?;
+    let last = text.lines().skip(1).filter(|l| !l.trim().is_empty()).last()?;
+    let mut cols = last.split(',');
+    let set = cols.next()?.parse().ok()?;
+    let generation = cols.nth(1)?.parse().ok()?;
+    Some((set, generation))
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,31 @@
+//! A stop request for long optimizations: a cluster scheduler warns a job with a signal
+//! before its time limit (sbatch `--signal`) or before preemption and `scancel` (SIGTERM).
+//! The protocol checks the request between generations, right after a checkpoint, so a
+//! stopped run loses no finished generation and resumes exactly where it stopped.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, LazyLock};
+
+static REQUESTED: LazyLock<Arc<AtomicBool>> = LazyLock::new(|| Arc::new(AtomicBool::new(false)));
+
+/// True once a stop was requested (by a signal or `request`).
+pub fn requested() -> bool {
+    REQUESTED.load(Ordering::Relaxed)
+}
+
+/// Ask the running optimization to stop after the generation in progress.
+pub fn request() {
+    REQUESTED.store(true, Ordering::Relaxed);
+}
+
+/// SIGTERM, SIGUSR1 and SIGINT request a stop instead of killing the process. A second
+/// SIGINT (Ctrl-C pressed twice) still ends it at once.
+pub fn on_signals() -> std::io::Result<()> {
+    use signal_hook::consts::{SIGINT, SIGTERM, SIGUSR1};
+    let flag = Arc::clone(&REQUESTED);
+    signal_hook::flag::register_conditional_shutdown(SIGINT, 130, Arc::clone(&flag))?;
+    for sig in [SIGTERM, SIGUSR1, SIGINT] {
+        signal_hook::flag::register(sig, Arc::clone(&flag))?;
+    }
+    Ok(())
+}
