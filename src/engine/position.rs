@@ -121,15 +121,14 @@ pub fn muscle_geometry(model: &Model, st: &mut State) {
     for (mi, m) in model.muscles.iter().enumerate() {
         let mut length = 0.0;
         let mut dl = VecN::zeros();
-        let mut prev: Option<(usize, Vector2<f64>, PointMotion)> = None;
-        for (pi, p) in m.path.iter().enumerate() {
+        let mut prev: Option<(&PathPoint, Vector2<f64>, PointMotion)> = None;
+        for p in &m.path {
             if !point_active(st, p) {
                 continue;
             }
             let (pos, moving) = path_point(st, p);
-            if let Some((ppi, ppos, pmoving)) = prev {
+            if let Some((a, ppos, pmoving)) = prev {
                 let d = pos - ppos;
-                let a = &m.path[ppi];
                 let dz = p.z - a.z;
                 let len = (d.norm_squared() + dz * dz).sqrt();
                 if len > 1e-12 {
@@ -149,7 +148,7 @@ pub fn muscle_geometry(model: &Model, st: &mut State) {
                     }
                 }
             }
-            prev = Some((pi, pos, moving));
+            prev = Some((p, pos, moving));
         }
         let mut speed = 0.0;
         for &j in &m.crossed {
