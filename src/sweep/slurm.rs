@@ -267,29 +267,36 @@ pub fn status_lines(sw: &Sweep) -> Result<Vec<String>, String> {
         let seed = c.seed_from.map(|d| (sw.cases[d].name.as_str(), states[d].as_str()));
         let at = last_generation(&dir).map(|(s, g)| format!("set {s} generation {g}")).unwrap_or_else(|| "no generation yet".into());
         let job = jobs.get(&c.name);
-        let (state, text) = case_state(status(&dir), job.map(|id| (id.as_str(), queued.get(id), acct.get(id))), seed, &at);
+        let job = job.map(|id| Job { id, queued: queued.get(id), accounted: acct.get(id) });
+        let (state, text) = case_state(status(&dir), job, seed, &at);
         states.push(state.to_string());
         lines.push(format!("{:<28} {text}", c.name));
     }
     Ok(lines)
 }
 
-/// A case's state word and its line. `job`: its last job id, queue entry and accounting
-/// state; `seed`: its seed case's name and state word.
-fn case_state(folder: &str, job: Option<(&str, Option<&(String, String)>, Option<&String>)>, seed: Option<(&str, &str)>, at: &str) -> (&'static str, String) {
+/// A case's last job: its id, queue entry (state, reason) and accounting state.
+struct Job<'a> {
+    id: &'a str,
+    queued: Option<&'a (String, String)>,
+    accounted: Option<&'a String>,
+}
+
+/// A case's state word and its line; `seed`: its seed case's name and state word.
+fn case_state(folder: &str, job: Option<Job>, seed: Option<(&str, &str)>, at: &str) -> (&'static str, String) {
     if folder == "done" {
-        return ("done", match job { Some((id, ..)) => format!("done (job {id})"), None => "done".into() });
+        return ("done", match job { Some(j) => format!("done (job {})", j.id), None => "done".into() });
     }
     let seed_failed = seed.filter(|(_, s)| *s == "failed" || *s == "blocked");
     match job {
-        Some((id, Some((state, reason)), _)) => match (state.as_str(), reason.as_str()) {
+        Some(Job { id, queued: Some((state, reason)), .. }) => match (state.as_str(), reason.as_str()) {
             ("RUNNING" | "COMPLETING", _) => ("running", format!("running (job {id}, {at})")),
             (_, "DependencyNeverSatisfied") => ("blocked", format!("blocked (job {id}: its seed case {} failed)", seed.map(|s| s.0).unwrap_or("?"))),
             // before the scheduler's first pass the reason may still read Resources
             _ if seed.is_some_and(|s| s.1 != "done") => ("blocked", format!("blocked (job {id} waits for {})", seed.map(|s| s.0).unwrap_or("?"))),
             _ => ("queued", format!("queued (job {id}, {state}, {reason})")),
         },
-        Some((id, None, acct)) => match (acct.map(|s| s.as_str()), seed_failed) {
+        Some(Job { id, queued: None, accounted }) => match (accounted.map(|s| s.as_str()), seed_failed) {
             (Some("CANCELLED"), Some((s, _))) => ("blocked", format!("blocked (job {id} cancelled: its seed case {s} did not finish)")),
             (Some(st), _) => ("failed", format!("failed (job {id}: {st}; stopped at {at}; `--slurm` resubmits it and it resumes)")),
             (None, _) => ("failed", format!("failed (job {id} is no longer queued and has no accounting; {folder}, {at})")),
