@@ -148,16 +148,36 @@ fn a_chained_sweep_runs_through_slurm_in_seeding_order() {
 /// One case long enough to be stopped mid-way (about 100 generations of the smoke scenario).
 const LONG: &str = "{runs: 2, max_generations: 100, max_sets: 1, lambda: 16, mu: 8}";
 
-#[test]
-fn a_cancelled_case_resumes_from_its_checkpoint_when_resubmitted() {
+/// A one-case sweep submitted with `flags`, once its job has done 10 generations:
+/// (folder, job id).
+fn long_case_running(tag: &str, flags: &[&str]) -> (PathBuf, String) {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = temp_dir("cancel");
+    let dir = temp_dir(tag);
     sweep_pair(&dir, LONG, &format!("  - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n"));
-    let (ok, out, err) = gaitsim(&["sweep", "cluster.yaml", "--slurm"], &dir);
+    let args: Vec<&str> = ["sweep", "cluster.yaml", "--slurm"].into_iter().chain(flags.iter().copied()).collect();
+    let (ok, out, err) = gaitsim(&args, &dir);
     assert!(ok, "{out}{err}");
     let id = job_ids(&out).pop().expect("a job id").1;
+    wait_for("10 generations", 120, || history_rows(&dir.join("cluster/a")) >= 20);
+    (dir, id)
+}
+
+/// Wait for job `id` to finish the case, then compare it with the same case run here
+/// uninterrupted: nothing lost and nothing redone gives the same history and result.
+fn finishes_as_if_uninterrupted(dir: &Path, id: &str) {
+    let (ok, out, err) = gaitsim(&["sweep", "local.yaml", "--quiet"], dir);
+    assert!(ok, "{out}{err}");
     let case = dir.join("cluster/a");
-    wait_for("10 generations", 120, || history_rows(&case) >= 20);
+    wait_for("the job to finish the case", 300, || case_done(&case) && !in_queue(id, dir));
+    for f in ["best.par", "history.csv"] {
+        same_file(&case.join(f), &dir.join("local/a").join(f));
+    }
+}
+
+#[test]
+fn a_cancelled_case_resumes_from_its_checkpoint_when_resubmitted() {
+    let (dir, id) = long_case_running("cancel", &[]);
+    let case = dir.join("cluster/a");
     let (ok, _, err) = run("scancel", &[&id], &dir);
     assert!(ok, "{err}");
     wait_for("the cancelled job to leave the queue", 60, || !in_queue(&id, &dir));
@@ -173,37 +193,19 @@ fn a_cancelled_case_resumes_from_its_checkpoint_when_resubmitted() {
     assert!(ok, "{out}{err}");
     let again = job_ids(&out).pop().expect("a second job").1;
     assert_ne!(again, id);
-    let (ok, out, err) = gaitsim(&["sweep", "local.yaml", "--quiet"], &dir);
-    assert!(ok, "{out}{err}");
-    wait_for("the resubmitted job", 300, || case_done(&case) && !in_queue(&again, &dir));
-    // nothing lost and nothing redone: the same history and result as an uninterrupted run
-    for f in ["best.par", "history.csv"] {
-        same_file(&case.join(f), &dir.join("local/a").join(f));
-    }
+    finishes_as_if_uninterrupted(&dir, &again);
 }
 
 #[test]
 fn a_case_warned_of_its_time_limit_requeues_itself_and_resumes() {
-    let root = env!("CARGO_MANIFEST_DIR");
-    let dir = temp_dir("requeue");
-    sweep_pair(&dir, LONG, &format!("  - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n"));
-    let (ok, out, err) = gaitsim(&["sweep", "cluster.yaml", "--slurm", "--time", "00:30:00"], &dir);
-    assert!(ok, "{out}{err}");
-    let id = job_ids(&out).pop().expect("a job id").1;
-    let case = dir.join("cluster/a");
-    wait_for("10 generations", 120, || history_rows(&case) >= 20);
+    let (dir, id) = long_case_running("requeue", &["--time", "00:30:00"]);
     // what `--signal=B:USR1@...` sends before the time limit, sent now
     let (ok, _, err) = run("scancel", &["--signal=USR1", "--batch", &id], &dir);
     assert!(ok, "{err}");
-    let (ok, out, err) = gaitsim(&["sweep", "local.yaml", "--quiet"], &dir);
-    assert!(ok, "{out}{err}");
-    wait_for("the requeued job", 300, || case_done(&case) && !in_queue(&id, &dir));
+    finishes_as_if_uninterrupted(&dir, &id);
     let log = std::fs::read_to_string(dir.join(format!("cluster/slurm/a-{id}.log"))).unwrap();
     assert!(log.contains("requeued before the time limit") && log.contains("restart 1"), "{log}");
     assert_eq!(accounting(&id, &dir).0, "COMPLETED");
-    for f in ["best.par", "history.csv"] {
-        same_file(&case.join(f), &dir.join("local/a").join(f));
-    }
 }
 
 #[test]
