@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Step-size study of the integrator on a closed-loop walking rollout (docs/engine.md).
 
-For each integration step h (0.25, 0.5, 1, 2, 4 ms) the walking scenario is run at h and at
+For each integration step h (0.25, 0.5, 1, 2, 4 ms; or the comma-separated steps in seconds
+of the environment variable STEP_STUDY_STEPS) the walking scenario is run at h and at
 h/10 with the same control interval, so their difference is integration error only. The
 control interval is 1 ms (the published fixed_control_step_size) where h <= 1 ms and h where
 h > 1 ms (it must be a whole multiple of the step). Two further comparisons: the control
@@ -43,7 +44,7 @@ import time
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(REPO, "scenarios/ong2019/healthy_self_selected.yaml")
 PAR = os.path.join(REPO, "scenarios/ong2019/init/healthy.par")
-STEPS = [0.00025, 0.0005, 0.001, 0.002, 0.004]
+STEPS = [float(s) for s in os.environ.get("STEP_STUDY_STEPS", "0.00025,0.0005,0.001,0.002,0.004").split(",")]
 PUBLISHED_CONTROL = 0.001
 WINDOWS = [1.0, 5.0, None]  # None: the whole rollout
 STEADY_FROM = 5.0  # strides starting after this are taken as the limit cycle
