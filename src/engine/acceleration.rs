@@ -140,16 +140,15 @@ pub(crate) fn solve(model: &Model, st: &mut State, a: &mut MatN) {
 /// accelerations to their causes. Gravity is the force at zero speeds (the velocity terms
 /// vanish there); `st` keeps its kinematics at q, u.
 pub fn mass_matrix_and_forces(model: &Model, st: &mut State) -> (MatN, VecN, VecN) {
-    kinematics(model, st);
-    st.rhs = VecN::zeros();
-    let m = mass_matrix(model, st);
-    let gravity_and_velocity = st.rhs;
     let u = std::mem::replace(&mut st.u, VecN::zeros());
     kinematics(model, st);
     st.rhs = VecN::zeros();
     mass_matrix(model, st);
     let gravity = st.rhs;
+    // M depends on q only; the second pass, at the real speeds, leaves the kinematics at q, u
     st.u = u;
     kinematics(model, st);
-    (m, gravity, gravity_and_velocity - gravity)
+    st.rhs = VecN::zeros();
+    let m = mass_matrix(model, st);
+    (m, gravity, st.rhs - gravity)
 }

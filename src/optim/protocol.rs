@@ -274,6 +274,14 @@ fn history_row(RowKey(set, run, generation, evals): RowKey, [best, median, sigma
     row
 }
 
+/// (set, generation) of a history.csv row; None for a row that does not parse.
+pub fn history_position(row: &str) -> Option<(usize, u64)> {
+    let mut c = row.split(',');
+    let set = c.next()?.parse().ok()?;
+    let generation = c.nth(1)?.parse().ok()?;
+    Some((set, generation))
+}
+
 /// Keep history rows up to the checkpoint's generation (rows of a generation that was
 /// running when the process stopped are dropped; that generation is redone).
 fn trim_history(text: &str, set: usize, generation: u64) -> String {
@@ -284,10 +292,7 @@ fn trim_history(text: &str, set: usize, generation: u64) -> String {
             out.push('\n');
             continue;
         }
-        let mut c = l.split(',');
-        let s: usize = c.next().and_then(|v| v.parse().ok()).unwrap_or(usize::MAX);
-        let _run = c.next();
-        let g: u64 = c.next().and_then(|v| v.parse().ok()).unwrap_or(u64::MAX);
+        let (s, g) = history_position(l).unwrap_or((usize::MAX, u64::MAX));
         if s < set || (s == set && g <= generation) {
             out.push_str(l);
             out.push('\n');

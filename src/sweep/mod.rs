@@ -259,11 +259,8 @@ impl std::error::Error for Interrupted {}
 /// (set, generation) of the last row of a result folder's history.csv: how far the case got.
 pub fn last_generation(dir: &Path) -> Option<(u64, u64)> {
     let text = std::fs::read_to_string(dir.join("history.csv")).ok()?;
-    let last = text.lines().skip(1).filter(|l| !l.trim().is_empty()).last()?;
-    let mut cols = last.split(',');
-    let set = cols.next()?.parse().ok()?;
-    let generation = cols.nth(1)?.parse().ok()?;
-    Some((set, generation))
+    let (set, generation) = text.lines().skip(1).filter_map(crate::optim::protocol::history_position).last()?;
+    Some((set as u64, generation))
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -44,7 +44,8 @@ pub fn parse_time(s: &str) -> Result<u64, String> {
         (Some(_), [h, m]) if *m < 60 => h * 3600 + m * 60,
         _ => return Err(bad()),
     };
-    if secs == 0 { Err(format!("`{s}`: the time limit must be above zero")) } else { Ok(secs + days.unwrap_or(0) * 86400) }
+    let total = secs + days.unwrap_or(0) * 86400;
+    if total == 0 { Err(format!("`{s}`: the time limit must be above zero")) } else { Ok(total) }
 }
 
 /// A partition or account name goes into a script: Slurm's names need nothing but these.
@@ -260,16 +261,15 @@ pub fn status_lines(sw: &Sweep) -> Result<Vec<String>, String> {
     let queued = queue()?;
     let gone: Vec<&str> = jobs.values().filter(|id| !queued.contains_key(*id)).map(|s| s.as_str()).collect();
     let acct = accounting(&gone);
-    let mut states: Vec<String> = Vec::new();
+    let mut states: Vec<&str> = Vec::new();
     let mut lines = Vec::new();
     for c in &sw.cases {
         let dir = sw.out.join(&c.name);
-        let seed = c.seed_from.map(|d| (sw.cases[d].name.as_str(), states[d].as_str()));
+        let seed = c.seed_from.map(|d| (sw.cases[d].name.as_str(), states[d]));
         let at = last_generation(&dir).map(|(s, g)| format!("set {s} generation {g}")).unwrap_or_else(|| "no generation yet".into());
-        let job = jobs.get(&c.name);
-        let job = job.map(|id| Job { id, queued: queued.get(id), accounted: acct.get(id) });
+        let job = jobs.get(&c.name).map(|id| Job { id, queued: queued.get(id), accounted: acct.get(id) });
         let (state, text) = case_state(status(&dir), job, seed, &at);
-        states.push(state.to_string());
+        states.push(state);
         lines.push(format!("{:<28} {text}", c.name));
     }
     Ok(lines)
@@ -306,5 +306,20 @@ fn case_state(folder: &str, job: Option<Job>, seed: Option<(&str, &str)>, at: &s
             None if folder == "interrupted" => ("failed", format!("interrupted, not submitted ({at})")),
             None => ("todo", "not submitted".into()),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_time;
+
+    #[test]
+    fn slurm_time_limits_parse_in_every_form_slurm_accepts() {
+        for (t, secs) in [("90", 5400), ("1:30", 90), ("01:00:00", 3600), ("1-0", 86400), ("1-2:30", 95400), ("2-00:00:01", 172801)] {
+            assert_eq!(parse_time(t), Ok(secs), "{t}");
+        }
+        for t in ["", "0", "00:00:00", "1:61:00", "1:00:60", "soon", "-1", "1-", "1:2:3:4"] {
+            assert!(parse_time(t).is_err(), "{t}");
+        }
     }
 }
