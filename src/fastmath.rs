@@ -1,6 +1,6 @@
 //! Elementary functions of the metabolic model, for the argument ranges it uses, in place of
 //! libm's general pow and sincos, which were a tenth of the closed-loop step (docs/engine.md,
-//! cost per stage). Each agrees with libm to a few ulp (tests/fastmath.rs). glibc's exp is
+//! cost per stage). Each agrees with libm to a few ulp (tests/suite/fastmath.rs). glibc's exp is
 //! already as cheap as a hand-written one (measured), so it stays.
 
 /// 1 / n! for n = 0..=21.

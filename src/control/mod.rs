@@ -592,9 +592,24 @@ pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &
 fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
     cs.sum.iter_mut().for_each(|s| *s = 0.0);
+    // Laws come in runs that share a delay (a muscle's laws, its leg's laws), so the
+    // position in the histories is found once per run, not once per law.
+    let mut found: Option<(f64, Lookup)> = None;
     for &li in &p.active[state_pair(cs.leg_state)] {
         let law = &p.laws[li as usize];
-        let u = add_terms(cs, law);
+        let u = if law.terms.is_empty() {
+            law.constant // feed-forward: no history to look up
+        } else {
+            let at = match found {
+                Some((delay, at)) if delay == law.delay => at,
+                _ => {
+                    let at = cs.lookup(law.delay / cs.sample_dt);
+                    found = Some((law.delay, at));
+                    at
+                }
+            };
+            add_terms(cs, law, at)
+        };
         cs.sum[law.target] += u.clamp(law.min_output, law.max_output);
     }
     for (i, s) in cs.sum.iter().enumerate() {
@@ -603,12 +618,8 @@ fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, 
     }
 }
 
-/// A law's constant plus its feedback terms, read at the law's delay (found once for all terms).
-fn add_terms(cs: &ControllerState, law: &Law<f64>) -> f64 {
-    if law.terms.is_empty() {
-        return law.constant; // feed-forward: no history to look up
-    }
-    let at = cs.lookup(law.delay / cs.sample_dt);
+/// A law's constant plus its feedback terms, read at `at`, the law's delay in the histories.
+fn add_terms(cs: &ControllerState, law: &Law<f64>, at: Lookup) -> f64 {
     let mut u = law.constant;
     for t in &law.terms {
         let x = cs.read(t.channel, at);

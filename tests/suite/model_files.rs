@@ -1,6 +1,5 @@
 //! The shipped models load; bad model files give errors naming file, line and field.
 
-mod common;
 use gaitsim::model::compile::{compile_model_str, load_model};
 
 #[test]

@@ -2,7 +2,7 @@
 //! to the model's own accelerations without constraints, and the size of the difference
 //! that the foot constraints make on a walking gait of the published model.
 
-mod common;
+use crate::common;
 
 use gaitsim::analysis::frames::replay;
 use gaitsim::analysis::induced::{frame_induced, source_names, unconstrained_accelerations, Constraint, Targets, NT, TARGETS};

@@ -1,7 +1,7 @@
 //! Objective terms: metabolic power in limiting cases worked by hand from Umberger 2003 /
 //! Uchida 2016, the speed term's stated limits, and head acceleration against kinematics.
 
-mod common;
+use crate::common;
 
 use gaitsim::engine::{forward, point_acceleration, State};
 use gaitsim::objective::{out_of_range, recruited_slow_fraction, speed_term, umberger_power};

@@ -1,7 +1,6 @@
 //! Path geometry: analytic moment arms against finite differences of path length.
 
-mod common;
-use common::model;
+use crate::common::model;
 use gaitsim::engine::{kinematics, muscle_geometry, State};
 
 fn check_model(name: &str) {

@@ -1,7 +1,7 @@
 //! Gait analysis: event detection on a synthetic ground reaction, the RMSE and NCC
 //! definitions on hand-made curves, and the sign conventions of angles and moments.
 
-mod common;
+use crate::common;
 
 use gaitsim::analysis::{self, contacts, events, ncc, rmse_sd, Options, Trajectory};
 use std::collections::HashMap;

@@ -1,7 +1,7 @@
 //! Scenario files and SCONE parameter files: what loads, what is refused (with file, line
 //! and field), and that a .par file survives a write/read round trip.
 
-mod common;
+use crate::common;
 
 use gaitsim::io::par::{format_par, parse_par, values_from_par};
 use gaitsim::rollout::{initial_state, rollout, static_ground_force};

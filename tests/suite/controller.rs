@@ -1,7 +1,7 @@
 //! Reflex controller: state-machine transitions, every law with its delay, clipping, and
 //! delays that do not depend on the sampling interval.
 
-mod common;
+use crate::common;
 
 use gaitsim::control::{self, next_states, ControllerState, GaitController, GaitState, Thresholds};
 use gaitsim::engine::State;

@@ -1,7 +1,6 @@
 //! Muscle curves at their known points and fiber equilibrium.
 
-mod common;
-use common::model;
+use crate::common::model;
 use gaitsim::model::{Muscle, MuscleModel};
 use gaitsim::muscle::*;
 

@@ -3,7 +3,6 @@
 //! muscle set can balance gets a finite reported reserve, and criterion IV's LP meets its
 //! equations and the min-max property (docs/static_optimization.md).
 
-mod common;
 
 use gaitsim::analysis::frames::{replay, Replay};
 use gaitsim::analysis::static_opt::*;

@@ -1,8 +1,8 @@
 //! Physics checks of the multibody engine: analytic cases, energy, convergence, symmetry,
 //! static equilibrium on the contact law.
 
-mod common;
-use common::*;
+use crate::common;
+use crate::common::*;
 use gaitsim::engine::{self, mechanical_energy, State};
 use gaitsim::model::{Integrator, Model};
 
