@@ -62,7 +62,8 @@ pub fn run(a: Args) -> CmdResult {
         ..Default::default()
     };
     let threads = thread_count(threads)?;
-    let (sc, st, dir, progress) = match &resume {
+    // `_lock` keeps the folder to this process until the optimization ends
+    let (sc, st, dir, progress, _lock) = match &resume {
         Some(d) => {
             if init.is_some() {
                 return Err(InputError::new("command line", None, "--init", "a resumed optimization keeps its starting point").into());
@@ -70,7 +71,7 @@ pub fn run(a: Args) -> CmdResult {
             let given = scenario.as_deref().map(scenario::load).transpose()?;
             let r = crate::results::run::resume(d, given.as_ref(), &over, threads, quiet)?;
             report_resume(d, &r.progress);
-            (r.scenario, r.settings, d.clone(), r.progress)
+            (r.scenario, r.settings, d.clone(), r.progress, r.lock)
         }
         None => {
             let embedded = scenario.is_none();
@@ -85,8 +86,8 @@ pub fn run(a: Args) -> CmdResult {
             })?;
             let dir = crate::results::run::default_dir(&sc, &st, &out);
             let seed = starting_point(&sc, &st, &init, embedded)?;
-            let progress = crate::results::run::start(&sc, &st, &seed, &dir, embedded)?;
-            (sc, st, dir, progress)
+            let (progress, lock) = crate::results::run::start(&sc, &st, &seed, &dir, embedded)?;
+            (sc, st, dir, progress, lock)
         }
     };
     eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",

@@ -55,13 +55,46 @@ impl Recorded {
     }
 }
 
+/// The lock file of an optimization folder (see `FolderLock`).
+pub const LOCK_FILE: &str = ".gaitsim-lock";
+
+/// An advisory lock (flock) on an optimization folder, held by the one process that writes
+/// it, from its start or resume to its end. A second process on the same folder (a sweep's
+/// case run by hand beside its Slurm job, two resumes) is refused instead of interleaving
+/// its checkpoints with the first one's. The operating system releases the lock when the
+/// process ends, however it ends, so a kill leaves no stale lock; the empty file stays.
+#[derive(Debug)]
+pub struct FolderLock {
+    _file: std::fs::File,
+}
+
+/// Take `dir`'s lock (the folder must exist); `flag` names the option that chose `dir`.
+pub fn lock_folder(dir: &Path, flag: &str) -> Result<FolderLock, InputError> {
+    let path = dir.join(LOCK_FILE);
+    let fail = |msg: String| InputError::new(&dir.display().to_string(), None, flag, msg);
+    let file = std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(&path)
+        .map_err(|e| fail(format!("cannot open its lock file {}: {e}", path.display())))?;
+    match file.try_lock() {
+        Ok(()) => Ok(FolderLock { _file: file }),
+        Err(std::fs::TryLockError::WouldBlock) => Err(fail(format!(
+            "another gaitsim process is writing this optimization (it holds {}); wait for it to end or stop it, then resume",
+            path.display()))),
+        Err(std::fs::TryLockError::Error(e)) => Err(fail(format!("cannot lock {}: {e}", path.display()))),
+    }
+}
+
+/// Files that say nothing about a folder's content: temporaries of killed writers, the lock.
+fn incidental(name: &str) -> bool {
+    name == LOCK_FILE || crate::io::is_temporary(name)
+}
+
 /// Written first when a folder is started and removed once settings.yaml is in place: a
 /// folder with this marker and no settings.yaml is a start that was interrupted.
 const STARTING_MARKER: &str = ".gaitsim-starting";
 
 /// Whether `dir` exists and holds nothing but temporary files of killed writers.
 fn only_temporaries(dir: &Path) -> bool {
-    std::fs::read_dir(dir).is_ok_and(|rd| rd.flatten().all(|e| crate::io::is_temporary(&e.file_name().to_string_lossy())))
+    std::fs::read_dir(dir).is_ok_and(|rd| rd.flatten().all(|e| incidental(&e.file_name().to_string_lossy())))
 }
 
 /// Whether `dir` is an interrupted start: the marker, no settings.yaml, and nothing but
@@ -70,22 +103,18 @@ fn unstarted_only(dir: &Path) -> bool {
     let Ok(rd) = std::fs::read_dir(dir) else { return false };
     let names: Vec<String> = rd.flatten().map(|e| e.file_name().to_string_lossy().to_string()).collect();
     names.iter().any(|n| n == STARTING_MARKER)
-        && names.iter().all(|n| n == STARTING_MARKER || n == "inputs" || n == INIT_FILE || crate::io::is_temporary(n))
+        && names.iter().all(|n| n == STARTING_MARKER || n == "inputs" || n == INIT_FILE || incidental(n))
 }
 
 /// Start an optimization in `dir`: refused if `dir` holds anything but an interrupted
 /// start. Writes inputs/ (the scenario's files, or the built-in ones), init.par (the
-/// starting distribution) and, last, settings.yaml.
-pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<Progress, Box<dyn std::error::Error>> {
-    let empty = only_temporaries(dir);
-    if dir.exists() && !empty && !unstarted_only(dir) {
-        return Err(InputError::new("command line", None, "--out", format!(
-            "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display())).into());
-    }
-    if dir.exists() {
-        // an interrupted start: nothing of value, only its own copies; begin again
-        std::fs::remove_dir_all(dir.join("inputs")).or_else(|e| if e.kind() == std::io::ErrorKind::NotFound { Ok(()) } else { Err(e) })?;
-        crate::io::remove_temporaries(dir)?;
+/// starting distribution) and, last, settings.yaml. The folder stays locked while the
+/// returned lock lives.
+pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<(Progress, FolderLock), Box<dyn std::error::Error>> {
+    let refuse = || InputError::new("command line", None, "--out", format!(
+        "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display()));
+    if dir.exists() && !only_temporaries(dir) && !unstarted_only(dir) {
+        return Err(refuse().into());
     }
     if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| crate::io::with_path(e, parent))?;
@@ -95,6 +124,14 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
         Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir() => {}
         Err(e) => return Err(crate::io::with_path(e, dir).into()),
     }
+    let lock = lock_folder(dir, "--out")?;
+    // checked again under the lock: another start may have filled the folder meanwhile
+    if !only_temporaries(dir) && !unstarted_only(dir) {
+        return Err(refuse().into());
+    }
+    // a new folder, or an interrupted start (nothing of value, only its own copies): begin again
+    std::fs::remove_dir_all(dir.join("inputs")).or_else(|e| if e.kind() == std::io::ErrorKind::NotFound { Ok(()) } else { Err(e) })?;
+    crate::io::remove_temporaries(dir)?;
     write_atomic(&dir.join(STARTING_MARKER), b"")?;
     let copy = if embedded {
         for (k, v) in scenario::embedded_files() {
@@ -109,7 +146,7 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
     let rec = Recorded { gaitsim: crate::VERSION.to_string(), scenario: rel, inputs_digest: sources_digest(sc)?, settings: st.clone() };
     write_atomic(&dir.join(SETTINGS_FILE), serde_saphyr::to_string(&rec)?.as_bytes())?;
     std::fs::remove_file(dir.join(STARTING_MARKER))?;
-    Ok(Progress::start(sc, st, seed))
+    Ok((Progress::start(sc, st, seed), lock))
 }
 
 /// Digest of every file a scenario was built from.
@@ -131,6 +168,8 @@ pub struct Resumed {
     pub scenario: Scenario,
     pub settings: Settings,
     pub progress: Progress,
+    /// Held until the resumed optimization ends.
+    pub lock: FolderLock,
 }
 
 /// Continue the optimization in `dir` with the settings it started with. `given` (a
@@ -148,6 +187,7 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
         return Err(InputError::new(&dir.display().to_string(), None, "--resume", format!(
             "no {SETTINGS_FILE}: not an optimization folder, or one made by a gaitsim before 2026-12 (start it again with --out)")));
     }
+    let lock = lock_folder(dir, "--resume")?;
     let text = crate::io::read_input(&sfile)?;
     let rec: Recorded = serde_saphyr::from_str(&text).map_err(|e| crate::error::yaml_error(&label, &text, &e))?;
     let copy = dir.join(&rec.scenario);
@@ -173,7 +213,7 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
         let seed = crate::io::par::read_seed(&init, &sc.params, &SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 })?.0;
         Progress::start(&sc, &settings, &seed)
     };
-    Ok(Resumed { scenario: sc, settings, progress })
+    Ok(Resumed { scenario: sc, settings, progress, lock })
 }
 
 /// The result folder of a new optimization: `--out`, or results/<scenario>/<time>-s<seed>.

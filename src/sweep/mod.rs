@@ -147,10 +147,11 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
     let c = &sw.cases[k];
     let dir = sw.out.join(&c.name);
     let sc = scenario::load(&c.scenario.display().to_string()).map_err(|e| e.to_string())?;
-    let (sc, st, progress) = if status(&dir) == "interrupted" {
+    // `_lock` keeps the case's folder to this process until its optimization ends
+    let (sc, st, progress, _lock) = if status(&dir) == "interrupted" {
         let r = crate::results::run::resume(&dir, Some(&sc), &sw.optimize, threads, quiet)
             .map_err(|e| format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)"))?;
-        (r.scenario, r.settings, r.progress)
+        (r.scenario, r.settings, r.progress, r.lock)
     } else {
         let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)
             .map_err(|e| if e.overridden { format!("{}: optimize.{}: {}", sw.file.display(), e.key, e.message) }
@@ -165,8 +166,8 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
             None => Seed::declared(&sc.params),
         };
         // init.par records the starting distribution (which case seeded this one, with what)
-        let progress = crate::results::run::start(&sc, &st, &seed, &dir, false).map_err(|e| e.to_string())?;
-        (sc, st, progress)
+        let (progress, lock) = crate::results::run::start(&sc, &st, &seed, &dir, false).map_err(|e| e.to_string())?;
+        (sc, st, progress, lock)
     };
     say(format!("[{}] {}: optimizing ({} runs x {} generations x {} sets, {} threads)", sw.name, c.name, st.runs, st.max_generations, st.max_sets, threads));
     let out = crate::results::optimize_into(&sc, &st, &dir, progress, |g| {

@@ -83,3 +83,41 @@ fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
     assert!(mismatches.is_empty(), "{mismatches:#?}");
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// One process per optimization folder: while an optimization runs, a resume of its folder
+/// (or a second start into it) is refused with the folder and flag named; once the first
+/// is killed (kill -9: no clean-up), the folder resumes at once,
+/// since the operating system dropped the lock with the process.
+#[test]
+fn a_running_optimization_keeps_its_folder_to_itself() {
+    let out = std::env::temp_dir().join(format!("gaitsim-lock-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut first = Command::new(BIN).current_dir(ROOT)
+        .args(["optimize", "scenarios/smoke.yaml", "--threads", "1", "--seed", "3", "--quiet", "--max-generations", "2000", "--out"])
+        .arg(&out).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("gaitsim starts");
+    let ck = out.join("checkpoint.txt");
+    let t0 = std::time::Instant::now();
+    while !ck.exists() {
+        assert!(t0.elapsed().as_secs() < 120, "no checkpoint within 120 s");
+        assert!(first.try_wait().expect("wait").is_none(), "the first optimization ended early");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let second = resume(&out);
+    let err = String::from_utf8_lossy(&second.stderr);
+    assert!(!second.status.success(), "a second process resumed a running optimization");
+    assert!(err.contains("--resume") && err.contains("another gaitsim process") && err.contains(&out.display().to_string()), "{err}");
+    let again = Command::new(BIN).current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--quiet", "--out"]).arg(&out).output().expect("runs");
+    assert!(!again.status.success(), "a second start into a running optimization's folder succeeded");
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--out"));
+    first.kill().expect("kill -9");
+    first.wait().expect("reaped");
+    // no stale lock: a resume now runs (it is still running 2 s later, not refused)
+    let mut third = Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(&out)
+        .args(["--threads", "1", "--quiet"]).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("starts");
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let still_running = third.try_wait().expect("wait").is_none();
+    let _ = third.kill();
+    let o = third.wait_with_output().expect("reaped");
+    assert!(still_running, "the resume after a kill did not run: {}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_dir_all(&out);
+}
