@@ -113,7 +113,10 @@ fn unstarted_only(dir: &Path) -> bool {
 pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<(Progress, FolderLock), Box<dyn std::error::Error>> {
     let refuse = || InputError::new("command line", None, "--out", format!(
         "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display()));
-    if dir.exists() && !only_temporaries(dir) && !unstarted_only(dir) {
+    // holds more than an interrupted start (checked before taking the lock, so that a
+    // refused start leaves no lock file in somebody else's folder, and again under it)
+    let occupied = || !only_temporaries(dir) && !unstarted_only(dir);
+    if dir.exists() && occupied() {
         return Err(refuse().into());
     }
     if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
@@ -125,8 +128,8 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
         Err(e) => return Err(crate::io::with_path(e, dir).into()),
     }
     let lock = lock_folder(dir, "--out")?;
-    // checked again under the lock: another start may have filled the folder meanwhile
-    if !only_temporaries(dir) && !unstarted_only(dir) {
+    // another start may have filled the folder meanwhile
+    if occupied() {
         return Err(refuse().into());
     }
     // a new folder, or an interrupted start (nothing of value, only its own copies): begin again

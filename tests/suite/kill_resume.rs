@@ -102,7 +102,19 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
         assert!(first.try_wait().expect("wait").is_none(), "the first optimization ended early");
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
-    let second = resume(&out);
+    // a refused resume ends at once; one that the lock let through would run for minutes
+    let mut second = Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(&out).args(["--threads", "1", "--quiet"])
+        .stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
+    let t1 = std::time::Instant::now();
+    while second.try_wait().expect("wait").is_none() {
+        if t1.elapsed().as_secs() >= 30 {
+            let _ = second.kill();
+            let _ = first.kill();
+            panic!("a second process resumed a running optimization (still running after 30 s)");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let second = second.wait_with_output().expect("reaped");
     let err = String::from_utf8_lossy(&second.stderr);
     assert!(!second.status.success(), "a second process resumed a running optimization");
     assert!(err.contains("--resume") && err.contains("another gaitsim process") && err.contains(&out.display().to_string()), "{err}");
