@@ -18,6 +18,9 @@ simulation:
   # interval must then be 2 ms too (published fixed_control_step_size 1 ms; effect on J 0.02 %)
   step: 0.002
   control_step: 0.002
+  # the objective's integrals sampled every 10 ms (SCONE's fixed_measure_step_size): J within
+  # 0.06 % of sampling every step, the gait unchanged (docs/objective.md)
+  measure_step: 0.01
   fall_height: 0.8
 controller:
   include: ong2019/controller.yaml

@@ -281,7 +281,10 @@ impl<'a> Rollout<'a> {
         if k == self.nsteps {
             return false;
         }
-        self.measures.accumulate(model, &sc.objective, st, sim.step);
+        if k % sim.measure_every == 0 {
+            // the sample stands for the interval up to the next one (SCONE's measure step)
+            self.measures.accumulate(model, &sc.objective, st, sim.step * sim.measure_every as f64);
+        }
         engine::advance(model, st, sim.step);
         // time as a multiple of the step, not a running sum: 15 000 additions of 2 ms end
         // 6e-12 s short of 30 s, which the speed term scored as a tiny shortfall

@@ -19,7 +19,8 @@ pub fn run(a: Args) -> CmdResult {
         sc.controller.channels.len(), if sc.controller.symmetric { "symmetric" } else { "per-leg parameters" }, sc.controller.max_delay);
     outln!("legs: foot {} and {}, reference {}, leg length {:.4} m", m.bodies[sc.controller.legs[0].foot_body].name,
         m.bodies[sc.controller.legs[1].foot_body].name, m.bodies[sc.controller.legs[0].base_body].name, sc.controller.legs[0].length);
-    outln!("simulation: {} s, step {} s, control every {} step(s)", sc.simulation.duration, sc.simulation.step, sc.simulation.control_every);
+    outln!("simulation: {} s, step {} s, control every {} step(s), objective sampled every {} step(s)", sc.simulation.duration, sc.simulation.step,
+        sc.simulation.control_every, sc.simulation.measure_every);
     let w = sc.params.params.iter().map(|p| p.name.len()).max().unwrap_or(4).max(4);
     outln!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
     for p in &sc.params.params {

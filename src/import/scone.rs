@@ -205,6 +205,7 @@ fn opensim_model(m: &PNode, s: &mut Scenario) -> R<()> {
                 }
             }
             "fixed_control_step_size" => s.simulation.push(l(format!("control_step: {}", num(number(c)?)))),
+            "fixed_measure_step_size" => s.simulation.push(l(format!("measure_step: {}", num(number(c)?)))),
             "sensor_delay_scaling_factor" => {
                 if number(c)? != 1.0 {
                     return Err(c.err("only sensor_delay_scaling_factor = 1 is supported"));

@@ -26,6 +26,8 @@ pub struct SimulationSpec {
     pub step: Option<Spanned<f64>>,
     /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
     pub control_step: Option<Spanned<f64>>,
+    /// Objective sampling interval (SCONE's fixed_measure_step_size); default: the control interval.
+    pub measure_step: Option<Spanned<f64>>,
     /// The model has fallen when its centre of mass is below this fraction of its initial height.
     pub(crate) fall_height: Option<Spanned<f64>>,
 }
@@ -34,7 +36,9 @@ pub struct SimulationSpec {
 pub struct Simulation {
     pub duration: f64,
     pub step: f64,
-    pub(crate) control_every: u64,
+    pub control_every: u64,
+    /// Steps between two samples of the objective's integrals (docs/objective.md).
+    pub measure_every: u64,
     pub(crate) fall_height: f64,
 }
 
@@ -57,21 +61,24 @@ pub(super) fn compile(sim_s: &Sourced<SimulationSpec>, model: &mut Model) -> Res
         }
         model.step = s.value;
     }
-    let control_every = match &sim.control_step {
-        None => 1,
-        Some(c) => {
-            let r = c.value / model.step;
-            if !(r >= 0.999 && c.value <= MAX_STEP) || (r - r.round()).abs() > 1e-6 {
-                return Err(InputError::new(path, at(c), "simulation.control_step",
-                    format!("must be a whole multiple of the integration step {} s, at most {MAX_STEP} s", model.step)));
-            }
-            r.round() as u64
-        }
-    };
+    let control_every = steps_per(&sim.control_step, model.step, path, "simulation.control_step")?.unwrap_or(1);
+    // SCONE's default: the measures are updated with the controller
+    let measure_every = steps_per(&sim.measure_step, model.step, path, "simulation.measure_step")?.unwrap_or(control_every);
     let fall_height = match &sim.fall_height {
         None => DEFAULT_FALL_HEIGHT,
         Some(f) if f.value > 0.0 && f.value < 1.0 => f.value,
         Some(f) => return Err(InputError::new(path, at(f), "simulation.fall_height", "must be within (0, 1)")),
     };
-    Ok(Simulation { duration, step: model.step, control_every, fall_height })
+    Ok(Simulation { duration, step: model.step, control_every, measure_every, fall_height })
+}
+
+/// An interval given in seconds as a whole number of integration steps of `step`.
+fn steps_per(interval: &Option<Spanned<f64>>, step: f64, path: &str, field: &str) -> Result<Option<u64>, InputError> {
+    let Some(c) = interval else { return Ok(None) };
+    let r = c.value / step;
+    if !(r >= 0.999 && c.value <= MAX_STEP) || (r - r.round()).abs() > 1e-6 {
+        return Err(InputError::new(path, Some(c.referenced.line()), field,
+            format!("must be a whole multiple of the integration step {step} s, at most {MAX_STEP} s")));
+    }
+    Ok(Some(r.round() as u64))
 }

@@ -126,3 +126,24 @@ fn head_acceleration_matches_kinematics() {
     let fd = (vel(&mut fwd) - vel(&mut back)) / (2.0 * h);
     assert!((a - fd).norm() < 1e-5 * (1.0 + a.norm()), "{a:?} vs {fd:?}");
 }
+
+/// Sampling the objective every fifth step (SCONE's measure step) leaves the gait exactly as
+/// it was and moves J by its quadrature only: well inside the integration error of the
+/// 2 ms step (0.42 %, docs/engine.md), yet not zero, so the sparse samples are weighted.
+#[test]
+fn a_coarser_measure_step_changes_only_the_quadrature_of_j() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let (scenario, par) = (format!("{root}/scenarios/ong2019/healthy_self_selected.yaml"), format!("{root}/scenarios/ong2019/init/healthy.par"));
+    let mut sc = gaitsim::scenario::load(&scenario).expect("scenario loads");
+    sc.simulation.duration = 5.0;
+    let entries = gaitsim::io::par::read_par(&par).expect("par reads");
+    let x = gaitsim::io::par::values_from_par(&par, &entries, &sc.params).expect("par matches").0;
+    sc.simulation.measure_every = 1;
+    let every = gaitsim::rollout::rollout(&sc, &x, None);
+    sc.simulation.measure_every = 5;
+    let fifth = gaitsim::rollout::rollout(&sc, &x, None);
+    assert!(!every.fell && every.steps >= 6, "walks: {every:?}");
+    assert_eq!((every.distance.to_bits(), every.duration.to_bits(), every.steps), (fifth.distance.to_bits(), fifth.duration.to_bits(), fifth.steps));
+    let rel = (fifth.terms.total - every.terms.total).abs() / every.terms.total;
+    assert!(rel > 0.0 && rel < 0.002, "J {} against {} (relative {rel})", fifth.terms.total, every.terms.total);
+}

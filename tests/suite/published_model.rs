@@ -178,6 +178,19 @@ fn bad_osim_files_name_their_line() {
     assert!(e.contains("w.osim:") && e.contains("not supported"), "{e}");
 }
 
+/// SCONE's fixed_measure_step_size reaches the scenario as `measure_step`, with its source line.
+#[test]
+fn scone_measure_step_is_read() {
+    let top = root("scenarios/ong2019/published/import/ModelAndIntegrationSettings.scone");
+    let read = |p: &std::path::Path| {
+        let text = std::fs::read_to_string(p)?;
+        Ok(if p == std::path::Path::new(&top) { text.replacen("fixed_control_step_size = 0.001", "fixed_control_step_size = 0.001\nfixed_measure_step_size = 0.005", 1) } else { text })
+    };
+    let full = root(SCONE);
+    let yaml = gaitsim::import::scone_to_yaml(std::path::Path::new(&full), &read).expect("converts");
+    assert!(yaml.text.contains("measure_step: 0.005"), "{}", yaml.text);
+}
+
 fn scone_err(files: &[(&str, &str)], top: &str) -> String {
     let map: HashMap<String, String> = files.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
     let read = |p: &std::path::Path| map.get(&p.display().to_string()).cloned()

@@ -127,6 +127,7 @@ fn bad_scenarios_are_refused_with_file_line_and_field() {
         ("dof_gain_on_muscle", GOOD.replace("KF: \"~1.2<0,10>\"", "KP: 1.0"), 12, "KP"),
         ("missing_model", GOOD.replace("models/ong2019.yaml", "models/nope.yaml"), 1, "model"),
         ("bad_control_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  control_step: 0.0015\n"), 7, "control_step"),
+        ("bad_measure_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  measure_step: 0.0001\n"), 7, "measure_step"),
         ("bad_deficit", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: both, max_isometric_force: -1}\ninitial_state:"), 3, "max_isometric_force"),
         ("bad_deficit_muscle", GOOD.replace("initial_state:", "deficits:\n  - {muscle: solues, max_isometric_force: 0.5}\ninitial_state:"), 3, "muscle"),
         ("unknown_shared", GOOD.replace("delay: 0.02", "delay: $nope"), 12, "delay"),
@@ -203,4 +204,17 @@ fn rollouts_are_deterministic_and_report_falls() {
     assert_eq!(a.distance.to_bits(), b.distance.to_bits());
     // the untuned controller does not walk 30 s: the fall is detected, not simulated through
     assert!(a.fell && a.fall_time.is_some() && a.duration < 30.0);
+}
+
+/// The objective is sampled with the controller unless `measure_step` says otherwise
+/// (SCONE's fixed_measure_step_size defaults to fixed_control_step_size).
+#[test]
+fn measure_step_defaults_to_the_control_interval() {
+    let with = |extra: &str| load_text("m", &GOOD.replace("  duration: 1\n", &format!("  duration: 1\n  step: 0.002\n{extra}"))).unwrap().simulation;
+    let s = with("");
+    assert_eq!((s.control_every, s.measure_every), (1, 1));
+    let s = with("  control_step: 0.004\n");
+    assert_eq!((s.control_every, s.measure_every), (2, 2));
+    let s = with("  control_step: 0.004\n  measure_step: 0.01\n");
+    assert_eq!((s.control_every, s.measure_every), (2, 5));
 }
