@@ -3,7 +3,8 @@
 
 use super::*;
 
-/// In-place Cholesky solve of the leading n x n block of `a` (symmetric positive definite).
+/// In-place Cholesky solve of the leading n x n block of `a` (symmetric positive definite),
+/// reading only its lower triangle (j <= i): the implicit contact terms fill no more.
 /// Returns false if the matrix is not positive definite. (Featherstone's tree-sparse L^T L
 /// factorisation, which skips the zero blocks between the legs, was measured slower at 9
 /// coordinates: its index lists cost more than the multiplications they save.)

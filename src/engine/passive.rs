@@ -15,8 +15,8 @@ pub fn sphere_contact(model: &Model, st: &State, s: &ContactSphere) -> Option<(f
 
 /// Stage 4: sphere-ground contact. Adds generalized forces to `rhs` and, for the
 /// linearly implicit step of size `h`, -h dF/dv - h^2 dF/dq to the iteration matrix `a`
-/// (and the matching h dF/dq u to `rhs`). Only the dissipative part of dF/dv enters, so
-/// `a` stays positive definite.
+/// (and the matching h dF/dq u to `rhs`), in its lower triangle (j <= i), all that the
+/// solve reads. Only the dissipative part of dF/dv enters, so `a` stays positive definite.
 pub(crate) fn contact_forces(model: &Model, st: &mut State, a: &mut MatN, h: f64) {
     st.grf = [Vector2::zeros(); 2];
     for (ci, s) in model.spheres.iter().enumerate() {
@@ -49,7 +49,8 @@ pub(crate) fn contact_forces(model: &Model, st: &mut State, a: &mut MatN, h: f64
             let ji = jac[i];
             st.rhs[i] += ji.dot(&f) + h * ji.y * kyy * v.y;
             if h > 0.0 {
-                for &j in deps {
+                // the lower triangle only: the Cholesky solve reads nothing above it
+                for &j in deps.iter().filter(|&&j| j <= i) {
                     let jj = jac[j];
                     a[(i, j)] += ji.x * wx * jj.x + ji.y * wy * jj.y;
                 }
