@@ -140,6 +140,8 @@ pub struct GaitController {
     /// Upper bound of every delay (s), sizing the sensor histories.
     pub(crate) max_delay: f64,
     pub symmetric: bool,
+    /// Muscles of the model (the length of the excitation sums).
+    pub(crate) muscles: usize,
 }
 
 struct Ctx<'a> {
@@ -263,7 +265,7 @@ impl GaitController {
                 }
             }
         }
-        Ok(GaitController { legs, laws, channels, minimum_excitation, leg_load_delay, max_delay, symmetric })
+        Ok(GaitController { legs, laws, channels, minimum_excitation, leg_load_delay, max_delay, symmetric, muscles: model.muscles.len() })
     }
 
     /// Resolve every number for one parameter vector.
@@ -275,8 +277,10 @@ impl GaitController {
             terms: l.terms.iter().map(|t| Term { channel: t.channel, gain: r(&t.gain), offset: r(&t.offset),
                 allow_negative: t.allow_negative, kind: t.kind }).collect(),
         }).collect();
+        let (active, start) = active_laws(&laws, self.muscles);
         ControllerParams {
-            active: active_laws(&laws),
+            active,
+            start,
             thresholds: self.legs.iter().map(|l| {
                 let t = &l.thresholds;
                 Thresholds { stance_load: r(&t.stance_load), swing_load: r(&t.swing_load), late_stance: r(&t.late_stance),
@@ -294,20 +298,31 @@ fn state_pair(legs: [Option<GaitState>; 2]) -> usize {
     code(legs[0]) * 6 + code(legs[1])
 }
 
-/// For every pair of leg states, the laws active in it, in law order (so each muscle's
-/// sum is formed in the same order as by testing every law's mask).
-fn active_laws(laws: &[Law<f64>]) -> Vec<Vec<u32>> {
+/// For every pair of leg states: the sums the muscles start from, and the active laws that
+/// are not folded into them, in law order. A feed-forward law is folded when no feedback law
+/// on its muscle comes before it, so each muscle's sum is formed in the same order as by
+/// adding every active law in turn (bit for bit). Ong's controller has 54 such laws.
+fn active_laws(laws: &[Law<f64>], muscles: usize) -> (Vec<Vec<u32>>, Vec<f64>) {
     let mut active = vec![Vec::new(); 36];
+    let mut start = vec![0.0; 36 * muscles];
+    let mut fed_back = vec![false; muscles];
     for (pair, list) in active.iter_mut().enumerate() {
         let states = [pair / 6, pair % 6];
+        let base = &mut start[pair * muscles..(pair + 1) * muscles];
+        fed_back.iter_mut().for_each(|f| *f = false);
         for (li, law) in laws.iter().enumerate() {
             let s = states[law.leg];
             if s < 5 && law.mask & (1 << s) != 0 {
-                list.push(li as u32);
+                if law.terms.is_empty() && !fed_back[law.target] {
+                    base[law.target] += law.constant.clamp(law.min_output, law.max_output);
+                } else {
+                    fed_back[law.target] = true;
+                    list.push(li as u32);
+                }
             }
         }
     }
-    active
+    (active, start)
 }
 
 /// Names without side of the muscles of one leg, in model order.
@@ -460,8 +475,11 @@ fn coordinate_terms(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, 
 pub struct ControllerParams {
     pub(crate) thresholds: Vec<Thresholds<f64>>,
     pub laws: Vec<Law<f64>>,
-    /// Indices of the laws active in each pair of leg states (`state_pair`).
+    /// Indices of the laws active in each pair of leg states (`state_pair`), but for the
+    /// feed-forward laws folded into `start`.
     active: Vec<Vec<u32>>,
+    /// Per pair of leg states, each muscle's sum of its folded feed-forward laws.
+    start: Vec<f64>,
 }
 
 /// Per-rollout controller memory: sensor histories and leg states.
@@ -591,11 +609,12 @@ pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &
 /// Advance the leg state machines and set `st.excitation` from the recorded samples.
 fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
-    cs.sum.iter_mut().for_each(|s| *s = 0.0);
+    let (pair, n) = (state_pair(cs.leg_state), cs.sum.len());
+    cs.sum.copy_from_slice(&p.start[pair * n..(pair + 1) * n]);
     // Laws come in runs that share a delay (a muscle's laws, its leg's laws), so the
     // position in the histories is found once per run, not once per law.
     let mut found: Option<(f64, Lookup)> = None;
-    for &li in &p.active[state_pair(cs.leg_state)] {
+    for &li in &p.active[pair] {
         let law = &p.laws[li as usize];
         let u = if law.terms.is_empty() {
             law.constant // feed-forward: no history to look up
