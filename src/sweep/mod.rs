@@ -150,7 +150,12 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
     // `_lock` keeps the case's folder to this process until its optimization ends
     let (sc, st, progress, _lock) = if status(&dir) == "interrupted" {
         let r = crate::results::run::resume(&dir, Some(&sc), &sw.optimize, threads, quiet)
-            .map_err(|e| format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)"))?;
+            .map_err(|e| {
+                // a changed scenario or optimize: block is a sweep edit; other refusals (a
+                // folder another process holds, a damaged checkpoint) say what they are
+                let edited = e.field == "SCENARIO" || e.file == "command line";
+                if edited { format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)") } else { e.to_string() }
+            })?;
         (r.scenario, r.settings, r.progress, r.lock)
     } else {
         let st = Settings::resolve(&sw.optimize, &sc.optimizer, threads, quiet)

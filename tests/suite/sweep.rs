@@ -152,6 +152,13 @@ fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
         .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
     assert!(stopped < 60, "stopped mid-way");
     assert_eq!(rows("stopped/a/history.csv"), stopped, "history holds exactly the checkpointed generations");
+    // while another process holds the case's folder, its resume is refused for that reason
+    // alone, not blamed on an edit of the sweep
+    let held = std::fs::File::open(dir.join("stopped/a/.gaitsim-lock")).unwrap();
+    held.try_lock().unwrap();
+    let (ok, _, err) = gaitsim(&["sweep", &dir.join("stopped.yaml").display().to_string(), "--case", "a", "--quiet"]);
+    assert!(!ok && err.contains("another gaitsim process") && !err.contains("changed since"), "{err}");
+    drop(held);
     for file in ["stopped.yaml", "whole.yaml"] {
         let (ok, _, err) = gaitsim(&["sweep", &dir.join(file).display().to_string(), "--case", "a", "--quiet"]);
         assert!(ok, "{err}");
