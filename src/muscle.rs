@@ -199,14 +199,36 @@ pub struct FiberEval {
 /// fiber in equilibrium with it.
 #[inline]
 pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, mtu_length: f64) -> FiberEval {
-    let p = &m.params;
-    let lopt = m.optimal_fiber_length;
-    let (inv_lopt, inv_lslack) = (m.inv_optimal_fiber_length, m.inv_tendon_slack_length);
+    eval_pennated(kind, m, a, pennate(m, fiber_length, mtu_length))
+}
+
+/// A compliant unit's fiber (clamped to its shortest), pennation and tendon strain: the
+/// first part of `eval_compliant`, which needs no activation. Its division, square root
+/// and division form one dependent chain; `muscle_forces` takes it for all muscles before
+/// the rest, so that the chains of different muscles overlap.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Pennated {
+    l: f64,
+    inv_cosp: f64,
+    strain: f64,
+}
+
+#[inline]
+pub fn pennate(m: &Muscle, fiber_length: f64, mtu_length: f64) -> Pennated {
     let l = fiber_length.max(min_fiber_length(m));
     let cosp = cos_pennation(m, l);
     let inv_cosp = 1.0 / cosp;
     let tendon_length = mtu_length - l * cosp;
-    let strain = tendon_length * inv_lslack - 1.0;
+    Pennated { l, inv_cosp, strain: tendon_length * m.inv_tendon_slack_length - 1.0 }
+}
+
+/// The rest of `eval_compliant`, from `pennate`'s result.
+#[inline]
+pub fn eval_pennated(kind: MuscleModel, m: &Muscle, a: f64, pn: Pennated) -> FiberEval {
+    let p = &m.params;
+    let lopt = m.optimal_fiber_length;
+    let (inv_lopt, inv_lslack) = (m.inv_optimal_fiber_length, m.inv_tendon_slack_length);
+    let Pennated { l, inv_cosp, strain } = pn;
     let (ft, dft) = tendon_force_norm(kind, p, strain);
     let ln = l * inv_lopt;
     let (fal, _) = active_force_length(kind, p, ln);

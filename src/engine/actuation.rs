@@ -21,6 +21,12 @@ pub fn equilibrate_fibers(model: &Model, st: &mut State) {
 /// Stage 3: tendon forces, fiber velocities and their slopes (for the stiff-fiber update).
 pub(crate) fn muscle_forces(model: &Model, st: &mut State) {
     st.muscle_torque = VecN::zeros();
+    if !model.rigid_tendon {
+        // pennation of every muscle first: short independent chains the core overlaps
+        for (mi, m) in model.muscles.iter().enumerate() {
+            st.pennated[mi] = muscle::pennate(m, st.fiber_length[mi], st.mtu_length[mi]);
+        }
+    }
     for (mi, m) in model.muscles.iter().enumerate() {
         let a = st.activation[mi];
         let f = if model.rigid_tendon {
@@ -28,7 +34,7 @@ pub(crate) fn muscle_forces(model: &Model, st: &mut State) {
             st.fiber_length[mi] = l;
             f
         } else {
-            muscle::eval_compliant(model.muscle_model, m, a, st.fiber_length[mi], st.mtu_length[mi])
+            muscle::eval_pennated(model.muscle_model, m, a, st.pennated[mi])
         };
         st.fiber[mi] = f;
         for &j in &m.crossed {

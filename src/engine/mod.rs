@@ -86,6 +86,8 @@ pub struct State {
     /// d(mtu length)/dq; the moment arm is its negative.
     pub dl_dq: Vec<VecN>,
     pub fiber: Vec<FiberEval>,
+    /// Scratch of `muscle_forces`: each fiber's pennation and tendon strain.
+    pennated: Vec<crate::muscle::Pennated>,
     /// Ground reaction per side: [right, left].
     pub grf: [Vector2<f64>; 2],
     pub sphere_force: Vec<Vector2<f64>>,
@@ -122,6 +124,7 @@ impl State {
             mtu_speed: vec![0.0; nm],
             dl_dq: vec![VecN::zeros(); nm],
             fiber: vec![FiberEval::default(); nm],
+            pennated: vec![Default::default(); nm],
             grf: [Vector2::zeros(); 2],
             sphere_force: vec![Vector2::zeros(); model.spheres.len()],
             ligament_torque: VecN::zeros(),
