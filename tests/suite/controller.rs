@@ -59,6 +59,7 @@ minimum_excitation: 0.01
 conditional:
   - states: ES MS PS S LP
     reflexes:
+      - {target: vasti, C0: 0.05}
       - {target: vasti, delay: 0.010, KL: 2.0, L0: 0.5}
       - {target: soleus, delay: 0.020, KV: 1.5}
       - {target: gastroc, delay: 0.010, KF: 0.7, C0: 0.05}
@@ -66,10 +67,14 @@ conditional:
       - {target: hamstrings, source: pelvis_tilt, delay: 0.005, KP: 2.0, KV: 0.5, P0: -0.1}
       - {target: iliopsoas, C0: 0.3}
       - {target: rect_fem, delay: 0.010, KL: 1.0, L0: 1.5, allow_neg_L: true, C0: 0.8}
+      - {target: iliopsoas, C0: 0.1}
+      - {target: gastroc, C0: 0.02}
 "#;
 
 /// Drive the controller with linear ramps of every sensor, sampled every `dt`, and compare
-/// each muscle's excitation with its law evaluated at t - delay.
+/// each muscle's excitation with its law evaluated at t - delay. Constant laws before,
+/// after and beside the feedback laws on a muscle all add (the controller folds some of
+/// them into a start value, which must not change the sums).
 fn check_laws(dt: f64) {
     let model = common::model("ong2019");
     let mut set = ParamSet::default();
@@ -108,19 +113,19 @@ fn check_laws(dt: f64) {
         }
         let clamp = |u: f64| u.clamp(0.01, 1.0);
         let expect = [
-            (vas, clamp(2.0 * (l_vas(t - 0.010) - 0.5)), "vasti length law"),
+            (vas, clamp(0.05 + 2.0 * (l_vas(t - 0.010) - 0.5)), "vasti length law after a constant"),
             (sol, clamp(1.5 * v_sol(t - 0.020).max(0.0)), "soleus velocity law (clipped)"),
-            (gas, clamp(0.05 + 0.7 * f_gas(t - 0.010)), "gastroc force law"),
+            (gas, clamp(0.05 + 0.7 * f_gas(t - 0.010) + 0.02), "gastroc force law, then a constant"),
             (ta, clamp(0.6 - 1.0 * f_sol(t - 0.040)), "soleus -> tib_ant force law"),
             (ham, clamp(2.0 * (-0.1 - q_tilt(t - 0.005)) + 0.5 * (0.0 - u_tilt(t - 0.005))), "pelvis PD law"),
-            (ilp, 0.3, "constant"),
+            (ilp, 0.3 + 0.1, "two constants"),
             (rf, clamp(0.8 + 1.0 * (l_rf(t - 0.010) - 1.5)), "length law allowed negative"),
         ];
         for (i, e, what) in expect {
             assert!((st.excitation[i] - e).abs() < 1e-9, "dt {dt}, t {t:.3}: {what}: {} vs {e}", st.excitation[i]);
         }
         // the left leg has its own laws reading left sensors, which stay at rest
-        assert_eq!(st.excitation[m("iliopsoas_l")], 0.3);
+        assert_eq!(st.excitation[m("iliopsoas_l")], 0.3 + 0.1);
     }
 }
 
