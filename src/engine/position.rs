@@ -7,70 +7,64 @@ use super::*;
 pub(crate) const CONDITIONAL_SLACK: f64 = 1e-5;
 
 /// Stage 1: poses, velocities, Jacobians and bias accelerations of all segments.
+/// Each segment is written in place, next to its parent (parents come first).
 pub fn kinematics(model: &Model, st: &mut State) {
     let ground = SegmentKin { rot: Matrix2::identity(), ..Default::default() };
     for (si, s) in model.segments.iter().enumerate() {
-        let k = match &s.mobilizer {
+        let (done, rest) = st.seg.split_at_mut(si);
+        let kin = &mut rest[0];
+        match &s.mobilizer {
             Mobilizer::Planar { rotation, tx, ty } => {
-                let mut kin = SegmentKin {
-                    origin: Vector2::new(st.q[*tx], st.q[*ty]),
-                    angle: st.q[*rotation],
-                    rot: rot(st.q[*rotation]),
-                    vel: Vector2::new(st.u[*tx], st.u[*ty]),
-                    omega: st.u[*rotation],
-                    ..Default::default()
-                };
+                kin.origin = Vector2::new(st.q[*tx], st.q[*ty]);
+                kin.angle = st.q[*rotation];
+                kin.rot = rot(st.q[*rotation]);
+                kin.vel = Vector2::new(st.u[*tx], st.u[*ty]);
+                kin.omega = st.u[*rotation];
+                kin.bias = Vector2::zeros();
+                kin.jx = VecN::zeros();
+                kin.jy = VecN::zeros();
+                kin.jt = VecN::zeros();
                 kin.jx[*tx] = 1.0;
                 kin.jy[*ty] = 1.0;
                 kin.jt[*rotation] = 1.0;
-                kin
             }
             Mobilizer::Revolute { coordinate, offset, frame_angle, frame_rot, translation_x, translation_y, child_offset } => {
-                let c = *coordinate;
-                let qc = st.q[c];
-                let uc = st.u[c];
+                let p = match s.parent {
+                    Some(pi) => &done[pi],
+                    None => &ground,
+                };
+                let (c, qc, uc) = (*coordinate, st.q[*coordinate], st.u[*coordinate]);
+                // the joint centre may translate along splines of the coordinate (OpenSim's CustomJoint knee)
                 let (tx, tx1, tx2) = translation_x.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
                 let (ty, ty1, ty2) = translation_y.as_ref().map(|sp| sp.eval(qc)).unwrap_or((0.0, 0.0, 0.0));
                 let rf = *frame_rot;
-                let s0 = offset + rf * Vector2::new(tx, ty);
-                let s1 = rf * Vector2::new(tx1, ty1);
-                let s2 = rf * Vector2::new(tx2, ty2);
-                let p = match s.parent {
-                    Some(pi) => &st.seg[pi],
-                    None => &ground,
-                };
-                let ws = p.rot * s0;
-                let ws1 = p.rot * s1;
-                let ws2 = p.rot * s2;
+                let ws = p.rot * (offset + rf * Vector2::new(tx, ty));
+                let ws1 = p.rot * (rf * Vector2::new(tx1, ty1));
+                let ws2 = p.rot * (rf * Vector2::new(tx2, ty2));
                 let pws = perp(ws);
-                let mut jx = p.jx + p.jt * pws.x;
-                let mut jy = p.jy + p.jt * pws.y;
-                jx[c] += ws1.x;
-                jy[c] += ws1.y;
                 let vj = p.vel + p.omega * pws + ws1 * uc;
                 let bj = p.bias - p.omega * p.omega * ws + 2.0 * p.omega * perp(ws1) * uc + ws2 * uc * uc;
                 let angle = p.angle + frame_angle + qc;
-                let mut jt = p.jt;
-                jt[c] += 1.0;
                 let omega = p.omega + uc;
                 let r = rot(angle);
                 let rc = -(r * child_offset);
                 let prc = perp(rc);
-                let jw = p.origin + ws;
-                SegmentKin {
-                    origin: jw + rc,
-                    angle,
-                    rot: r,
-                    jx: jx + jt * prc.x,
-                    jy: jy + jt * prc.y,
-                    jt,
-                    vel: vj + omega * prc,
-                    omega,
-                    bias: bj - omega * omega * rc,
-                }
+                kin.jt = p.jt;
+                kin.jt[c] += 1.0;
+                kin.jx = p.jx + p.jt * pws.x;
+                kin.jy = p.jy + p.jt * pws.y;
+                kin.jx[c] += ws1.x;
+                kin.jy[c] += ws1.y;
+                kin.jx += kin.jt * prc.x;
+                kin.jy += kin.jt * prc.y;
+                kin.origin = p.origin + ws + rc;
+                kin.angle = angle;
+                kin.rot = r;
+                kin.vel = vj + omega * prc;
+                kin.omega = omega;
+                kin.bias = bj - omega * omega * rc;
             }
-        };
-        st.seg[si] = k;
+        }
     }
 }
 
