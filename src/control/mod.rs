@@ -301,7 +301,7 @@ fn state_pair(legs: [Option<GaitState>; 2]) -> usize {
 /// For every pair of leg states: the sums the muscles start from, and the active laws that
 /// are not folded into them, in law order. A feed-forward law is folded when no feedback law
 /// on its muscle comes before it, so each muscle's sum is formed in the same order as by
-/// adding every active law in turn (bit for bit). Ong's controller has 54 such laws.
+/// adding every active law in turn (bit for bit).
 fn active_laws(laws: &[Law<f64>], muscles: usize) -> (Vec<Vec<u32>>, Vec<f64>) {
     let mut active = vec![Vec::new(); 36];
     let mut start = vec![0.0; 36 * muscles];
