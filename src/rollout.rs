@@ -208,6 +208,8 @@ pub struct Rollout<'a> {
     pub st: State,
     pub cs: ControllerState,
     measures: Measures,
+    /// The step up to which the objective's samples reach (the last one's interval end).
+    measured_to: u64,
     /// Index of the next integration step; the rollout ends after step `nsteps`.
     k: u64,
     nsteps: u64,
@@ -232,7 +234,7 @@ impl<'a> Rollout<'a> {
         let com0 = center_of_mass(model, &st);
         let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
         measures.strikes.push((0.0, com0.x));
-        Rollout { sc, cp, st, cs, measures, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
+        Rollout { sc, cp, st, cs, measures, measured_to: 0, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
             strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() } }
     }
 
@@ -284,6 +286,7 @@ impl<'a> Rollout<'a> {
         if k % sim.measure_every == 0 {
             // the sample stands for the interval up to the next one (SCONE's measure step)
             self.measures.accumulate(model, &sc.objective, st, sim.step * sim.measure_every as f64);
+            self.measured_to = k + sim.measure_every;
         }
         engine::advance(model, st, sim.step);
         // time as a multiple of the step, not a running sum: 15 000 additions of 2 ms end
@@ -300,7 +303,14 @@ impl<'a> Rollout<'a> {
         out.duration = self.st.time;
         out.speed = if self.st.time > 0.0 { out.distance / self.st.time } else { 0.0 };
         out.steps = self.cs.strikes[0] + self.cs.strikes[1];
-        out.terms = obj.terms(model, &self.measures, self.end, out.duration, self.sc.simulation.duration);
+        // the last sample's interval may outlast a fall or the duration (steps, so that a
+        // rollout ending on a sample's boundary is left exactly as it was summed)
+        let mut measures = self.measures;
+        let walked = (self.st.time / self.sc.simulation.step).round() as u64;
+        if self.measured_to > walked {
+            measures.take_back((self.measured_to - walked) as f64 * self.sc.simulation.step);
+        }
+        out.terms = obj.terms(model, &measures, self.end, out.duration, self.sc.simulation.duration);
         if out.diverged {
             // a diverged state says nothing about effort: score it as a fall at once
             out.terms.total = out.terms.total.max(obj.diverged_floor());
@@ -315,4 +325,36 @@ pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) 
     let mut r = Rollout::new(sc, x);
     while r.step(table.as_mut().map(|(t, e)| (&mut **t, *e))) {}
     r.summary()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A rollout that ends inside the last measure interval (here 104 ms walked, 10 ms
+    /// samples) counts that sample only up to its end: the integrals equal samples weighted
+    /// by the time each stands for within the rollout.
+    #[test]
+    fn the_last_measure_interval_ends_with_the_rollout() {
+        let root = env!("CARGO_MANIFEST_DIR");
+        let mut sc = crate::scenario::load(&format!("{root}/scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+        sc.simulation.duration = 0.104;
+        sc.simulation.set_measure_every(std::num::NonZeroU64::new(5).unwrap());
+        let x = sc.params.means();
+        let (h, n) = (sc.simulation.step, 52u64);
+        let mut expect = Measures::new(4);
+        let mut k = 0u64;
+        let mut r = Rollout::new(&sc, &x);
+        let mut see = |st: &State, _: &ControllerState| {
+            if k.is_multiple_of(5) && k < n {
+                expect.accumulate(&sc.model, &sc.objective, st, h * (n - k).min(5) as f64);
+            }
+            k += 1;
+        };
+        while r.step_observed(None, Some(&mut see)) {}
+        let got = r.summary();
+        assert!(!got.fell && (got.duration - 0.104).abs() < 1e-12, "{got:?}");
+        let rel = (got.terms.metabolic_energy - expect.metabolic_energy).abs() / expect.metabolic_energy;
+        assert!(rel < 1e-12, "metabolic energy {} against {}", got.terms.metabolic_energy, expect.metabolic_energy);
+    }
 }

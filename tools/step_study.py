@@ -96,7 +96,8 @@ def write_scenario(work, step, control):
         pairs = dict(section_pairs(f.read(), "simulation"))
     pairs["step"] = num(step)
     pairs["control_step"] = num(control)
-    # the objective sampled at every step, so J differs only by integration error
+    # the objective sampled at every step (the scenarios' 10 ms is not a multiple of every
+    # studied step), so J's difference is the step's own error, quadrature included
     pairs["measure_step"] = num(step)
     name = f"h{step * 1e6:g}us_c{control * 1e6:g}us"
     path = os.path.join(work, name + ".yaml")

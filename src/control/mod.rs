@@ -610,6 +610,7 @@ pub fn sample(model: &Model, c: &GaitController, cs: &mut ControllerState, st: &
 fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, cs: &mut ControllerState, st: &mut State) {
     update_leg_states(model, c, p, cs, st);
     let (pair, n) = (state_pair(cs.leg_state), cs.sum.len());
+    debug_assert_eq!(n, c.muscles, "the start sums are laid out per muscle of the model");
     cs.sum.copy_from_slice(&p.start[pair * n..(pair + 1) * n]);
     // Laws come in runs that share a delay (a muscle's laws, its leg's laws), so the
     // position in the histories is found once per run, not once per law.

@@ -136,6 +136,9 @@ pub struct Measures {
     pub(crate) effort_integral: f64,
     /// (time, centre-of-mass x) at the start and at every foot strike.
     pub strikes: Vec<(f64, f64)>,
+    /// The last sample's rates (metabolic power, effort, squared ligament torque, head
+    /// penalty), to take back the part of its interval that outlasts the rollout.
+    last: [f64; 4],
 }
 
 impl Measures {
@@ -143,14 +146,25 @@ impl Measures {
         Measures { strikes: Vec::with_capacity(capacity), ..Default::default() }
     }
 
-    /// Add one step of length `dt` at the evaluated state `st` (excitations set).
+    /// Add one sample standing for an interval `dt` from the evaluated state `st`
+    /// (excitations set).
     pub fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
-        self.metabolic_energy += cost_of_transport::metabolic_power(model, obj, st) * dt;
-        self.effort_integral += effort::rate(model, obj, st) * dt;
-        self.ligament_integral += ligament_injury::squared_torque(model, obj, st) * dt;
-        if let Some(rate) = head_acceleration::penalty_rate(model, obj, st) {
-            self.head_integral += rate * dt;
-        }
+        let rates = [cost_of_transport::metabolic_power(model, obj, st), effort::rate(model, obj, st),
+            ligament_injury::squared_torque(model, obj, st), head_acceleration::penalty_rate(model, obj, st).unwrap_or(0.0)];
+        self.metabolic_energy += rates[0] * dt;
+        self.effort_integral += rates[1] * dt;
+        self.ligament_integral += rates[2] * dt;
+        self.head_integral += rates[3] * dt;
+        self.last = rates;
+    }
+
+    /// Take back `dt` (s) of the last sample's interval: the part after a fall, or after
+    /// the end of a duration that is not a whole number of measure intervals.
+    pub(crate) fn take_back(&mut self, dt: f64) {
+        self.metabolic_energy -= self.last[0] * dt;
+        self.effort_integral -= self.last[1] * dt;
+        self.ligament_integral -= self.last[2] * dt;
+        self.head_integral -= self.last[3] * dt;
     }
 }
 

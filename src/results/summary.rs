@@ -68,6 +68,12 @@ pub struct Summary {
     pub steps: u32,
     pub(crate) initial_com_height_m: f64,
     pub(crate) integration_step_s: f64,
+    /// Controller update and objective sampling intervals (absent in summaries written
+    /// before 2026-12-17, which sampled the objective at every step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) control_step_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) measure_step_s: Option<f64>,
     pub(crate) integration_steps: u64,
     pub objective: ObjectiveSummary,
 }
@@ -93,6 +99,8 @@ impl Summary {
             steps: s.steps,
             initial_com_height_m: s.initial_com_height,
             integration_step_s: sc.simulation.step,
+            control_step_s: Some(sc.simulation.step * sc.simulation.control_every as f64),
+            measure_step_s: Some(sc.simulation.step * sc.simulation.measure_every as f64),
             integration_steps: s.integration_steps,
             objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
                 step_speeds_m_s: t.step_speeds.clone() },

@@ -1,4 +1,5 @@
-//! `simulation:`: duration, integrator and step, control interval and fall height.
+//! `simulation:`: duration, integrator and step, control and objective sampling intervals,
+//! and fall height.
 
 use super::base::Sourced;
 use crate::error::InputError;
@@ -36,10 +37,25 @@ pub struct SimulationSpec {
 pub struct Simulation {
     pub duration: f64,
     pub step: f64,
-    pub control_every: u64,
+    pub(crate) control_every: u64,
     /// Steps between two samples of the objective's integrals (docs/objective.md).
-    pub measure_every: u64,
+    pub(crate) measure_every: u64,
     pub(crate) fall_height: f64,
+}
+
+impl Simulation {
+    /// Integration steps per controller update.
+    pub fn control_every(&self) -> u64 {
+        self.control_every
+    }
+    /// Integration steps per sample of the objective.
+    pub fn measure_every(&self) -> u64 {
+        self.measure_every
+    }
+    /// Sample the objective every `n` integration steps (for studies of its quadrature).
+    pub fn set_measure_every(&mut self, n: std::num::NonZeroU64) {
+        self.measure_every = n.get();
+    }
 }
 
 /// Check the block and set the model's integrator and step from it.

@@ -178,7 +178,7 @@ fn bad_osim_files_name_their_line() {
     assert!(e.contains("w.osim:") && e.contains("not supported"), "{e}");
 }
 
-/// SCONE's fixed_measure_step_size reaches the scenario as `measure_step`, with its source line.
+/// SCONE's fixed_measure_step_size reaches the scenario as `measure_step`.
 #[test]
 fn scone_measure_step_is_read() {
     let top = root("scenarios/ong2019/published/import/ModelAndIntegrationSettings.scone");

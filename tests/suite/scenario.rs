@@ -212,9 +212,9 @@ fn rollouts_are_deterministic_and_report_falls() {
 fn measure_step_defaults_to_the_control_interval() {
     let with = |extra: &str| load_text("m", &GOOD.replace("  duration: 1\n", &format!("  duration: 1\n  step: 0.002\n{extra}"))).unwrap().simulation;
     let s = with("");
-    assert_eq!((s.control_every, s.measure_every), (1, 1));
+    assert_eq!((s.control_every(), s.measure_every()), (1, 1));
     let s = with("  control_step: 0.004\n");
-    assert_eq!((s.control_every, s.measure_every), (2, 2));
+    assert_eq!((s.control_every(), s.measure_every()), (2, 2));
     let s = with("  control_step: 0.004\n  measure_step: 0.01\n");
-    assert_eq!((s.control_every, s.measure_every), (2, 5));
+    assert_eq!((s.control_every(), s.measure_every()), (2, 5));
 }
