@@ -1,0 +1,18 @@
+gaitsim: 0.1.0 (git a87bded405)
+scenario: inputs/scenarios/ong2019/deficits/gas_contract_moderate.yaml
+inputs_digest: 64fd968ab3088de2
+settings:
+  runs: 2
+  max_generations: 150
+  max_sets: 2
+  min_improvement: 0.05
+  lambda: 16
+  mu: 8
+  seed: 1
+  seeding:
+    mean: mean
+    std: file
+    std_factor: 1.0
+    std_offset: 0.0
+  restart_std: previous
+  active_cma: false
