@@ -208,8 +208,6 @@ pub struct Rollout<'a> {
     pub st: State,
     pub cs: ControllerState,
     measures: Measures,
-    /// The step up to which the objective's samples reach (the last one's interval end).
-    measured_to: u64,
     /// Index of the next integration step; the rollout ends after step `nsteps`.
     k: u64,
     nsteps: u64,
@@ -234,7 +232,7 @@ impl<'a> Rollout<'a> {
         let com0 = center_of_mass(model, &st);
         let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
         measures.strikes.push((0.0, com0.x));
-        Rollout { sc, cp, st, cs, measures, measured_to: 0, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
+        Rollout { sc, cp, st, cs, measures, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
             strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() } }
     }
 
@@ -286,7 +284,6 @@ impl<'a> Rollout<'a> {
         if k % sim.measure_every == 0 {
             // the sample stands for the interval up to the next one (SCONE's measure step)
             self.measures.accumulate(model, &sc.objective, st, sim.step * sim.measure_every as f64);
-            self.measured_to = k + sim.measure_every;
         }
         engine::advance(model, st, sim.step);
         // time as a multiple of the step, not a running sum: 15 000 additions of 2 ms end
@@ -303,12 +300,16 @@ impl<'a> Rollout<'a> {
         out.duration = self.st.time;
         out.speed = if self.st.time > 0.0 { out.distance / self.st.time } else { 0.0 };
         out.steps = self.cs.strikes[0] + self.cs.strikes[1];
-        // the last sample's interval may outlast a fall or the duration (steps, so that a
-        // rollout ending on a sample's boundary is left exactly as it was summed)
+        // Every step before the last state reached took a sample when its index was a
+        // multiple of the interval, so the samples reach the next multiple of it; what lies
+        // beyond the walked steps is taken back (in steps, so that a rollout ending on a
+        // sample's boundary is left exactly as it was summed).
         let mut measures = self.measures;
-        let walked = (self.st.time / self.sc.simulation.step).round() as u64;
-        if self.measured_to > walked {
-            measures.take_back((self.measured_to - walked) as f64 * self.sc.simulation.step);
+        let (h, every) = (self.sc.simulation.step, self.sc.simulation.measure_every);
+        let walked = (self.st.time / h).round() as u64;
+        let sampled_to = walked.div_ceil(every) * every;
+        if sampled_to > walked {
+            measures.take_back((sampled_to - walked) as f64 * h);
         }
         out.terms = obj.terms(model, &measures, self.end, out.duration, self.sc.simulation.duration);
         if out.diverged {
@@ -341,7 +342,8 @@ mod tests {
         sc.simulation.duration = 0.104;
         sc.simulation.set_measure_every(std::num::NonZeroU64::new(5).unwrap());
         let x = sc.params.means();
-        let (h, n) = (sc.simulation.step, 52u64);
+        let h = sc.simulation.step;
+        let n = (sc.simulation.duration / h).round() as u64; // 52 steps, the last sample at 50
         let mut expect = Measures::new(4);
         let mut k = 0u64;
         let mut r = Rollout::new(&sc, &x);
