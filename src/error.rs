@@ -9,11 +9,20 @@ pub struct InputError {
     pub line: Option<u64>,
     pub field: String,
     pub message: String,
+    /// The input differs from what a resumed optimization recorded at its start (a flag, a
+    /// sweep's settings, the scenario), as opposed to being wrong in itself.
+    pub changed_since_start: bool,
 }
 
 impl InputError {
     pub fn new(file: &str, line: Option<u64>, field: impl Into<String>, message: impl Into<String>) -> Self {
-        InputError { file: file.to_string(), line, field: field.into(), message: message.into() }
+        InputError { file: file.to_string(), line, field: field.into(), message: message.into(), changed_since_start: false }
+    }
+
+    /// Mark this refusal as a change since the optimization started.
+    pub fn changed_since_start(mut self) -> Self {
+        self.changed_since_start = true;
+        self
     }
 }
 

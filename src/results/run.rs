@@ -34,7 +34,7 @@ impl Recorded {
         let (st, rec) = (&self.settings, file.display());
         let same = |key: &str, given: Option<String>, recorded: String| match given {
             Some(g) if g != recorded => Err(InputError::new("command line", None, format!("--{}", key.replace('_', "-")), format!("{g} differs from the {recorded} this optimization started with ({rec}); \
-                a resumed optimization keeps its settings: drop the option, or start a new one with --out"))),
+                a resumed optimization keeps its settings: drop the option, or start a new one with --out")).changed_since_start()),
             _ => Ok(()),
         };
         let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "default".into());
@@ -200,7 +200,7 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
         if d != rec.inputs_digest {
             return Err(InputError::new(&g.file.display().to_string(), None, "SCENARIO", format!(
                 "differs from the scenario this optimization started with (copy in {}); resume without naming a scenario, or start a new optimization",
-                copy.display())));
+                copy.display())).changed_since_start());
         }
     }
     rec.check_unchanged(over, &sfile)?;

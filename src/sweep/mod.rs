@@ -153,8 +153,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
             .map_err(|e| {
                 // a changed scenario or optimize: block is a sweep edit; other refusals (a
                 // folder another process holds, a damaged checkpoint) say what they are
-                let edited = e.message.contains("differs from");
-                if edited { format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)") } else { e.to_string() }
+                if e.changed_since_start { format!("{e} (the sweep's optimize: block or the case's scenario changed since the case started)") } else { e.to_string() }
             })?;
         (r.scenario, r.settings, r.progress, r.lock)
     } else {

@@ -159,6 +159,11 @@ fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
     let (ok, _, err) = gaitsim(&["sweep", &dir.join("stopped.yaml").display().to_string(), "--case", "a", "--quiet"]);
     assert!(!ok && err.contains("another gaitsim process") && !err.contains("changed since"), "{err}");
     drop(held);
+    // an edited optimize: block is refused with the hint that the sweep changed
+    let edited = std::fs::read_to_string(dir.join("stopped.yaml")).unwrap().replace("max_generations: 60", "max_generations: 61");
+    std::fs::write(dir.join("edited.yaml"), edited).unwrap();
+    let (ok, _, err) = gaitsim(&["sweep", &dir.join("edited.yaml").display().to_string(), "--case", "a", "--quiet"]);
+    assert!(!ok && err.contains("differs from") && err.contains("changed since the case started"), "{err}");
     for file in ["stopped.yaml", "whole.yaml"] {
         let (ok, _, err) = gaitsim(&["sweep", &dir.join(file).display().to_string(), "--case", "a", "--quiet"]);
         assert!(ok, "{err}");
