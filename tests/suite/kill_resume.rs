@@ -20,8 +20,20 @@ fn optimize(out: &Path, kill_at: usize) -> std::process::Output {
     c.output().expect("gaitsim runs")
 }
 
+/// `gaitsim optimize --resume OUT --threads N --quiet`.
+fn resume_command(out: &Path, threads: &str) -> Command {
+    let mut c = Command::new(BIN);
+    c.current_dir(ROOT).args(["optimize", "--resume"]).arg(out).args(["--threads", threads, "--quiet"]);
+    c
+}
+
 fn resume(out: &Path) -> std::process::Output {
-    Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(out).args(["--threads", "2", "--quiet"]).output().expect("gaitsim runs")
+    resume_command(out, "2").output().expect("gaitsim runs")
+}
+
+/// A resume in the background, its stderr kept, for a test that must not wait on it.
+fn spawn_resume(out: &Path) -> std::process::Child {
+    resume_command(out, "1").stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts")
 }
 
 fn temporaries(dir: &Path) -> Vec<PathBuf> {
@@ -103,8 +115,7 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     // a refused resume ends at once; one that the lock let through would run for minutes
-    let mut second = Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(&out).args(["--threads", "1", "--quiet"])
-        .stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
+    let mut second = spawn_resume(&out);
     let t1 = std::time::Instant::now();
     while second.try_wait().expect("wait").is_none() {
         if t1.elapsed().as_secs() >= 30 {
@@ -124,8 +135,7 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
     first.kill().expect("kill -9");
     first.wait().expect("reaped");
     // no stale lock: a resume now runs (it is still running 2 s later, not refused)
-    let mut third = Command::new(BIN).current_dir(ROOT).args(["optimize", "--resume"]).arg(&out)
-        .args(["--threads", "1", "--quiet"]).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("starts");
+    let mut third = spawn_resume(&out);
     std::thread::sleep(std::time::Duration::from_secs(2));
     let still_running = third.try_wait().expect("wait").is_none();
     let _ = third.kill();
