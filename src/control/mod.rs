@@ -129,6 +129,23 @@ pub struct Law<T> {
     pub(crate) max_output: T,
 }
 
+impl Law<f64> {
+    /// The law's output `u` held to its range as SCONE's xo::clamped holds it: below the
+    /// lower bound it is the lower bound, else above the upper the upper. Free bounds sampled
+    /// the wrong way round thus give a value instead of f64::clamp's panic; for ordered
+    /// bounds the two agree bit for bit.
+    #[inline]
+    fn output(&self, u: f64) -> f64 {
+        if u < self.min_output {
+            self.min_output
+        } else if u > self.max_output {
+            self.max_output
+        } else {
+            u
+        }
+    }
+}
+
 /// The compiled controller, shared by all rollouts of a scenario.
 #[derive(Debug, Clone)]
 pub struct GaitController {
@@ -314,7 +331,7 @@ fn active_laws(laws: &[Law<f64>], muscles: usize) -> (Vec<Vec<u32>>, Vec<f64>) {
             let s = states[law.leg];
             if s < 5 && law.mask & (1 << s) != 0 {
                 if law.terms.is_empty() && !fed_back[law.target] {
-                    base[law.target] += law.constant.clamp(law.min_output, law.max_output);
+                    base[law.target] += law.output(law.constant);
                 } else {
                     fed_back[law.target] = true;
                     list.push(li as u32);
@@ -412,6 +429,11 @@ fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname
         }
     let min_output = names.value(ctx, "min_control_value", &r.min_control_value, f64::NEG_INFINITY)?;
     let max_output = names.value(ctx, "max_control_value", &r.max_control_value, f64::INFINITY)?;
+    if let (ParamRef::Fixed(lo), ParamRef::Fixed(hi)) = (min_output, max_output)
+        && lo > hi {
+            return Err(InputError::new(file, r.max_control_value.as_ref().map(|v| v.referenced.line()), format!("{field}.max_control_value"),
+                format!("{hi} is below min_control_value {lo}")));
+        }
     Ok(Law { leg, mask, target, delay, constant, terms, min_output, max_output })
 }
 
@@ -630,7 +652,7 @@ fn update_from_history(model: &Model, c: &GaitController, p: &ControllerParams, 
             };
             add_terms(cs, law, at)
         };
-        cs.sum[law.target] += u.clamp(law.min_output, law.max_output);
+        cs.sum[law.target] += law.output(u);
     }
     for (i, s) in cs.sum.iter().enumerate() {
         // NaN sensors (a diverging rollout) become the minimum, never a NaN excitation.

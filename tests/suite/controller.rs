@@ -198,3 +198,46 @@ fn leg_length_follows_scone() {
     }
     assert!((c.legs[0].length - c.legs[1].length).abs() < 1e-12);
 }
+
+/// A law's range with free bounds may be sampled the wrong way round. Its output is then
+/// held as SCONE's clamped holds it, the lower bound tested first (below it: the lower
+/// bound; else above the upper: the upper), for a folded constant and a feedback law alike,
+/// instead of a panic. Fixed bounds the wrong way round are refused where they are written.
+#[test]
+fn a_law_range_sampled_upside_down_is_held_as_scone_holds_it() {
+    let model = common::model("ong2019");
+    let yaml = r#"
+conditional:
+  - states: ES MS PS S LP
+    reflexes:
+      - {target: iliopsoas, C0: 0.3, min_control_value: 0.5, max_control_value: "~0.6<0,1>"}
+      - {target: vasti, delay: 0.01, KL: 2.0, L0: 0.5, min_control_value: 0.4, max_control_value: "~0.6<0,1>"}
+"#;
+    let mut set = ParamSet::default();
+    let c = GaitController::from_yaml(&model, "range.yaml", yaml, &mut set).unwrap();
+    assert_eq!(set.len(), 2, "two free upper bounds");
+    let (ilp, vas) = (model.muscle_index("iliopsoas_r").unwrap(), model.muscle_index("vasti_r").unwrap());
+    // vasti's normalised fiber length held at `l`: its law's output is 2 (l - 0.5)
+    let run = |x: &[f64], l: f64| {
+        let p = c.params(x);
+        let mut cs = ControllerState::new(&model, &c, 0.002);
+        let mut st = State::new(&model);
+        for k in 0..20 {
+            st.time = k as f64 * 0.002;
+            st.fiber_length[vas] = l * model.muscles[vas].optimal_fiber_length;
+            control::update(&model, &c, &p, &mut cs, &mut st);
+        }
+        (st.excitation[ilp], st.excitation[vas])
+    };
+    let close = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12;
+    // ordered bounds: 0.3 raised to 0.5; 2 (0.7 - 0.5) = 0.4 kept
+    assert!(close(run(&[0.6, 0.6], 0.7), (0.5, 0.4)), "{:?}", run(&[0.6, 0.6], 0.7));
+    // upper bounds 0.2 and 0.1 below the lower ones: 0.3 and 2 (0.6 - 0.5) = 0.2 are below
+    // their lower bounds (0.5, 0.4), 2 (0.9 - 0.5) = 0.8 is not and meets the upper 0.1
+    assert!(close(run(&[0.2, 0.1], 0.6), (0.5, 0.4)), "{:?}", run(&[0.2, 0.1], 0.6));
+    assert!(close(run(&[0.2, 0.1], 0.9), (0.5, 0.1)), "{:?}", run(&[0.2, 0.1], 0.9));
+    let fixed = yaml.replace("\"~0.6<0,1>\"}\n      - {target: vasti", "0.2}\n      - {target: vasti");
+    let Err(e) = GaitController::from_yaml(&model, "range.yaml", &fixed, &mut ParamSet::default()) else { panic!("an upside-down fixed range loads") };
+    let e = e.to_string();
+    assert!(e.contains("range.yaml:5") && e.contains("max_control_value") && e.contains("below min_control_value 0.5"), "{e}");
+}
