@@ -60,8 +60,10 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
         }
         walls.sort_by(|a, b| a.0.total_cmp(&b.0));
         let (wall, steps) = walls[walls.len() / 2];
-        outln!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread",
-            batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, one.duration * batch as f64 / wall / t as f64);
+        let factor = |wall: f64| one.duration * batch as f64 / wall / t as f64;
+        // the fastest repeat too: on a shared host contention only ever slows a run down
+        outln!("threads {t}: {:.1} rollouts/s, {:.3} us/step/thread, real-time factor {:.0} per thread (median of {}; fastest {:.0})",
+            batch as f64 / wall, wall * t as f64 / steps as f64 * 1e6, factor(wall), walls.len(), factor(walls[0].0));
     }
     Ok(())
 }

@@ -90,6 +90,24 @@ fn evaluate_writes_trajectory_and_summary() {
 }
 
 #[test]
+fn closed_loop_bench_reports_the_median_and_the_fastest_repeat() {
+    let (ok, out, err) = gaitsim_out(&["bench", "--scenario", "scenarios/smoke.yaml", "--threads", "1,2", "--repeats", "3"]);
+    assert!(ok, "{err}");
+    let lines: Vec<&str> = out.lines().filter(|l| l.starts_with("threads ")).collect();
+    assert_eq!(lines.len(), 2, "{out}");
+    for l in lines {
+        // "... real-time factor M per thread (median of 3; fastest F)"
+        let num = |after: &str| -> f64 {
+            let rest = &l[l.find(after).unwrap_or_else(|| panic!("no `{after}` in {l}")) + after.len()..];
+            rest.split(|c: char| !(c.is_ascii_digit() || c == '.')).next().unwrap().parse().unwrap()
+        };
+        let (median, fastest) = (num("real-time factor "), num("fastest "));
+        assert!(l.contains("(median of 3;"), "{l}");
+        assert!(median > 0.0 && fastest >= median, "{l}");
+    }
+}
+
+#[test]
 fn optimize_writes_results_and_never_overwrites() {
     let dir = std::env::temp_dir().join(format!("gaitsim-optcli-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
