@@ -138,10 +138,33 @@ fn optimized_scenario(d: &std::path::Path, entries: &[crate::io::par::ParEntry])
     Ok(found.ok_or_else(|| InputError::new(&d.display().to_string(), None, "inputs", "no scenario in inputs/ matches best.par"))?)
 }
 
-/// Digest of a parameter file and the scenario it is evaluated in.
+/// Which results this build's rollouts give: the digest of the recorded golden runs
+/// (tests/data/golden). A change that alters any result must regenerate those runs, and the
+/// test `golden::the_behaviour_mark_is_the_digest_of_the_recorded_runs` then fails until
+/// this is updated; that retires every evaluation cached by an earlier build, which would
+/// otherwise be reused for the same best.par and scenario. Bump it by hand for a change
+/// that alters trajectory.csv without altering the golden runs.
+pub const BEHAVIOUR: &str = "c2303ba540c7abac";
+
+/// Digest of a parameter file, the scenario it is evaluated in and the build's `BEHAVIOUR`.
 fn evaluation_digest(par: &std::path::Path, sc: &Scenario) -> std::io::Result<String> {
     let p = std::fs::read(par).map_err(|e| crate::io::with_path(e, par))?;
-    Ok(crate::io::digest(format!("{}{}", crate::io::digest(&p), run::sources_digest(sc)?).as_bytes()))
+    Ok(keyed_by_behaviour(&format!("{}{}", crate::io::digest(&p), run::sources_digest(sc)?), BEHAVIOUR))
+}
+
+/// The cache key of the inputs' digest under a behaviour mark.
+fn keyed_by_behaviour(inputs: &str, behaviour: &str) -> String {
+    crate::io::digest(format!("{}{behaviour}", crate::io::digest(inputs.as_bytes())).as_bytes())
+}
+
+/// The digest `BEHAVIOUR` holds: each recorded run's file, its length first, in order.
+pub fn behaviour_digest(files: &[Vec<u8>]) -> String {
+    let mut data = Vec::new();
+    for f in files {
+        data.extend_from_slice(&(f.len() as u64).to_le_bytes());
+        data.extend_from_slice(f);
+    }
+    crate::io::digest(&data)
 }
 
 /// The scenario and parameter vector of a result folder, for replaying it frame by frame
@@ -174,4 +197,19 @@ pub fn load_result(dir: &str) -> Result<(Scenario, Vec<f64>), Box<dyn std::error
         }
     };
     Ok((sc, x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An evaluation cached under another behaviour mark is not the same key, so a build
+    /// whose results differ evaluates again instead of reusing it.
+    #[test]
+    fn the_cache_key_changes_with_the_behaviour_mark() {
+        let inputs = "0123456789abcdeffedcba9876543210";
+        assert_eq!(keyed_by_behaviour(inputs, BEHAVIOUR), keyed_by_behaviour(inputs, BEHAVIOUR));
+        assert_ne!(keyed_by_behaviour(inputs, BEHAVIOUR), keyed_by_behaviour(inputs, "0000000000000000"));
+        assert_ne!(keyed_by_behaviour(inputs, BEHAVIOUR), crate::io::digest(inputs.as_bytes()));
+    }
 }

@@ -7,6 +7,8 @@
 //!     gaitsim optimize --runs 2 --max-generations 2 --max-sets 1 --quiet --out DIR2
 //!     cp DIR1/{best.par,history.csv} tests/data/golden/smoke/
 //!     cp DIR2/{best.par,history.csv} tests/data/golden/healthy_2gen/
+//!
+//! and then updates `gaitsim::results::BEHAVIOUR` to the digest the last test here prints.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -46,4 +48,16 @@ fn smoke_optimization_is_bit_identical_to_the_recorded_run() {
 fn main_job_generations_are_bit_identical_to_the_recorded_run() {
     let out = optimize(&["optimize", "--runs", "2", "--max-generations", "2", "--max-sets", "1"], "main");
     same_files(&out, "healthy_2gen");
+}
+
+/// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded
+/// runs: regenerating them (a change of results) fails this until the mark follows, so no
+/// evaluation cached by an earlier build is reused.
+#[test]
+fn the_behaviour_mark_is_the_digest_of_the_recorded_runs() {
+    let files: Vec<Vec<u8>> = ["healthy_2gen/best.par", "healthy_2gen/history.csv", "smoke/best.par", "smoke/history.csv"].iter()
+        .map(|f| std::fs::read(root().join("tests/data/golden").join(f)).unwrap()).collect();
+    let digest = gaitsim::results::behaviour_digest(&files);
+    assert_eq!(gaitsim::results::BEHAVIOUR, digest,
+        "the recorded runs changed: set gaitsim::results::BEHAVIOUR (src/results/mod.rs) to \"{digest}\"");
 }

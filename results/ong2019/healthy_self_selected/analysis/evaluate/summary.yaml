@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/healthy_self_selected/inputs/scenarios/ong2019/healthy_self_selected.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/healthy_self_selected/best.par
-inputs_digest: bafd7ac2757b6ed4
+inputs_digest: 6451f0598a001bc3
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_contract_mild/inputs/scenarios/ong2019/deficits/gas_contract_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_contract_mild/best.par
-inputs_digest: 71d540ddeec3071e
+inputs_digest: f64846c90f7950d1
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_contract_moderate/inputs/scenarios/ong2019/deficits/gas_contract_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_contract_moderate/best.par
-inputs_digest: 9a236e4861a78d4c
+inputs_digest: 1136dc4d9755c39d
 duration_s: 30.0
 fell: false
 fall_time_s: null

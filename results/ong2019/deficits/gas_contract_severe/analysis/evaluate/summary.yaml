@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_contract_severe/inputs/scenarios/ong2019/deficits/gas_contract_severe.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_contract_severe/best.par
-inputs_digest: e6d3829b108c36e1
+inputs_digest: 06e4499e596bc4ad
 duration_s: 30.0
 fell: false
 fall_time_s: null

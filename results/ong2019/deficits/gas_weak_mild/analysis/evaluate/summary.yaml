@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_weak_mild/inputs/scenarios/ong2019/deficits/gas_weak_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_weak_mild/best.par
-inputs_digest: 1f8dcc8aa762e257
+inputs_digest: 9b2f30fc9396294c
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_weak_moderate/inputs/scenarios/ong2019/deficits/gas_weak_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_weak_moderate/best.par
-inputs_digest: 829913479f1d77f1
+inputs_digest: cb398dfa9cb3f0f9
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/gas_weak_severe/inputs/scenarios/ong2019/deficits/gas_weak_severe.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/gas_weak_severe/best.par
-inputs_digest: 3bae0dc262d95290
+inputs_digest: efea652f26a38c0e
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/pf_contract_mild/inputs/scenarios/ong2019/deficits/pf_contract_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/pf_contract_mild/best.par
-inputs_digest: e8e93cf92720383a
+inputs_digest: 3ee11082a06ff5ef
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/pf_contract_moderate/inputs/scenarios/ong2019/deficits/pf_contract_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/pf_contract_moderate/best.par
-inputs_digest: 8e019adf49739a42
+inputs_digest: 19f620cc2cd2b980
 duration_s: 30.0
 fell: false
 fall_time_s: null

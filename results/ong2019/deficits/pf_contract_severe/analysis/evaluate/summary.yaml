@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/pf_contract_severe/inputs/scenarios/ong2019/deficits/pf_contract_severe.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/pf_contract_severe/best.par
-inputs_digest: 30791e0c2f90e3bf
+inputs_digest: 378065f6a1c76e98
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/pf_weak_mild/inputs/scenarios/ong2019/deficits/pf_weak_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/pf_weak_mild/best.par
-inputs_digest: b5eb2a85c54f9a2c
+inputs_digest: e90bd557e785e1a6
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/pf_weak_moderate/inputs/scenarios/ong2019/deficits/pf_weak_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/pf_weak_moderate/best.par
-inputs_digest: d59b2d765b3414c1
+inputs_digest: b0d6bcc6c8219243
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_contract_mild/inputs/scenarios/ong2019/deficits/sol_contract_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_contract_mild/best.par
-inputs_digest: ba4a3f5996a01c74
+inputs_digest: a136d46696629cf5
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_contract_moderate/inputs/scenarios/ong2019/deficits/sol_contract_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_contract_moderate/best.par
-inputs_digest: 03439b50a6c78e93
+inputs_digest: b427026856fd75b9
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_contract_severe/inputs/scenarios/ong2019/deficits/sol_contract_severe.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_contract_severe/best.par
-inputs_digest: 63958cf0a4ce8fd3
+inputs_digest: 7bccad00d9b7321d
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_weak_mild/inputs/scenarios/ong2019/deficits/sol_weak_mild.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_weak_mild/best.par
-inputs_digest: 61bdfe4fc51c97c2
+inputs_digest: ac1607e6bfa2d024
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_weak_moderate/inputs/scenarios/ong2019/deficits/sol_weak_moderate.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_weak_moderate/best.par
-inputs_digest: 538a5bc2c81eac25
+inputs_digest: 5ddbf330ed13dd78
 duration_s: 30.0
 fell: false
 fall_time_s: null

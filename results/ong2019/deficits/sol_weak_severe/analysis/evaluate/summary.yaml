@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/deficits/sol_weak_severe/inputs/scenarios/ong2019/deficits/sol_weak_severe.yaml
 model: ong2019
 parameters: /work/sweep_tree/results/ong2019/deficits/sol_weak_severe/best.par
-inputs_digest: 3a3765db1aa3c812
+inputs_digest: d52d4aaa7a587d36
 duration_s: 30.0
 fell: false
 fall_time_s: null

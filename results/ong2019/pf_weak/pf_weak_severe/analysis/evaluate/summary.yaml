@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/pf_weak/pf_weak_severe/inputs/scenarios/ong2019/deficits/pf_weak_severe.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/pf_weak/pf_weak_severe/best.par
-inputs_digest: 59b51e266ffbc41d
+inputs_digest: 506d2e2a24de79f6
 duration_s: 30.0
 fell: false
 fall_time_s: null

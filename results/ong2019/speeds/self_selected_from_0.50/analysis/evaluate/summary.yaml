@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/speeds/self_selected_from_0.50/inputs/scenarios/ong2019/healthy_self_selected.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/self_selected_from_0.50/best.par
-inputs_digest: 49cdcf8a83d40cb0
+inputs_digest: 699297c2033890d1
 duration_s: 30.0
 fell: false
 fall_time_s: null

@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/speeds/self_selected_from_1.25/inputs/scenarios/ong2019/healthy_self_selected.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/self_selected_from_1.25/best.par
-inputs_digest: f4e7df453976b1ca
+inputs_digest: 0cd424a6ba458c06
 duration_s: 30.0
 fell: false
 fall_time_s: null

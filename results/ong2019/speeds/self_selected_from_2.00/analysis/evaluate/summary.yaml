@@ -4,7 +4,7 @@ scenario_file: >-
   results/ong2019/speeds/self_selected_from_2.00/inputs/scenarios/ong2019/healthy_self_selected.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/self_selected_from_2.00/best.par
-inputs_digest: 466541af39ba045e
+inputs_digest: 1ff350548e2127ed
 duration_s: 30.0
 fell: false
 fall_time_s: null

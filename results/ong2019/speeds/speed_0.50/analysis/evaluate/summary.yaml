@@ -3,7 +3,7 @@ scenario: speed_0.50
 scenario_file: results/ong2019/speeds/speed_0.50/inputs/scenarios/ong2019/speed_0.50.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_0.50/best.par
-inputs_digest: 76afe3ec8395af4b
+inputs_digest: 340fa6a25538e615
 duration_s: 10.0
 fell: false
 fall_time_s: null

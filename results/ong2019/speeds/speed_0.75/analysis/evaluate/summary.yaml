@@ -3,7 +3,7 @@ scenario: speed_0.75
 scenario_file: results/ong2019/speeds/speed_0.75/inputs/scenarios/ong2019/speed_0.75.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_0.75/best.par
-inputs_digest: 043a7d00332c1de2
+inputs_digest: 6e2bb174c07da079
 duration_s: 10.0
 fell: false
 fall_time_s: null

@@ -3,7 +3,7 @@ scenario: speed_1.00
 scenario_file: results/ong2019/speeds/speed_1.00/inputs/scenarios/ong2019/speed_1.00.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_1.00/best.par
-inputs_digest: 2e6ce7dacd4fbd27
+inputs_digest: 7d6dc84a73bbd414
 duration_s: 10.0
 fell: false
 fall_time_s: null

@@ -3,7 +3,7 @@ scenario: speed_1.25
 scenario_file: results/ong2019/speeds/speed_1.25/inputs/scenarios/ong2019/speed_1.25.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_1.25/best.par
-inputs_digest: 1f12671917aa0229
+inputs_digest: 13fa26e9276d2fa1
 duration_s: 10.0
 fell: false
 fall_time_s: null

@@ -3,7 +3,7 @@ scenario: speed_1.50
 scenario_file: results/ong2019/speeds/speed_1.50/inputs/scenarios/ong2019/speed_1.50.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_1.50/best.par
-inputs_digest: 22d774eb619f99ec
+inputs_digest: 440d6b6c82ece6e0
 duration_s: 10.0
 fell: false
 fall_time_s: null

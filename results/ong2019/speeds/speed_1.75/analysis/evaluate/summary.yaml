@@ -3,7 +3,7 @@ scenario: speed_1.75
 scenario_file: results/ong2019/speeds/speed_1.75/inputs/scenarios/ong2019/speed_1.75.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_1.75/best.par
-inputs_digest: 385b2b04d66e3082
+inputs_digest: 874ad6fd602f394f
 duration_s: 10.0
 fell: false
 fall_time_s: null

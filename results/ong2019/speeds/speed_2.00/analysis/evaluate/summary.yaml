@@ -3,7 +3,7 @@ scenario: speed_2.00
 scenario_file: results/ong2019/speeds/speed_2.00/inputs/scenarios/ong2019/speed_2.00.yaml
 model: ong2019
 parameters: /work/main/results/ong2019/speeds/speed_2.00/best.par
-inputs_digest: c32d30286625f434
+inputs_digest: 805b2eb4c62b145c
 duration_s: 10.0
 fell: false
 fall_time_s: null
