@@ -79,6 +79,8 @@ pub fn run(a: Args) -> CmdResult {
         return Ok(());
     }
     if !summarise_only {
+        // a signal stops every running case after its checkpoint, and no new case starts
+        crate::optim::stop::on_signals()?;
         crate::sweep::run(&sw, threads, quiet, &|line| eprintln!("{line}"))?;
     }
     let n = crate::sweep::summarise(&sw, &|line| eprintln!("{line}"))?;

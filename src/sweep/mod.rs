@@ -188,7 +188,9 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
 }
 
 /// Run every case not yet done, in dependency order; `parallel` ready cases at a time.
-/// `say` hears every progress line (the library prints nothing).
+/// A stop request (`optim::stop`) ends the running cases after their checkpoints and
+/// starts no new one; the error is then `Interrupted`. `say` hears every progress line
+/// (the library prints nothing).
 pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
     let state: Vec<CaseState> = sw.cases.iter().map(|c| if status(&sw.out.join(&c.name)) == "done" { CaseState::Done } else { CaseState::Todo }).collect();
     for (c, st) in sw.cases.iter().zip(&state) {
@@ -206,10 +208,26 @@ pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync
     if let Some(e) = error {
         return Err(e.into());
     }
+    if let Some(stopped) = stopped_cases(sw, &state, say) {
+        return Err(Box::new(stopped));
+    }
     if state.iter().any(|s| *s != CaseState::Done) {
         return Err("no case can start (a seed case failed?)".into());
     }
     Ok(())
+}
+
+/// The cases a stop request (SIGTERM, SIGUSR1, SIGINT) left checkpointed but unfinished, each
+/// reported through `say`; the first is the command's error, so it exits with
+/// `Interrupted::EXIT_CODE`. Cases not yet started stay as they were.
+fn stopped_cases(sw: &Sweep, state: &[CaseState], say: &dyn Fn(String)) -> Option<Interrupted> {
+    let mut first = None;
+    for (c, _) in sw.cases.iter().zip(state).filter(|(_, s)| **s == CaseState::Stopped) {
+        let (set, generation) = last_generation(&sw.out.join(&c.name)).unwrap_or((1, 0));
+        say(format!("[{}] {}: stopped after the checkpoint of set {set} generation {generation}; the next run resumes it", sw.name, c.name));
+        first.get_or_insert(Interrupted { case: c.name.clone(), set, generation });
+    }
+    first
 }
 
 /// Run one case alone (what a cluster job runs): skipped when its result exists, resumed
@@ -273,6 +291,8 @@ enum CaseState {
     Todo,
     Running,
     Done,
+    /// Stopped on request (a signal) after a checkpoint; the next run resumes it.
+    Stopped,
 }
 
 /// The sweep's work queue: each worker takes the next case whose seed case is done, so a
@@ -289,7 +309,8 @@ impl Queue {
     fn work(&self, sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) {
         let Ok(mut g) = self.state.lock() else { return };
         loop {
-            if g.1.is_some() {
+            // after a failure, or once a stop is requested, no new case starts
+            if g.1.is_some() || crate::optim::stop::requested() {
                 return;
             }
             let ready = (0..sw.cases.len()).find(|&i| g.0[i] == CaseState::Todo
@@ -305,6 +326,8 @@ impl Queue {
                         .unwrap_or_else(|_| Err("case panicked".into()));
                     let Ok(mut g2) = self.state.lock() else { return };
                     match r {
+                        // a case stopped by a signal returns after its checkpoint, unfinished
+                        Ok(()) if status(&sw.out.join(&sw.cases[k].name)) != "done" => g2.0[k] = CaseState::Stopped,
                         Ok(()) => g2.0[k] = CaseState::Done,
                         Err(e) => {
                             g2.1.get_or_insert(format!("case {}: {e}", sw.cases[k].name));
