@@ -9,9 +9,12 @@ fn main() {
     let cli = gaitsim::cli::Cli::parse();
     if let Err(e) = gaitsim::cli::run(cli) {
         eprintln!("error: {e}");
-        // a case stopped by a scheduler's signal is not a failure: its batch script requeues it
+        // a run stopped by a signal after its checkpoint is not a failure: a batch script
+        // requeues the case, a user resumes the optimization
         let interrupted = e.downcast_ref::<gaitsim::sweep::Interrupted>().is_some();
-        std::process::exit(if interrupted { gaitsim::sweep::Interrupted::EXIT_CODE } else { 1 });
+        let stopped = e.downcast_ref::<gaitsim::optim::stop::Stopped>().is_some();
+        std::process::exit(if interrupted { gaitsim::sweep::Interrupted::EXIT_CODE }
+            else if stopped { gaitsim::optim::stop::Stopped::EXIT_CODE } else { 1 });
     }
 }
 

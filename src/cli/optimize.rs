@@ -96,6 +96,8 @@ pub fn run(a: Args) -> CmdResult {
         indicatif::ProgressBar::new(0).with_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()))
     };
+    // SIGTERM, SIGUSR1 or a first Ctrl-C stop it after the generation in progress
+    crate::optim::stop::on_signals()?;
     let outcome = optimize_into(&sc, &st, &dir, progress, |g| {
         bar.set_length(g.length);
         bar.set_position(g.position);
@@ -112,6 +114,10 @@ pub fn run(a: Args) -> CmdResult {
     outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
         outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
     outln!("wrote {}", dir.join("best.par").display());
+    if !outcome.progress.finished && crate::optim::stop::requested() {
+        let p = &outcome.progress;
+        return Err(Box::new(crate::optim::stop::Stopped { dir: dir.clone(), set: p.set, generation: p.generation() }));
+    }
     Ok(())
 }
 

@@ -29,3 +29,26 @@ pub fn on_signals() -> std::io::Result<()> {
     }
     Ok(())
 }
+
+/// An optimization stopped on request after its last checkpoint (`gaitsim optimize`): not a
+/// failure, and `--resume` continues it exactly. The command exits with `EXIT_CODE`.
+#[derive(Debug)]
+pub struct Stopped {
+    pub dir: std::path::PathBuf,
+    pub set: usize,
+    pub generation: u64,
+}
+
+impl Stopped {
+    /// BSD's EX_TEMPFAIL, as for a stopped sweep case.
+    pub const EXIT_CODE: i32 = 75;
+}
+
+impl std::fmt::Display for Stopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "stopped on request after the checkpoint of set {} generation {}; `gaitsim optimize --resume {}` continues it",
+            self.set, self.generation, self.dir.display())
+    }
+}
+
+impl std::error::Error for Stopped {}

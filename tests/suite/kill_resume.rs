@@ -143,3 +143,39 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
     assert!(still_running, "the resume after a kill did not run: {}", String::from_utf8_lossy(&o.stderr));
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// Ctrl-C (SIGINT) stops `gaitsim optimize` after the generation in progress: exit 75, the
+/// history holds exactly the checkpointed generations, and `--resume` ends byte-identical
+/// to an uninterrupted run.
+#[test]
+fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
+    let base = std::env::temp_dir().join(format!("gaitsim-sigint-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let (stopped, whole) = (base.join("stopped"), base.join("whole"));
+    let args = ["optimize", "scenarios/smoke.yaml", "--max-generations", "30", "--threads", "1", "--seed", "3", "--quiet", "--out"];
+    let rows = || std::fs::read_to_string(stopped.join("history.csv")).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
+    let child = Command::new(BIN).current_dir(ROOT).args(args).arg(&stopped)
+        .stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
+    let t0 = std::time::Instant::now();
+    while rows() < 6 {
+        assert!(t0.elapsed().as_secs() < 60, "no progress");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(75), "{err}");
+    let generation: usize = err.split("after the checkpoint of set 1 generation ").nth(1)
+        .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
+    assert!(generation < 30 && err.contains("--resume"), "{err}");
+    // two runs of the smoke scenario: one row per run and generation
+    assert_eq!(rows(), 2 * generation, "history holds exactly the checkpointed generations");
+    let r = resume(&stopped);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let o = Command::new(BIN).current_dir(ROOT).args(args).arg(&whole).output().expect("gaitsim runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in COMPARED {
+        assert_eq!(std::fs::read_to_string(stopped.join(f)).unwrap(), std::fs::read_to_string(whole.join(f)).unwrap(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&base);
+}
