@@ -40,7 +40,7 @@ pub struct Stopped {
 }
 
 impl Stopped {
-    /// BSD's EX_TEMPFAIL, as for a stopped sweep case.
+    /// BSD's EX_TEMPFAIL: try again later (a stopped sweep case exits with it too).
     pub const EXIT_CODE: i32 = 75;
 }
 

@@ -267,8 +267,8 @@ pub struct Interrupted {
 }
 
 impl Interrupted {
-    /// BSD's EX_TEMPFAIL: try again later.
-    pub const EXIT_CODE: i32 = 75;
+    /// BSD's EX_TEMPFAIL (try again later), as for a stopped `optimize`.
+    pub const EXIT_CODE: i32 = crate::optim::stop::Stopped::EXIT_CODE;
 }
 
 impl std::fmt::Display for Interrupted {

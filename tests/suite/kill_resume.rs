@@ -153,23 +153,14 @@ fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
     let _ = std::fs::remove_dir_all(&base);
     let (stopped, whole) = (base.join("stopped"), base.join("whole"));
     let args = ["optimize", "scenarios/smoke.yaml", "--max-generations", "30", "--threads", "1", "--seed", "3", "--quiet", "--out"];
-    let rows = || std::fs::read_to_string(stopped.join("history.csv")).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
-    let child = Command::new(BIN).current_dir(ROOT).args(args).arg(&stopped)
-        .stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
-    let t0 = std::time::Instant::now();
-    while rows() < 6 {
-        assert!(t0.elapsed().as_secs() < 60, "no progress");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(75), "{err}");
-    let generation: usize = err.split("after the checkpoint of set 1 generation ").nth(1)
-        .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
+    let history = stopped.join("history.csv");
+    let mut cmd = Command::new(BIN);
+    cmd.current_dir(ROOT).args(args).arg(&stopped);
+    let (code, err, generation) = crate::common::stop_when_rows(cmd, &history, 6, "-INT", "after the checkpoint of set 1 generation ");
+    assert_eq!(code, Some(75), "{err}");
     assert!(generation < 30 && err.contains("--resume"), "{err}");
     // two runs of the smoke scenario: one row per run and generation
-    assert_eq!(rows(), 2 * generation, "history holds exactly the checkpointed generations");
+    assert_eq!(crate::common::history_rows(&history), 2 * generation, "history holds exactly the checkpointed generations");
     let r = resume(&stopped);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let o = Command::new(BIN).current_dir(ROOT).args(args).arg(&whole).output().expect("gaitsim runs");

@@ -136,20 +136,12 @@ fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
         std::fs::write(dir.join(format!("{out}.yaml")), format!("name: t\nout: {out}\noptimize: {{runs: 1, max_generations: 60, max_sets: 1, lambda: 16, mu: 8}}\ncases:\n\
   - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n")).unwrap();
     }
-    let rows = |f: &str| std::fs::read_to_string(dir.join(f)).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
-    let child = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(["sweep", "stopped.yaml", "--case", "a", "--quiet", "--threads", "1"])
-        .current_dir(&dir).stderr(std::process::Stdio::piped()).stdout(std::process::Stdio::null()).spawn().unwrap();
-    let t0 = std::time::Instant::now();
-    while rows("stopped/a/history.csv") < 5 {
-        assert!(t0.elapsed().as_secs() < 60, "no progress");
-        std::thread::sleep(std::time::Duration::from_millis(50));
-    }
-    assert!(Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(75), "{err}");
-    let stopped: usize = err.split("stopped after the checkpoint of set 1 generation ").nth(1)
-        .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
+    let rows = |f: &str| crate::common::history_rows(&dir.join(f));
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_gaitsim"));
+    cmd.args(["sweep", "stopped.yaml", "--case", "a", "--quiet", "--threads", "1"]).current_dir(&dir);
+    let (code, err, stopped) = crate::common::stop_when_rows(cmd, &dir.join("stopped/a/history.csv"), 5, "-TERM",
+        "stopped after the checkpoint of set 1 generation ");
+    assert_eq!(code, Some(75), "{err}");
     assert!(stopped < 60, "stopped mid-way");
     assert_eq!(rows("stopped/a/history.csv"), stopped, "history holds exactly the checkpointed generations");
     // while another process holds the case's folder, its resume is refused for that reason
@@ -182,20 +174,12 @@ fn a_whole_local_sweep_stopped_by_sigterm_exits_75_starts_nothing_new_and_resume
     std::fs::write(dir.join("s.yaml"), format!("name: t\nout: out\nparallel: 1\noptimize: {{runs: 1, max_generations: 40, max_sets: 1, lambda: 16, mu: 8}}\ncases:\n\
   - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n\
   - {{name: b, scenario: {root}/scenarios/smoke.yaml, seed_from: a}}\n")).unwrap();
-    let rows = |f: &str| std::fs::read_to_string(dir.join(f)).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
-    let child = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(["sweep", "s.yaml", "--quiet", "--threads", "1"])
-        .current_dir(&dir).stderr(std::process::Stdio::piped()).stdout(std::process::Stdio::null()).spawn().unwrap();
-    let t0 = std::time::Instant::now();
-    while rows("out/a/history.csv") < 3 {
-        assert!(t0.elapsed().as_secs() < 60, "no progress");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    assert!(Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(75), "{err}");
-    let stopped: usize = err.split("a: stopped after the checkpoint of set 1 generation ").nth(1)
-        .and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("{err}"));
+    let rows = |f: &str| crate::common::history_rows(&dir.join(f));
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_gaitsim"));
+    cmd.args(["sweep", "s.yaml", "--quiet", "--threads", "1"]).current_dir(&dir);
+    let (code, err, stopped) = crate::common::stop_when_rows(cmd, &dir.join("out/a/history.csv"), 3, "-TERM",
+        "a: stopped after the checkpoint of set 1 generation ");
+    assert_eq!(code, Some(75), "{err}");
     assert!(stopped < 40, "stopped mid-way: {err}");
     assert_eq!(rows("out/a/history.csv"), stopped, "history holds exactly the checkpointed generations");
     assert!(!dir.join("out/b").exists(), "the case waiting for a did not start: {err}");

@@ -35,3 +35,25 @@ pub fn pendulum_chain(n: usize, integrator: &str, step: f64) -> Model {
     }
     from_yaml(&y)
 }
+
+/// Data rows (after the header) of a CSV file; 0 while it does not exist.
+pub fn history_rows(path: &std::path::Path) -> usize {
+    std::fs::read_to_string(path).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0)
+}
+
+/// Start `cmd` with its stderr kept, wait until `history` holds `rows` rows, send it
+/// `signal` (`-TERM`, `-INT`), and return its exit code, its stderr and the generation its
+/// stop message names after `marker` (the text just before the number).
+pub fn stop_when_rows(mut cmd: std::process::Command, history: &std::path::Path, rows: usize, signal: &str, marker: &str) -> (Option<i32>, String, usize) {
+    let child = cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
+    let t0 = std::time::Instant::now();
+    while history_rows(history) < rows {
+        assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(std::process::Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap().success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    let generation = err.split(marker).nth(1).and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("no `{marker}` in: {err}"));
+    (out.status.code(), err, generation)
+}
