@@ -11,10 +11,8 @@ fn main() {
         eprintln!("error: {e}");
         // a run stopped by a signal after its checkpoint is not a failure: a batch script
         // requeues the case, a user resumes the optimization
-        let interrupted = e.downcast_ref::<gaitsim::sweep::Interrupted>().is_some();
         let stopped = e.downcast_ref::<gaitsim::optim::stop::Stopped>().is_some();
-        std::process::exit(if interrupted { gaitsim::sweep::Interrupted::EXIT_CODE }
-            else if stopped { gaitsim::optim::stop::Stopped::EXIT_CODE } else { 1 });
+        std::process::exit(if stopped { gaitsim::optim::stop::Stopped::EXIT_CODE } else { 1 });
     }
 }
 

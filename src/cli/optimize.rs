@@ -116,7 +116,8 @@ pub fn run(a: Args) -> CmdResult {
     outln!("wrote {}", dir.join("best.par").display());
     if !outcome.progress.finished && crate::optim::stop::requested() {
         let p = &outcome.progress;
-        return Err(Box::new(crate::optim::stop::Stopped { dir: dir.clone(), set: p.set, generation: p.generation() }));
+        return Err(Box::new(crate::optim::stop::Stopped { what: "the optimization".into(), set: p.set as u64, generation: p.generation(),
+            resume: format!("`gaitsim optimize --resume {}` continues it", dir.display()) }));
     }
     Ok(())
 }

@@ -30,24 +30,27 @@ pub fn on_signals() -> std::io::Result<()> {
     Ok(())
 }
 
-/// An optimization stopped on request after its last checkpoint (`gaitsim optimize`): not a
-/// failure, and `--resume` continues it exactly. The command exits with `EXIT_CODE`.
+/// A run stopped on request after its last checkpoint (an optimization, or a sweep's case):
+/// not a failure, and running it again continues it exactly. The command exits with
+/// `EXIT_CODE`, so a batch script can tell it from a failure.
 #[derive(Debug)]
 pub struct Stopped {
-    pub dir: std::path::PathBuf,
-    pub set: usize,
+    /// What stopped: "the optimization", "case NAME".
+    pub what: String,
+    pub set: u64,
     pub generation: u64,
+    /// How to continue it.
+    pub resume: String,
 }
 
 impl Stopped {
-    /// BSD's EX_TEMPFAIL: try again later (a stopped sweep case exits with it too).
+    /// BSD's EX_TEMPFAIL: try again later.
     pub const EXIT_CODE: i32 = 75;
 }
 
 impl std::fmt::Display for Stopped {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "stopped on request after the checkpoint of set {} generation {}; `gaitsim optimize --resume {}` continues it",
-            self.set, self.generation, self.dir.display())
+        write!(f, "{} stopped on request after the checkpoint of set {} generation {}; {}", self.what, self.set, self.generation, self.resume)
     }
 }
 

@@ -7,6 +7,7 @@ use crate::error::{yaml_error, InputError};
 use crate::io::par::{read_seed, Seed};
 use crate::io::write_atomic;
 use crate::optim::protocol::{settings_blame, Settings};
+use crate::optim::stop::Stopped;
 use crate::scenario::{self, rel, OptimizerSpec};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
@@ -189,7 +190,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
 
 /// Run every case not yet done, in dependency order; `parallel` ready cases at a time.
 /// A stop request (`optim::stop`) ends the running cases after their checkpoints and
-/// starts no new one; the error is then `Interrupted`. `say` hears every progress line
+/// starts no new one; the error is then `optim::stop::Stopped`. `say` hears every progress line
 /// (the library prints nothing).
 pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
     let state: Vec<CaseState> = sw.cases.iter().map(|c| if status(&sw.out.join(&c.name)) == "done" { CaseState::Done } else { CaseState::Todo }).collect();
@@ -219,15 +220,22 @@ pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync
 
 /// The cases a stop request (SIGTERM, SIGUSR1, SIGINT) left checkpointed but unfinished, each
 /// reported through `say`; the first is the command's error, so it exits with
-/// `Interrupted::EXIT_CODE`. Cases not yet started stay as they were.
-fn stopped_cases(sw: &Sweep, state: &[CaseState], say: &dyn Fn(String)) -> Option<Interrupted> {
+/// `Stopped::EXIT_CODE`. Cases not yet started stay as they were.
+fn stopped_cases(sw: &Sweep, state: &[CaseState], say: &dyn Fn(String)) -> Option<Stopped> {
     let mut first = None;
     for (c, _) in sw.cases.iter().zip(state).filter(|(_, s)| **s == CaseState::Stopped) {
-        let (set, generation) = last_generation(&sw.out.join(&c.name)).unwrap_or((1, 0));
-        say(format!("[{}] {}: stopped after the checkpoint of set {set} generation {generation}; the next run resumes it", sw.name, c.name));
-        first.get_or_insert(Interrupted { case: c.name.clone(), set, generation });
+        let stopped = stopped_case(sw, &c.name, say);
+        first.get_or_insert(stopped);
     }
     first
+}
+
+/// A case a stop request left after its checkpoint, which holds all finished work: said
+/// through `say` and returned as the command's error.
+fn stopped_case(sw: &Sweep, name: &str, say: &dyn Fn(String)) -> Stopped {
+    let (set, generation) = last_generation(&sw.out.join(name)).unwrap_or((1, 0));
+    say(format!("[{}] {name}: stopped after the checkpoint of set {set} generation {generation}; the next run resumes it", sw.name));
+    Stopped { what: format!("case {name}"), set, generation, resume: "run it again to resume it".into() }
 }
 
 /// Run one case alone (what a cluster job runs): skipped when its result exists, resumed
@@ -249,35 +257,11 @@ pub fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn F
     }
     run_case(sw, k, threads, quiet, say).map_err(|e| format!("case {name}: {e}"))?;
     if status(&sw.out.join(name)) != "done" {
-        // stopped by a signal between generations: the checkpoint holds all finished work
-        let (set, generation) = last_generation(&sw.out.join(name)).unwrap_or((1, 0));
-        say(format!("[{}] {name}: stopped after the checkpoint of set {set} generation {generation}; the next run resumes it", sw.name));
-        return Err(Box::new(Interrupted { case: name.to_string(), set, generation }));
+        // stopped by a signal between generations
+        return Err(Box::new(stopped_case(sw, name, say)));
     }
     Ok(())
 }
-
-/// A case stopped on request (a scheduler's signal) after its last checkpoint. The command
-/// exits with [`Interrupted::EXIT_CODE`], so a batch script can tell it from a failure.
-#[derive(Debug)]
-pub struct Interrupted {
-    pub case: String,
-    pub set: u64,
-    pub generation: u64,
-}
-
-impl Interrupted {
-    /// BSD's EX_TEMPFAIL (try again later), as for a stopped `optimize`.
-    pub const EXIT_CODE: i32 = crate::optim::stop::Stopped::EXIT_CODE;
-}
-
-impl std::fmt::Display for Interrupted {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "case {} stopped on request after set {} generation {} (checkpointed; run it again to resume)", self.case, self.set, self.generation)
-    }
-}
-
-impl std::error::Error for Interrupted {}
 
 /// (set, generation) of the last row of a result folder's history.csv: how far the case got.
 pub fn last_generation(dir: &Path) -> Option<(u64, u64)> {
