@@ -9,6 +9,17 @@ use super::*;
 /// factorisation, which skips the zero blocks between the legs, was measured slower at 9
 /// coordinates: its index lists cost more than the multiplications they save.)
 pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
+    // A constant size lets the compiler unroll the short triangular loops, whose varying
+    // trip counts otherwise cost branches; the operations and their order are the same.
+    match n {
+        9 => cholesky_in_place(a, b, 9),
+        10 => cholesky_in_place(a, b, 10),
+        _ => cholesky_in_place(a, b, n),
+    }
+}
+
+#[inline(always)]
+fn cholesky_in_place(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
     let mut inv_diag = [0.0; MAX_DOF];
     for j in 0..n {
         let mut d = a[(j, j)];
