@@ -84,6 +84,15 @@ impl std::ops::AddAssign for Composite {
 /// M_ij = m V_i.V_j + (w_i V_j + w_j V_i).perp(h) + w_i w_j J over the composite of the
 /// deeper coordinate's subtree, and the force on coordinate i is V_i.F + w_i N over its own.
 pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
+    let mut m = MatN::zeros();
+    write_mass_matrix(model, st, &mut m);
+    m
+}
+
+/// `mass_matrix` written into the coupled entries of `m` (the rest left as they are: zero
+/// for the step, which builds its iteration matrix in place; returning the 12 x 12 matrix
+/// cost a copy per step).
+pub(crate) fn write_mass_matrix(model: &Model, st: &mut State, m: &mut MatN) {
     let g = model.gravity;
     let mut comp = [Composite::default(); MAX_DOF];
     for (si, s) in model.segments.iter().enumerate() {
@@ -107,7 +116,6 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
         let k = &st.seg[tree.segment[j]];
         *t = (k.jt[j], k.offset_jacobian(&-k.origin, j));
     }
-    let mut m = MatN::zeros();
     for j in 0..model.ndof() {
         let c = &comp[tree.segment[j]];
         let (wj, vj) = twist[j];
@@ -120,7 +128,6 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
             m[(i, j)] = mij;
         }
     }
-    m
 }
 
 /// Solve the iteration matrix `a` (the mass matrix, plus implicit terms) for u' = a^-1 rhs,

@@ -160,7 +160,8 @@ pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64) {
     muscle_geometry(model, st);
     muscle_forces(model, st);
     st.rhs = VecN::zeros();
-    let mut a = mass_matrix(model, st);
+    let mut a = MatN::zeros();
+    acceleration::write_mass_matrix(model, st, &mut a);
     contact_forces(model, st, &mut a, h);
     ligament_forces(model, st, &mut a, h);
     st.rhs += st.muscle_torque + st.ligament_torque;
