@@ -24,7 +24,7 @@ STAGES = [  # (stage, regex on the frame's symbol), checked per frame, innermost
     ("muscle: forces (fiber eq.)", r"engine::actuation::muscle_forces|gaitsim::muscle::"),
     ("contact", r"engine::passive::(contact_forces|sphere_contact)|gaitsim::contact::"),
     ("ligaments", r"engine::passive::(ligament_forces|ligament_torque|quintic_step)"),
-    ("mass matrix", r"engine::acceleration::mass_matrix"),
+    ("mass matrix", r"engine::acceleration::(write_)?mass_matrix"),
     ("solve (Cholesky)", r"engine::acceleration::(solve|cholesky_solve)"),
     ("integrator bookkeeping", r"engine::integrate::"),
     ("objective: metabolics", r"objective::cost_of_transport::|gaitsim::fastmath::"),
