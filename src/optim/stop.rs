@@ -19,15 +19,31 @@ pub fn request() {
 }
 
 /// SIGTERM, SIGUSR1 and SIGINT request a stop instead of killing the process. A second
-/// SIGINT (Ctrl-C pressed twice) still ends it at once.
+/// SIGINT (Ctrl-C pressed twice) still ends it at once. A process that started with SIGINT
+/// ignored keeps ignoring it: a shell without job control starts `cmd &` so, to keep a
+/// Ctrl-C meant for the script in the foreground from reaching its background jobs (the
+/// convention sh, make and Python follow too).
 pub fn on_signals() -> std::io::Result<()> {
     use signal_hook::consts::{SIGINT, SIGTERM, SIGUSR1};
     let flag = Arc::clone(&REQUESTED);
-    signal_hook::flag::register_conditional_shutdown(SIGINT, 130, Arc::clone(&flag))?;
-    for sig in [SIGTERM, SIGUSR1, SIGINT] {
+    let mut signals = vec![SIGTERM, SIGUSR1];
+    if !ignored_at_start(SIGINT) {
+        signal_hook::flag::register_conditional_shutdown(SIGINT, 130, Arc::clone(&flag))?;
+        signals.push(SIGINT);
+    }
+    for sig in signals {
         signal_hook::flag::register(sig, Arc::clone(&flag))?;
     }
     Ok(())
+}
+
+/// Whether `signal`'s disposition is SIG_IGN (read before any handler of ours is installed).
+fn ignored_at_start(signal: libc::c_int) -> bool {
+    // SAFETY: sigaction with a null new action only reads the current disposition into `old`.
+    unsafe {
+        let mut old: libc::sigaction = std::mem::zeroed();
+        libc::sigaction(signal, std::ptr::null(), &mut old) == 0 && old.sa_sigaction == libc::SIG_IGN
+    }
 }
 
 /// A run stopped on request after its last checkpoint (an optimization, or a sweep's case):

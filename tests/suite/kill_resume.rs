@@ -170,3 +170,37 @@ fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
     }
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// A background job of a shell without job control starts with SIGINT ignored, so that a
+/// Ctrl-C meant for the script in the foreground does not reach it. `gaitsim optimize`
+/// keeps it so: SIGINT leaves it running (its history keeps growing), and SIGTERM still
+/// stops it at a checkpoint (exit 75).
+#[test]
+fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
+    let out = std::env::temp_dir().join(format!("gaitsim-sigign-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let history = out.join("history.csv");
+    let script = format!("trap '' INT; exec '{BIN}' optimize scenarios/smoke.yaml --max-generations 2000 --threads 1 --seed 3 --quiet --out '{}'", out.display());
+    let mut child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped()).spawn().expect("sh starts");
+    let wait_rows = |child: &mut std::process::Child, rows: usize| {
+        let t0 = std::time::Instant::now();
+        while crate::common::history_rows(&history) < rows {
+            let exited = child.try_wait().unwrap();
+            assert!(exited.is_none(), "the optimization ended ({exited:?}) at {} history rows", crate::common::history_rows(&history));
+            assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+    };
+    let signal = |sig: &str, pid: u32| assert!(Command::new("kill").args([sig, &pid.to_string()]).status().unwrap().success());
+    wait_rows(&mut child, 6);
+    signal("-INT", child.id());
+    let at_sigint = crate::common::history_rows(&history);
+    wait_rows(&mut child, at_sigint + 6);
+    signal("-TERM", child.id());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(75), "{err}");
+    assert!(err.contains("stopped on request"), "{err}");
+    let _ = std::fs::remove_dir_all(&out);
+}
