@@ -27,6 +27,9 @@ formatting the trajectory is not timed); the median wall time gaitsim reports is
 
 Run from anywhere (under a minute on one core, one rollout at a time):
     python3 tools/step_study.py --gaitsim target/release/gaitsim [--work DIR]
+A change that alters results is set beside this integration error by running the walking
+rollouts (init and optimized parameters) with the new and the old build instead:
+    python3 tools/step_study.py --builds NEW_GAITSIM OLD_GAITSIM [--work DIR]
 Outputs (derived scenarios, trajectories, summaries) go to --work (default: a new temporary
 folder); nothing is written into the repository. Prints markdown tables. Not part of CI.
 """
@@ -126,10 +129,10 @@ def body_weight():
 
 # ---- running gaitsim ------------------------------------------------------------------
 
-def evaluate(gaitsim, scenario, out, interval):
+def evaluate(gaitsim, scenario, out, interval, par=PAR):
     """One rollout; returns the wall time of its simulation as gaitsim reports it (not
     reading the inputs or writing the files)."""
-    cmd = [gaitsim, "evaluate", scenario, "--par", PAR, "--out", out,
+    cmd = [gaitsim, "evaluate", scenario, "--par", par, "--out", out,
            "--output-interval", repr(interval), "--force"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -305,7 +308,7 @@ def cycle_difference(a, b, bw):
 # ---- tables ---------------------------------------------------------------------------
 
 def label(run):
-    return f"{ms(run['step'])} (C {ms(run['control'])})"
+    return run.get("name") or f"{ms(run['step'])} (C {ms(run['control'])})"
 
 
 def table(head, rows):
@@ -368,12 +371,41 @@ def gait_difference_table(comparisons, bw):
     table(head, rows)
 
 
+# ---- two builds ------------------------------------------------------------------------
+
+OPTIMIZED = os.path.join(REPO, "results/ong2019/healthy_self_selected/best.par")
+
+
+def compare_builds(builds, work, bw):
+    """The same rollouts by two builds at the scenario's own step (2 ms), sampled every 2 ms."""
+    pairs = []
+    for tag, par in (("init", PAR), ("optimized", OPTIMIZED)):
+        pair = []
+        for name, gaitsim in zip(("new", "old"), builds):
+            out = os.path.join(work, f"build_{name}_{tag}")
+            wall = evaluate(gaitsim, SCENARIO, out, 0.002, par)
+            run = load(out, 0.002, 0.002, wall)
+            run["name"] = f"{name} build, {tag} parameters"
+            pair.append(run)
+        pairs.append(tuple(pair))
+    print(f"Walking case: {os.path.relpath(SCENARIO, REPO)}, at its 2 ms step; new build {builds[0]}, "
+          f"old build {builds[1]}; body weight {bw:.1f} N.\n")
+    print("Pointwise differences (new against old):\n")
+    error_table(pairs, bw)
+    print("Gait-level differences:\n")
+    gait_difference_table(pairs, bw)
+
+
 # ---- main -----------------------------------------------------------------------------
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--gaitsim", default=os.path.join(REPO, "target/release/gaitsim"))
     ap.add_argument("--work", help="folder for the derived scenarios and rollouts (default: a new temporary folder)")
+    ap.add_argument("--builds", nargs=2, metavar=("NEW", "OLD"),
+                    help="instead of the study: the scenario's walking rollouts (the shipped init parameters and the "
+                         "committed optimized ones) by two gaitsim builds at the scenario's step, compared as above, "
+                         "to set a change that alters results beside the integration error")
     args = ap.parse_args()
     gaitsim = os.path.abspath(args.gaitsim)
     work = os.path.abspath(args.work) if args.work else tempfile.mkdtemp(prefix="step_study_")
@@ -382,6 +414,9 @@ def main():
     os.makedirs(work, exist_ok=True)
     print(f"work folder: {work}", file=sys.stderr)
     bw = body_weight()
+    if args.builds:
+        compare_builds([os.path.abspath(b) for b in args.builds], work, bw)
+        return
     runs = Runs(gaitsim, work)
 
     # Integration error: h against h/10 at the same control interval.
