@@ -138,13 +138,13 @@ fn optimized_scenario(d: &std::path::Path, entries: &[crate::io::par::ParEntry])
     Ok(found.ok_or_else(|| InputError::new(&d.display().to_string(), None, "inputs", "no scenario in inputs/ matches best.par"))?)
 }
 
-/// Which results this build's rollouts give: the digest of the recorded golden runs
-/// (tests/data/golden). A change that alters any result must regenerate those runs, and the
-/// test `golden::the_behaviour_mark_is_the_digest_of_the_recorded_runs` then fails until
-/// this is updated; that retires every evaluation cached by an earlier build, which would
-/// otherwise be reused for the same best.par and scenario. Bump it by hand for a change
-/// that alters trajectory.csv without altering the golden runs.
-pub const BEHAVIOUR: &str = "c2303ba540c7abac";
+/// Which results this build's rollouts give: the digest of the recorded golden runs and
+/// golden evaluation (tests/data/golden). A change that alters any result, or any column
+/// or number format of trajectory.csv, must regenerate them, and the test
+/// `golden::the_behaviour_mark_is_the_digest_of_the_recorded_runs` then fails until this is
+/// updated; that retires every evaluation cached by an earlier build, which would
+/// otherwise be reused for the same best.par and scenario.
+pub const BEHAVIOUR: &str = "01343fce9b3642bb";
 
 /// Digest of a parameter file, the scenario it is evaluated in and the build's `BEHAVIOUR`.
 fn evaluation_digest(par: &std::path::Path, sc: &Scenario) -> std::io::Result<String> {

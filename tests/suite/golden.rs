@@ -7,8 +7,12 @@
 //!     gaitsim optimize --runs 2 --max-generations 2 --max-sets 1 --quiet --out DIR2
 //!     cp DIR1/{best.par,history.csv} tests/data/golden/smoke/
 //!     cp DIR2/{best.par,history.csv} tests/data/golden/healthy_2gen/
+//!     gaitsim evaluate scenarios/smoke.yaml --par tests/data/golden/smoke/best.par --output-interval 0.1 --out DIR3
+//!     cp DIR3/trajectory.csv tests/data/golden/smoke_evaluate/
 //!
 //! and then updates `gaitsim::results::BEHAVIOUR` to the digest the last test here prints.
+//! The evaluation's trajectory also pins what the optimizations do not see: every output
+//! column and its formatting, which analyses read from cached evaluations.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -50,12 +54,31 @@ fn main_job_generations_are_bit_identical_to_the_recorded_run() {
     same_files(&out, "healthy_2gen");
 }
 
+#[test]
+fn smoke_evaluation_is_bit_identical_to_the_recorded_trajectory() {
+    let out = std::env::temp_dir().join(format!("gaitsim-golden-{}-evaluate", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(root())
+        .args(["evaluate", "scenarios/smoke.yaml", "--par", "tests/data/golden/smoke/best.par", "--output-interval", "0.1", "--out"])
+        .arg(&out).output().expect("binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let got = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let want = std::fs::read_to_string(root().join("tests/data/golden/smoke_evaluate/trajectory.csv")).unwrap();
+    if got != want {
+        let line = got.lines().zip(want.lines()).position(|(x, y)| x != y).unwrap_or(got.lines().count().min(want.lines().count()));
+        panic!("smoke_evaluate/trajectory.csv differs from the recorded one at line {} (of {} and {})", line + 1,
+            got.lines().count(), want.lines().count());
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded
 /// runs: regenerating them (a change of results) fails this until the mark follows, so no
 /// evaluation cached by an earlier build is reused.
 #[test]
 fn the_behaviour_mark_is_the_digest_of_the_recorded_runs() {
-    let files: Vec<Vec<u8>> = ["healthy_2gen/best.par", "healthy_2gen/history.csv", "smoke/best.par", "smoke/history.csv"].iter()
+    let files: Vec<Vec<u8>> = ["healthy_2gen/best.par", "healthy_2gen/history.csv", "smoke/best.par", "smoke/history.csv",
+        "smoke_evaluate/trajectory.csv"].iter()
         .map(|f| std::fs::read(root().join("tests/data/golden").join(f)).unwrap()).collect();
     let digest = gaitsim::results::behaviour_digest(&files);
     assert_eq!(gaitsim::results::BEHAVIOUR, digest,
