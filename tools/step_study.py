@@ -404,8 +404,9 @@ def main():
     ap.add_argument("--work", help="folder for the derived scenarios and rollouts (default: a new temporary folder)")
     ap.add_argument("--builds", nargs=2, metavar=("NEW", "OLD"),
                     help="instead of the study: the scenario's walking rollouts (the shipped init parameters and the "
-                         "committed optimized ones) by two gaitsim builds at the scenario's step, compared as above, "
-                         "to set a change that alters results beside the integration error")
+                         "committed optimized ones) by two gaitsim builds at the scenario's 2 ms step, compared with the "
+                         "study's tables, to set a change that alters results beside the integration error "
+                         "(--gaitsim is then not used)")
     args = ap.parse_args()
     gaitsim = os.path.abspath(args.gaitsim)
     work = os.path.abspath(args.work) if args.work else tempfile.mkdtemp(prefix="step_study_")

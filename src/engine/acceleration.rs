@@ -18,6 +18,7 @@ pub(crate) fn cholesky_solve(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
     }
 }
 
+/// `cholesky_solve`'s factorisation and both substitutions, inlined into each size.
 #[inline(always)]
 fn cholesky_in_place(a: &mut MatN, b: &mut VecN, n: usize) -> bool {
     let mut inv_diag = [0.0; MAX_DOF];
@@ -89,9 +90,9 @@ pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
     m
 }
 
-/// `mass_matrix` written into the coupled entries of `m` (the rest left as they are: zero
-/// for the step, which builds its iteration matrix in place; returning the 12 x 12 matrix
-/// cost a copy per step).
+/// `mass_matrix` written into the coupled entries of `m`; the rest are left as they are, so
+/// callers pass a zero matrix (the step builds its iteration matrix in place this way:
+/// returning the 12 x 12 matrix cost a copy per step).
 pub(crate) fn write_mass_matrix(model: &Model, st: &mut State, m: &mut MatN) {
     let g = model.gravity;
     let mut comp = [Composite::default(); MAX_DOF];

@@ -23,8 +23,14 @@ pub fn request() {
 /// ignored keeps ignoring it: a shell without job control starts `cmd &` so, to keep a
 /// Ctrl-C meant for the script in the foreground from reaching its background jobs (the
 /// convention sh, make and Python follow too).
+/// Installs once per process: a second call would read our own SIGINT handler as the
+/// inherited disposition, and a doubled conditional shutdown would end at the first Ctrl-C.
 pub fn on_signals() -> std::io::Result<()> {
     use signal_hook::consts::{SIGINT, SIGTERM, SIGUSR1};
+    static INSTALLED: AtomicBool = AtomicBool::new(false);
+    if INSTALLED.swap(true, Ordering::SeqCst) {
+        return Ok(());
+    }
     let flag = Arc::clone(&REQUESTED);
     let mut signals = vec![SIGTERM, SIGUSR1];
     if !ignored_at_start(SIGINT) {

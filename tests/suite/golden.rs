@@ -64,12 +64,12 @@ fn smoke_evaluation_is_bit_identical_to_the_recorded_trajectory() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let got = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     let want = std::fs::read_to_string(root().join("tests/data/golden/smoke_evaluate/trajectory.csv")).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
     if got != want {
         let line = got.lines().zip(want.lines()).position(|(x, y)| x != y).unwrap_or(got.lines().count().min(want.lines().count()));
         panic!("smoke_evaluate/trajectory.csv differs from the recorded one at line {} (of {} and {})", line + 1,
             got.lines().count(), want.lines().count());
     }
-    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded

@@ -181,26 +181,45 @@ fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
     let _ = std::fs::remove_dir_all(&out);
     let history = out.join("history.csv");
     let script = format!("trap '' INT; exec '{BIN}' optimize scenarios/smoke.yaml --max-generations 2000 --threads 1 --seed 3 --quiet --out '{}'", out.display());
-    let mut child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
+    let child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped()).spawn().expect("sh starts");
-    let wait_rows = |child: &mut std::process::Child, rows: usize| {
+    let mut run = Reaped(child, out.clone());
+    let wait_rows = |run: &mut Reaped, rows: usize| {
         let t0 = std::time::Instant::now();
         while crate::common::history_rows(&history) < rows {
-            let exited = child.try_wait().unwrap();
+            let exited = run.0.try_wait().unwrap();
             assert!(exited.is_none(), "the optimization ended ({exited:?}) at {} history rows", crate::common::history_rows(&history));
             assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
             std::thread::sleep(std::time::Duration::from_millis(20));
         }
     };
     let signal = |sig: &str, pid: u32| assert!(Command::new("kill").args([sig, &pid.to_string()]).status().unwrap().success());
-    wait_rows(&mut child, 6);
-    signal("-INT", child.id());
+    wait_rows(&mut run, 6);
+    signal("-INT", run.0.id());
     let at_sigint = crate::common::history_rows(&history);
-    wait_rows(&mut child, at_sigint + 6);
-    signal("-TERM", child.id());
-    let o = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(75), "{err}");
+    wait_rows(&mut run, at_sigint + 6);
+    signal("-TERM", run.0.id());
+    let t0 = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = run.0.try_wait().unwrap() {
+            break s;
+        }
+        assert!(t0.elapsed().as_secs() < 60, "SIGTERM did not stop the optimization within 60 s");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let mut err = String::new();
+    std::io::Read::read_to_string(&mut run.0.stderr.take().expect("stderr piped"), &mut err).unwrap();
+    assert_eq!(status.code(), Some(75), "{err}");
     assert!(err.contains("stopped on request"), "{err}");
-    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// A child process killed, and its output folder removed, however the test ends.
+struct Reaped(std::process::Child, PathBuf);
+
+impl Drop for Reaped {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+        let _ = std::fs::remove_dir_all(&self.1);
+    }
 }
