@@ -30,8 +30,9 @@ fn optimize(args: &[&str], tag: &str) -> PathBuf {
     out
 }
 
-fn same_files(got: &Path, want: &str) {
-    for f in ["best.par", "history.csv"] {
+/// `files` of `got` byte for byte those of tests/data/golden/`want`, or the first line that differs.
+fn same_files(got: &Path, want: &str, files: &[&str]) {
+    for f in files {
         let a = std::fs::read_to_string(got.join(f)).unwrap();
         let b = std::fs::read_to_string(root().join("tests/data/golden").join(want).join(f)).unwrap();
         if a != b {
@@ -45,13 +46,13 @@ fn same_files(got: &Path, want: &str) {
 #[test]
 fn smoke_optimization_is_bit_identical_to_the_recorded_run() {
     let out = optimize(&["optimize", "scenarios/smoke.yaml"], "smoke");
-    same_files(&out, "smoke");
+    same_files(&out, "smoke", &["best.par", "history.csv"]);
 }
 
 #[test]
 fn main_job_generations_are_bit_identical_to_the_recorded_run() {
     let out = optimize(&["optimize", "--runs", "2", "--max-generations", "2", "--max-sets", "1"], "main");
-    same_files(&out, "healthy_2gen");
+    same_files(&out, "healthy_2gen", &["best.par", "history.csv"]);
 }
 
 #[test]
@@ -62,14 +63,8 @@ fn smoke_evaluation_is_bit_identical_to_the_recorded_trajectory() {
         .args(["evaluate", "scenarios/smoke.yaml", "--par", "tests/data/golden/smoke/best.par", "--output-interval", "0.1", "--out"])
         .arg(&out).output().expect("binary runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let got = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
-    let want = std::fs::read_to_string(root().join("tests/data/golden/smoke_evaluate/trajectory.csv")).unwrap();
+    same_files(&out, "smoke_evaluate", &["trajectory.csv"]);
     let _ = std::fs::remove_dir_all(&out);
-    if got != want {
-        let line = got.lines().zip(want.lines()).position(|(x, y)| x != y).unwrap_or(got.lines().count().min(want.lines().count()));
-        panic!("smoke_evaluate/trajectory.csv differs from the recorded one at line {} (of {} and {})", line + 1,
-            got.lines().count(), want.lines().count());
-    }
 }
 
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded

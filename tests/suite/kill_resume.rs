@@ -184,21 +184,12 @@ fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
     let child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped()).spawn().expect("sh starts");
     let mut run = Reaped(child, out.clone());
-    let wait_rows = |run: &mut Reaped, rows: usize| {
-        let t0 = std::time::Instant::now();
-        while crate::common::history_rows(&history) < rows {
-            let exited = run.0.try_wait().unwrap();
-            assert!(exited.is_none(), "the optimization ended ({exited:?}) at {} history rows", crate::common::history_rows(&history));
-            assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
-    };
-    let signal = |sig: &str, pid: u32| assert!(Command::new("kill").args([sig, &pid.to_string()]).status().unwrap().success());
-    wait_rows(&mut run, 6);
-    signal("-INT", run.0.id());
+    crate::common::wait_rows(&mut run.0, &history, 6);
+    crate::common::send("-INT", &run.0);
     let at_sigint = crate::common::history_rows(&history);
-    wait_rows(&mut run, at_sigint + 6);
-    signal("-TERM", run.0.id());
+    // still running: the rows after the SIGINT keep coming
+    crate::common::wait_rows(&mut run.0, &history, at_sigint + 6);
+    crate::common::send("-TERM", &run.0);
     let t0 = std::time::Instant::now();
     let status = loop {
         if let Some(s) = run.0.try_wait().unwrap() {

@@ -45,15 +45,28 @@ pub fn history_rows(path: &std::path::Path) -> usize {
 /// `signal` (`-TERM`, `-INT`), and return its exit code, its stderr and the generation its
 /// stop message names after `marker` (the text just before the number).
 pub fn stop_when_rows(mut cmd: std::process::Command, history: &std::path::Path, rows: usize, signal: &str, marker: &str) -> (Option<i32>, String, usize) {
-    let child = cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
-    let t0 = std::time::Instant::now();
-    while history_rows(history) < rows {
-        assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    assert!(std::process::Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap().success());
+    let mut child = cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::piped()).spawn().expect("gaitsim starts");
+    wait_rows(&mut child, history, rows);
+    send(signal, &child);
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     let generation = err.split(marker).nth(1).and_then(|t| t.split(';').next()?.parse().ok()).unwrap_or_else(|| panic!("no `{marker}` in: {err}"));
     (out.status.code(), err, generation)
+}
+
+/// Wait until `history` holds `rows` rows, failing at once if `child` ends first and after
+/// 60 s without them.
+pub fn wait_rows(child: &mut std::process::Child, history: &std::path::Path, rows: usize) {
+    let t0 = std::time::Instant::now();
+    while history_rows(history) < rows {
+        let exited = child.try_wait().unwrap();
+        assert!(exited.is_none(), "the run ended ({exited:?}) at {} of {rows} history rows", history_rows(history));
+        assert!(t0.elapsed().as_secs() < 60, "no progress in {}", history.display());
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// Send `signal` (`-TERM`, `-INT`) to `child`.
+pub fn send(signal: &str, child: &std::process::Child) {
+    assert!(std::process::Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap().success());
 }
