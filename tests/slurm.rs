@@ -2,7 +2,10 @@
 //! started by tools/slurm/local-cluster.sh (docs/slurm.md). A machine where Slurm cannot
 //! start fails these tests and says why; they never pass without a cluster.
 
-use std::path::{Path, PathBuf};
+#[path = "support/scratch.rs"]
+mod scratch;
+use scratch::Scratch;
+use std::path::Path;
 use std::process::Command;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
@@ -82,11 +85,8 @@ fn in_queue(id: &str, cwd: &Path) -> bool {
     out.lines().any(|l| l.trim() == id)
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gaitsim-slurm-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn temp_dir(tag: &str) -> Scratch {
+    Scratch::new(&format!("slurm-{tag}"))
 }
 
 /// Two sweep files of the same cases, one for Slurm and one run here, to compare results.
@@ -150,7 +150,7 @@ const LONG: &str = "{runs: 2, max_generations: 100, max_sets: 1, lambda: 16, mu:
 
 /// A one-case sweep submitted with `flags`, once its job has done 10 generations:
 /// (folder, job id).
-fn long_case_running(tag: &str, flags: &[&str]) -> (PathBuf, String) {
+fn long_case_running(tag: &str, flags: &[&str]) -> (Scratch, String) {
     let root = env!("CARGO_MANIFEST_DIR");
     let dir = temp_dir(tag);
     sweep_pair(&dir, LONG, &format!("  - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n"));

@@ -10,7 +10,8 @@ fn gaitsim(args: &[&str]) -> (bool, String) {
 
 #[test]
 fn bad_excitation_csv_names_file_line_and_column() {
-    let dir = std::env::temp_dir().join(format!("gaitsim-cli-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("cli");
+    let dir = scratch.join("cli");
     std::fs::create_dir_all(&dir).unwrap();
     let csv = dir.join("exc.csv");
     std::fs::write(&csv, "time,soleus_r\n0,0.1\n1,oops\n").unwrap();
@@ -23,7 +24,8 @@ fn bad_excitation_csv_names_file_line_and_column() {
 
 #[test]
 fn simulate_writes_columns_and_refuses_to_overwrite() {
-    let dir = std::env::temp_dir().join(format!("gaitsim-cli2-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("cli2");
+    let dir = scratch.join("cli2");
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("run.csv");
     let _ = std::fs::remove_file(&out);
@@ -59,8 +61,8 @@ fn check_lists_the_free_parameters() {
 
 #[test]
 fn evaluate_writes_trajectory_and_summary() {
-    let dir = std::env::temp_dir().join(format!("gaitsim-eval-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("eval");
+    let dir = scratch.join("eval");
     let d = dir.to_str().unwrap();
     let par = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference/scone/H0918GaitRS2Hfd4.par");
     let mut args = vec!["evaluate", "scenarios/scone/h0918_rs2.yaml", "--out", d];
@@ -109,8 +111,8 @@ fn closed_loop_bench_reports_the_median_and_the_fastest_repeat() {
 
 #[test]
 fn optimize_writes_results_and_never_overwrites() {
-    let dir = std::env::temp_dir().join(format!("gaitsim-optcli-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("optcli");
+    let dir = scratch.join("optcli");
     let d = dir.to_str().unwrap();
     let args = ["optimize", "scenarios/smoke.yaml", "--max-generations", "2", "--threads", "2", "--quiet", "--out", d];
     let (ok, out, err) = gaitsim_out(&args);
@@ -137,8 +139,8 @@ fn optimize_writes_results_and_never_overwrites() {
 
 #[test]
 fn analyze_writes_every_output_and_compares() {
-    let base = std::env::temp_dir().join(format!("gaitsim-an-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
+    let scratch = crate::common::Scratch::new("an");
+    let base = scratch.join("an");
     // a gait long enough to analyse: SCONE's starting guess with its published offsets
     // walks 20 s on H0918
     let par = base.join("offsets.par");
@@ -187,7 +189,8 @@ fn mu_larger_than_lambda_is_refused() {
 #[test]
 fn conflicting_optimizer_settings_blame_the_flag_or_the_file() {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = std::env::temp_dir().join(format!("gaitsim-cli-opt-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("cli-opt");
+    let dir = scratch.join("cli-opt");
     std::fs::create_dir_all(&dir).unwrap();
     let smoke = format!("{root}/scenarios/smoke.yaml");
     let (ok, err) = gaitsim(&["optimize", &smoke, "--lambda", "4", "--mu", "8", "--out", dir.join("a").to_str().unwrap()]);
@@ -202,7 +205,8 @@ fn conflicting_optimizer_settings_blame_the_flag_or_the_file() {
 #[test]
 fn a_diverged_simulation_keeps_the_rows_it_computed() {
     // a 20 ms step with full excitation diverges within a few steps (docs/engine.md step study)
-    let dir = std::env::temp_dir().join(format!("gaitsim-diverge-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("diverge");
+    let dir = scratch.join("diverge");
     let out = dir.join("run.csv");
     let (ok, err) = gaitsim(&["simulate", "--duration", "2", "--step", "0.02", "--output-interval", "0.02", "--excitation", "1",
         "--out", out.to_str().unwrap()]);
@@ -211,5 +215,4 @@ fn a_diverged_simulation_keeps_the_rows_it_computed() {
     let rows = text.lines().count() - 1;
     let steps: usize = err.split(" in ").nth(1).and_then(|s| s.split(' ').next()).and_then(|n| n.parse().ok()).unwrap();
     assert!(rows >= 2 && rows >= steps, "{rows} rows for {steps} steps");
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -14,6 +14,7 @@
 //! The evaluation's trajectory also pins what the optimizations do not see: every output
 //! column and its formatting, which analyses read from cached evaluations.
 
+use crate::common::Scratch;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -21,11 +22,10 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn optimize(args: &[&str], tag: &str) -> PathBuf {
-    let out = std::env::temp_dir().join(format!("gaitsim-golden-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+fn optimize(args: &[&str], tag: &str) -> Scratch {
+    let out = Scratch::new(&format!("golden-{tag}"));
     let o = Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(root()).args(args)
-        .args(["--quiet", "--threads", "2", "--out", out.to_str().unwrap()]).output().expect("binary runs");
+        .args(["--quiet", "--threads", "2", "--out"]).arg(out.path()).output().expect("binary runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     out
 }
@@ -46,25 +46,23 @@ fn same_files(got: &Path, want: &str, files: &[&str]) {
 #[test]
 fn smoke_optimization_is_bit_identical_to_the_recorded_run() {
     let out = optimize(&["optimize", "scenarios/smoke.yaml"], "smoke");
-    same_files(&out, "smoke", &["best.par", "history.csv"]);
+    same_files(out.path(), "smoke", &["best.par", "history.csv"]);
 }
 
 #[test]
 fn main_job_generations_are_bit_identical_to_the_recorded_run() {
     let out = optimize(&["optimize", "--runs", "2", "--max-generations", "2", "--max-sets", "1"], "main");
-    same_files(&out, "healthy_2gen", &["best.par", "history.csv"]);
+    same_files(out.path(), "healthy_2gen", &["best.par", "history.csv"]);
 }
 
 #[test]
 fn smoke_evaluation_is_bit_identical_to_the_recorded_trajectory() {
-    let out = std::env::temp_dir().join(format!("gaitsim-golden-{}-evaluate", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let out = Scratch::new("golden-evaluate");
     let o = Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(root())
         .args(["evaluate", "scenarios/smoke.yaml", "--par", "tests/data/golden/smoke/best.par", "--output-interval", "0.1", "--out"])
-        .arg(&out).output().expect("binary runs");
+        .arg(out.join("evaluation")).output().expect("binary runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    same_files(&out, "smoke_evaluate", &["trajectory.csv"]);
-    let _ = std::fs::remove_dir_all(&out);
+    same_files(&out.join("evaluation"), "smoke_evaluate", &["trajectory.csv"]);
 }
 
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded

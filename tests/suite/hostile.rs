@@ -710,8 +710,8 @@ fn copy_result(from: &Path, to: &Path) {
 
 #[test]
 fn hostile_inputs_are_refused_with_a_location() {
-    let root = std::env::temp_dir().join(format!("gaitsim-hostile-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&root);
+    let scratch = crate::common::Scratch::new("hostile");
+    let root = scratch.join("hostile");
     fs::create_dir_all(root.join("logs")).unwrap();
     let logs = root.join("logs");
 
@@ -761,9 +761,6 @@ fn hostile_inputs_are_refused_with_a_location() {
     let results: Vec<(Outcome, Verdict)> = results.into_inner().unwrap().into_iter().map(|r| r.unwrap()).collect();
     let (table, failed) = report(&cases, &results, t0.elapsed().as_secs_f64(), &logs);
     println!("{table}");
-    if failed == 0 {
-        let _ = fs::remove_dir_all(&root);
-    }
     assert!(failed == 0, "{failed} of {} hostile inputs were not refused cleanly with a location (table above)", cases.len());
 }
 

@@ -56,8 +56,8 @@ const COMPARED: [&str; 4] = ["best.par", "history.csv", "set1.par", "checkpoint.
 
 #[test]
 fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
-    let base = std::env::temp_dir().join(format!("gaitsim-kill-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
+    let scratch = crate::common::Scratch::new("kill");
+    let base = scratch.join("kill");
     let reference = base.join("reference");
     let o = optimize(&reference, 0);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -93,7 +93,6 @@ fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
     eprintln!("kill points tried: {kills}, mismatches: {}", mismatches.len());
     assert!(kills >= 10, "only {kills} renames: the hook is not reached");
     assert!(mismatches.is_empty(), "{mismatches:#?}");
-    let _ = std::fs::remove_dir_all(&base);
 }
 
 /// One process per optimization folder: while an optimization runs, a resume of its folder
@@ -102,8 +101,8 @@ fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
 /// since the operating system dropped the lock with the process.
 #[test]
 fn a_running_optimization_keeps_its_folder_to_itself() {
-    let out = std::env::temp_dir().join(format!("gaitsim-lock-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let scratch = crate::common::Scratch::new("lock");
+    let out = scratch.join("lock");
     let mut first = Command::new(BIN).current_dir(ROOT)
         .args(["optimize", "scenarios/smoke.yaml", "--threads", "1", "--seed", "3", "--quiet", "--max-generations", "2000", "--out"])
         .arg(&out).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("gaitsim starts");
@@ -141,7 +140,6 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
     let _ = third.kill();
     let o = third.wait_with_output().expect("reaped");
     assert!(still_running, "the resume after a kill did not run: {}", String::from_utf8_lossy(&o.stderr));
-    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// Ctrl-C (SIGINT) stops `gaitsim optimize` after the generation in progress: exit 75, the
@@ -149,8 +147,8 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
 /// to an uninterrupted run.
 #[test]
 fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
-    let base = std::env::temp_dir().join(format!("gaitsim-sigint-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
+    let scratch = crate::common::Scratch::new("sigint");
+    let base = scratch.join("sigint");
     let (stopped, whole) = (base.join("stopped"), base.join("whole"));
     let args = ["optimize", "scenarios/smoke.yaml", "--max-generations", "30", "--threads", "1", "--seed", "3", "--quiet", "--out"];
     let history = stopped.join("history.csv");
@@ -168,7 +166,6 @@ fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
     for f in COMPARED {
         assert_eq!(std::fs::read_to_string(stopped.join(f)).unwrap(), std::fs::read_to_string(whole.join(f)).unwrap(), "{f}");
     }
-    let _ = std::fs::remove_dir_all(&base);
 }
 
 /// A background job of a shell without job control starts with SIGINT ignored, so that a
@@ -177,13 +174,13 @@ fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
 /// stops it at a checkpoint (exit 75).
 #[test]
 fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
-    let out = std::env::temp_dir().join(format!("gaitsim-sigign-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let scratch = crate::common::Scratch::new("sigign");
+    let out = scratch.join("sigign");
     let history = out.join("history.csv");
     let script = format!("trap '' INT; exec '{BIN}' optimize scenarios/smoke.yaml --max-generations 2000 --threads 1 --seed 3 --quiet --out '{}'", out.display());
     let child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped()).spawn().expect("sh starts");
-    let mut run = Reaped(child, out.clone());
+    let mut run = Reaped(child);
     crate::common::wait_rows(&mut run.0, &history, 6);
     crate::common::send("-INT", &run.0);
     let at_sigint = crate::common::history_rows(&history);
@@ -204,13 +201,13 @@ fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
     assert!(err.contains("stopped on request"), "{err}");
 }
 
-/// A child process killed, and its output folder removed, however the test ends.
-struct Reaped(std::process::Child, PathBuf);
+/// A child process killed however the test ends (before its folder's Scratch goes, which
+/// is declared first and so dropped after it).
+struct Reaped(std::process::Child);
 
 impl Drop for Reaped {
     fn drop(&mut self) {
         let _ = self.0.kill();
         let _ = self.0.wait();
-        let _ = std::fs::remove_dir_all(&self.1);
     }
 }

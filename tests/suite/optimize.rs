@@ -5,7 +5,6 @@
 use gaitsim::io::par::{RestartStd, Seed, SeedOptions};
 use gaitsim::optim::protocol::{optimize, Progress, Settings};
 use gaitsim::scenario;
-use std::path::PathBuf;
 
 fn smoke() -> scenario::Scenario {
     let mut sc = scenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/smoke.yaml")).unwrap();
@@ -18,11 +17,8 @@ fn settings(threads: usize) -> Settings {
         threads, quiet: true, stop_after: None, seeding: SeedOptions::default(), restart_std: RestartStd::Scenario, active_cma: false }
 }
 
-fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("gaitsim-opt-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn dir(tag: &str) -> crate::common::Scratch {
+    crate::common::Scratch::new(&format!("opt-{tag}"))
 }
 
 #[test]

@@ -139,8 +139,8 @@ fn published_scone_has_the_published_90_parameters() {
 
 #[test]
 fn scone_convert_round_trip_is_bit_identical() {
-    let dir = std::env::temp_dir().join(format!("gaitsim-convert-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("convert");
+    let dir = scratch.join("convert");
     gaitsim::convert::convert(&root(SCONE), &dir, false).expect("convert");
     let a = gaitsim::scenario::load(&root(SCONE)).unwrap();
     let b = gaitsim::scenario::load(&dir.join("Unimpaired_model.yaml").display().to_string()).unwrap();

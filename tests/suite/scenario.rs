@@ -18,8 +18,7 @@ fn scenario_path(rel: &str) -> String {
 
 /// Write `text` as a scenario next to the shipped ones (so relative paths resolve) and load it.
 fn load_text(name: &str, text: &str) -> Result<scenario::Scenario, gaitsim::error::InputError> {
-    let dir = std::env::temp_dir().join(format!("gaitsim-scen-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::common::Scratch::new(&format!("scen-{name}"));
     let p = dir.join("s.yaml");
     let text = text.replace("ROOT", &root().display().to_string());
     std::fs::write(&p, text).unwrap();
@@ -87,7 +86,8 @@ fn par_files_round_trip() {
     assert!(missing.is_empty());
     assert_eq!(x, best);
     // atomic write and read back from disk
-    let dir = std::env::temp_dir().join(format!("gaitsim-par-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("par");
+    let dir = scratch.join("par");
     let p = dir.join("best.par");
     gaitsim::io::par::write_par(&p, &sc.params, &best, &mean, &std).unwrap();
     let back = gaitsim::io::par::read_par(p.to_str().unwrap()).unwrap();

@@ -136,7 +136,8 @@ fn seeding_options_round_trip_through_scenario_sweep_and_scone_files() {
     let err = scenario::load_from(&smoke.display().to_string(), &Overlay { path: &smoke, text }).unwrap_err().to_string();
     assert!(err.contains(&format!("smoke.yaml:{line}")) && err.contains("init_std"), "{err}");
     // a sweep file's optimize block overrides the scenario's
-    let dir = std::env::temp_dir().join(format!("gaitsim-seeding-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("seeding");
+    let dir = scratch.join("seeding");
     std::fs::create_dir_all(&dir).unwrap();
     let sweep = dir.join("sweep.yaml");
     std::fs::write(&sweep, format!("out: out\noptimize: {{init_std: file, init_std_factor: 3, init_mean: mean, restart_std: scenario}}\n\

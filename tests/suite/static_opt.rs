@@ -223,21 +223,21 @@ fn the_command_refuses_bad_flags_and_existing_output() {
     let out = std::process::Command::new(exe).args(["static-opt", &result, "--criterion", "V"]).output().expect("runs");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && err.contains("--criterion") && err.contains("unknown criterion `V`"), "{err}");
-    let dir = std::env::temp_dir().join(format!("gaitsim_so_test_{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("so-test");
+    let dir = scratch.join("so-test");
     std::fs::create_dir_all(&dir).expect("temp dir");
     std::fs::write(dir.join("x.txt"), "x").expect("file");
     let out = std::process::Command::new(exe).args(["static-opt", &result, "--criterion", "II", "--out"]).arg(&dir).output().expect("runs");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && err.contains("--out") && err.contains("--force"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn the_command_writes_the_table_forces_and_report() {
     let exe = env!("CARGO_BIN_EXE_gaitsim");
     let result = root("results/ong2019/healthy_self_selected");
-    let dir = std::env::temp_dir().join(format!("gaitsim_so_run_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("so-run");
+    let dir = scratch.join("so-run");
     let out = std::process::Command::new(exe).args(["static-opt", &result, "--criterion", "ii", "--out"]).arg(&dir).output().expect("runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -257,5 +257,4 @@ fn the_command_writes_the_table_forces_and_report() {
     // a second run into the same folder needs --force
     let again = std::process::Command::new(exe).args(["static-opt", &result, "--criterion", "II", "--out"]).arg(&dir).output().expect("runs");
     assert!(!again.status.success());
-    let _ = std::fs::remove_dir_all(&dir);
 }

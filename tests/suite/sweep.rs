@@ -32,7 +32,8 @@ fn derived_scenarios_change_one_thing() {
     let n = std::fs::read_dir(format!("{root}/scenarios/ong2019/deficits")).unwrap().count();
     assert_eq!(n, 18);
     // a missing base names the file and line
-    let dir = std::env::temp_dir().join(format!("gaitsim-base-{}", std::process::id()));
+    let scratch = crate::common::Scratch::new("base");
+    let dir = scratch.join("base");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("d.yaml"), "name: x\nbase: nowhere.yaml\n").unwrap();
     let e = gaitsim::scenario::load(dir.join("d.yaml").to_str().unwrap()).unwrap_err();
@@ -42,8 +43,8 @@ fn derived_scenarios_change_one_thing() {
 #[test]
 fn sweeps_run_in_order_skip_finished_cases_and_summarise() {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("sweep");
+    let dir = scratch.join("sweep");
     std::fs::create_dir_all(&dir).unwrap();
     let sweep = dir.join("sweep.yaml");
     // listed out of order: b is seeded from a, c from b; a starts from a par file that
@@ -95,8 +96,8 @@ fn sweeps_run_in_order_skip_finished_cases_and_summarise() {
 #[test]
 fn one_case_runs_alone_once_its_seed_case_is_done() {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-case-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("sweep-case");
+    let dir = scratch.join("sweep-case");
     std::fs::create_dir_all(&dir).unwrap();
     let sweep = dir.join("sweep.yaml");
     std::fs::write(&sweep, format!("name: t\nout: out\noptimize: {{runs: 1, max_generations: 1, max_sets: 1, lambda: 4, mu: 2}}\ncases:\n\
@@ -129,8 +130,8 @@ fn one_case_runs_alone_once_its_seed_case_is_done() {
 #[test]
 fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-stop-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("sweep-stop");
+    let dir = scratch.join("sweep-stop");
     std::fs::create_dir_all(&dir).unwrap();
     for out in ["stopped", "whole"] {
         std::fs::write(dir.join(format!("{out}.yaml")), format!("name: t\nout: {out}\noptimize: {{runs: 1, max_generations: 60, max_sets: 1, lambda: 16, mu: 8}}\ncases:\n\
@@ -168,8 +169,8 @@ fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
 #[test]
 fn a_whole_local_sweep_stopped_by_sigterm_exits_75_starts_nothing_new_and_resumes() {
     let root = env!("CARGO_MANIFEST_DIR");
-    let dir = std::env::temp_dir().join(format!("gaitsim-sweep-stop-all-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = crate::common::Scratch::new("sweep-stop-all");
+    let dir = scratch.join("sweep-stop-all");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("s.yaml"), format!("name: t\nout: out\nparallel: 1\noptimize: {{runs: 1, max_generations: 40, max_sets: 1, lambda: 16, mu: 8}}\ncases:\n\
   - {{name: a, scenario: {root}/scenarios/smoke.yaml}}\n\

@@ -1,4 +1,7 @@
 #![allow(dead_code)]
+#[path = "../../support/scratch.rs"]
+mod scratch;
+pub use scratch::Scratch;
 use gaitsim::model::compile::{compile_model_str, load_model};
 use gaitsim::model::Model;
 
