@@ -116,7 +116,7 @@ def run_bench(gaitsim, model, duration, repeats, step=None):
     wall, us = grab(r"wall: (\S+) s, (\S+) us/step")
     return dict(cmd=" ".join(cmd), text=out, integrator=integrator, step=float(h), sim=float(sim),
                 steps=int(steps), wall=float(wall), us_step=float(us),
-                rtf=float(grab(r"real_time_factor: (\S+)")[0]))
+                rtf=float(grab(r"real_time_factor: (\S+)")[0]), rtf_fastest=float(grab(r"real_time_factor_fastest: (\S+)")[0]))
 
 
 def run_trajectory(gaitsim, model, duration, step, work):
@@ -324,15 +324,15 @@ def main():
     runs = {name: time_opensim(name, model, args.duration, args.repeats, args.max_step, row0)
             for name in ("continuous", "1 ms chunks")}
 
-    print("\n| tool | integrator | step / accuracy | simulated s | steps | wall s | us/step | real-time factor |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("\n| tool | integrator | step / accuracy | simulated s | steps | wall s | us/step | real-time factor | fastest run |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for b in benches:
         # bench prints the wall time to 0.1 ms only; us/step has the precision
         print(f"| gaitsim | {b['integrator']} | {b['label']} | {b['sim']:.3f} | {b['steps']} | "
-              f"{b['us_step'] * b['steps'] * 1e-6:.5f} | {b['us_step']:.2f} | {b['rtf']:.1f} |")
+              f"{b['us_step'] * b['steps'] * 1e-6:.5f} | {b['us_step']:.2f} | {b['rtf']:.1f} | {b['rtf_fastest']:.1f} |")
     for name, r in runs.items():
         print(f"| OpenSim 4.6 | SemiExplicitEuler2, {name} | accuracy {ACCURACY:g} | {r['sim']:.3f} | {r['steps']} | "
-              f"{r['wall']:.4f} | {r['wall'] / r['steps'] * 1e6:.2f} | {r['sim'] / r['wall']:.2f} |")
+              f"{r['wall']:.4f} | {r['wall'] / r['steps'] * 1e6:.2f} | {r['sim'] / r['wall']:.2f} | {r['sim'] / min(r['walls']):.2f} |")
     print(f"(OpenSim: maximum step {f'{args.max_step * 1e3:g} ms' if args.max_step > 0 else 'none'}; "
           "a SemiExplicitEuler2 step is a full step and two half steps, for its error estimate)")
     print()

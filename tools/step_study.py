@@ -376,19 +376,31 @@ def gait_difference_table(comparisons, bw):
 OPTIMIZED = os.path.join(REPO, "results/ong2019/healthy_self_selected/best.par")
 
 
+def scenario_steps():
+    """The walking scenario's own integration step and control interval (s)."""
+    with open(SCENARIO) as f:
+        pairs = dict(section_pairs(f.read(), "simulation"))
+    try:
+        step = float(pairs["step"])
+        return step, float(pairs.get("control_step", step))
+    except (KeyError, ValueError):
+        sys.exit(f"{SCENARIO}: simulation.step is not a number in the scenario itself")
+
+
 def compare_builds(builds, work, bw):
-    """The same rollouts by two builds at the scenario's own step (2 ms), sampled every 2 ms."""
+    """The same rollouts by two builds at the scenario's own step, sampled every step."""
+    step, control = scenario_steps()
     pairs = []
     for tag, par in (("init", PAR), ("optimized", OPTIMIZED)):
         pair = []
         for name, gaitsim in zip(("new", "old"), builds):
             out = os.path.join(work, f"build_{name}_{tag}")
-            wall = evaluate(gaitsim, SCENARIO, out, 0.002, par)
-            run = load(out, 0.002, 0.002, wall)
+            wall = evaluate(gaitsim, SCENARIO, out, step, par)
+            run = load(out, step, control, wall)
             run["name"] = f"{name} build, {tag} parameters"
             pair.append(run)
         pairs.append(tuple(pair))
-    print(f"Walking case: {os.path.relpath(SCENARIO, REPO)}, at its 2 ms step; new build {builds[0]}, "
+    print(f"Walking case: {os.path.relpath(SCENARIO, REPO)}, at its {ms(step)} step; new build {builds[0]}, "
           f"old build {builds[1]}; body weight {bw:.1f} N.\n")
     print("Pointwise differences (new against old):\n")
     error_table(pairs, bw)
@@ -404,7 +416,7 @@ def main():
     ap.add_argument("--work", help="folder for the derived scenarios and rollouts (default: a new temporary folder)")
     ap.add_argument("--builds", nargs=2, metavar=("NEW", "OLD"),
                     help="instead of the study: the scenario's walking rollouts (the shipped init parameters and the "
-                         "committed optimized ones) by two gaitsim builds at the scenario's 2 ms step, compared with the "
+                         "committed optimized ones) by two gaitsim builds at the scenario's own step, compared with the "
                          "study's tables, to set a change that alters results beside the integration error "
                          "(--gaitsim is then not used)")
     args = ap.parse_args()

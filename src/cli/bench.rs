@@ -131,5 +131,7 @@ fn open_loop(a: Args) -> CmdResult {
     outln!("error_vs_step/10 over first {window} s: max joint angle {ang:.3} deg, max pelvis translation {lin:.3} mm, max vertical GRF {grf:.2} %BW");
     outln!("rollouts_per_second ({duration} s rollout, 1 thread): {:.2}", 1.0 / wall);
     outln!("real_time_factor: {:.1}", s.simulated_time / wall);
+    // the fastest run too: on a shared host contention only ever slows a run down
+    outln!("real_time_factor_fastest: {:.1}", s.simulated_time / walls[0]);
     Ok(())
 }

@@ -110,6 +110,18 @@ fn closed_loop_bench_reports_the_median_and_the_fastest_repeat() {
 }
 
 #[test]
+fn open_loop_bench_reports_the_median_and_the_fastest_run() {
+    let (ok, out, err) = gaitsim_out(&["bench", "--model", "models/gait10dof18musc.yaml", "--duration", "0.1", "--repeats", "3"]);
+    assert!(ok, "{err}");
+    let value = |key: &str| -> f64 {
+        let line = out.lines().find(|l| l.starts_with(key)).unwrap_or_else(|| panic!("no `{key}` in {out}"));
+        line[key.len()..].trim().parse().unwrap_or_else(|_| panic!("not a number: {line}"))
+    };
+    let (median, fastest) = (value("real_time_factor:"), value("real_time_factor_fastest:"));
+    assert!(out.contains("(median of 3 runs)") && median > 0.0 && fastest >= median, "{out}");
+}
+
+#[test]
 fn optimize_writes_results_and_never_overwrites() {
     let scratch = crate::common::Scratch::new("optcli");
     let dir = scratch.join("optcli");
