@@ -103,42 +103,39 @@ fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
 fn a_running_optimization_keeps_its_folder_to_itself() {
     let scratch = crate::common::Scratch::new("lock");
     let out = scratch.join("lock");
-    let mut first = Command::new(BIN).current_dir(ROOT)
+    // every child is killed however the test ends, so a failure leaves no optimization running
+    let mut first = Reaped::new(Command::new(BIN).current_dir(ROOT)
         .args(["optimize", "scenarios/smoke.yaml", "--threads", "1", "--seed", "3", "--quiet", "--max-generations", "2000", "--out"])
-        .arg(&out).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("gaitsim starts");
+        .arg(&out).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("gaitsim starts"));
     let ck = out.join("checkpoint.txt");
     let t0 = std::time::Instant::now();
     while !ck.exists() {
         assert!(t0.elapsed().as_secs() < 120, "no checkpoint within 120 s");
-        assert!(first.try_wait().expect("wait").is_none(), "the first optimization ended early");
+        assert!(first.get().try_wait().expect("wait").is_none(), "the first optimization ended early");
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     // a refused resume ends at once; one that the lock let through would run for minutes
-    let mut second = spawn_resume(&out);
+    let mut second = Reaped::new(spawn_resume(&out));
     let t1 = std::time::Instant::now();
-    while second.try_wait().expect("wait").is_none() {
-        if t1.elapsed().as_secs() >= 30 {
-            let _ = second.kill();
-            let _ = first.kill();
-            panic!("a second process resumed a running optimization (still running after 30 s)");
-        }
+    while second.get().try_wait().expect("wait").is_none() {
+        assert!(t1.elapsed().as_secs() < 30, "a second process resumed a running optimization (still running after 30 s)");
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
-    let second = second.wait_with_output().expect("reaped");
+    let second = second.output();
     let err = String::from_utf8_lossy(&second.stderr);
     assert!(!second.status.success(), "a second process resumed a running optimization");
     assert!(err.contains("--resume") && err.contains("another gaitsim process") && err.contains(&out.display().to_string()), "{err}");
     let again = Command::new(BIN).current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--quiet", "--out"]).arg(&out).output().expect("runs");
     assert!(!again.status.success(), "a second start into a running optimization's folder succeeded");
     assert!(String::from_utf8_lossy(&again.stderr).contains("--out"));
-    first.kill().expect("kill -9");
-    first.wait().expect("reaped");
+    first.get().kill().expect("kill -9");
+    first.get().wait().expect("reaped");
     // no stale lock: a resume now runs (it is still running 2 s later, not refused)
-    let mut third = spawn_resume(&out);
+    let mut third = Reaped::new(spawn_resume(&out));
     std::thread::sleep(std::time::Duration::from_secs(2));
-    let still_running = third.try_wait().expect("wait").is_none();
-    let _ = third.kill();
-    let o = third.wait_with_output().expect("reaped");
+    let still_running = third.get().try_wait().expect("wait").is_none();
+    let _ = third.get().kill();
+    let o = third.output();
     assert!(still_running, "the resume after a kill did not run: {}", String::from_utf8_lossy(&o.stderr));
 }
 
@@ -180,34 +177,51 @@ fn an_optimization_started_with_sigint_ignored_keeps_ignoring_it() {
     let script = format!("trap '' INT; exec '{BIN}' optimize scenarios/smoke.yaml --max-generations 2000 --threads 1 --seed 3 --quiet --out '{}'", out.display());
     let child = Command::new("sh").current_dir(ROOT).args(["-c", &script]).stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped()).spawn().expect("sh starts");
-    let mut run = Reaped(child);
-    crate::common::wait_rows(&mut run.0, &history, 6);
-    crate::common::send("-INT", &run.0);
+    let mut run = Reaped::new(child);
+    crate::common::wait_rows(run.get(), &history, 6);
+    crate::common::send("-INT", run.get());
     let at_sigint = crate::common::history_rows(&history);
     // still running: the rows after the SIGINT keep coming
-    crate::common::wait_rows(&mut run.0, &history, at_sigint + 6);
-    crate::common::send("-TERM", &run.0);
+    crate::common::wait_rows(run.get(), &history, at_sigint + 6);
+    crate::common::send("-TERM", run.get());
     let t0 = std::time::Instant::now();
     let status = loop {
-        if let Some(s) = run.0.try_wait().unwrap() {
+        if let Some(s) = run.get().try_wait().unwrap() {
             break s;
         }
         assert!(t0.elapsed().as_secs() < 60, "SIGTERM did not stop the optimization within 60 s");
         std::thread::sleep(std::time::Duration::from_millis(20));
     };
     let mut err = String::new();
-    std::io::Read::read_to_string(&mut run.0.stderr.take().expect("stderr piped"), &mut err).unwrap();
+    std::io::Read::read_to_string(&mut run.get().stderr.take().expect("stderr piped"), &mut err).unwrap();
     assert_eq!(status.code(), Some(75), "{err}");
     assert!(err.contains("stopped on request"), "{err}");
 }
 
 /// A child process killed however the test ends (before its folder's Scratch goes, which
 /// is declared first and so dropped after it).
-struct Reaped(std::process::Child);
+struct Reaped(Option<std::process::Child>);
+
+impl Reaped {
+    fn new(child: std::process::Child) -> Reaped {
+        Reaped(Some(child))
+    }
+
+    fn get(&mut self) -> &mut std::process::Child {
+        self.0.as_mut().expect("held until taken")
+    }
+
+    /// Wait for the child and take its output (its stdout and stderr as piped at spawn).
+    fn output(mut self) -> std::process::Output {
+        self.0.take().expect("held until taken").wait_with_output().expect("reaped")
+    }
+}
 
 impl Drop for Reaped {
     fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
+        if let Some(mut child) = self.0.take() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
     }
 }
