@@ -40,7 +40,6 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
     let Args { par, threads, repeats, .. } = a;
     // Closed-loop rollouts as the optimizer runs them: a batch of 16 identical
     // rollouts per thread count; rollouts/s is what one generation sees.
-    use rayon::prelude::*;
     for &t in &threads {
         check_threads(t)?;
     }
@@ -52,10 +51,11 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
     for &t in &threads {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
         let batch = 16 * t;
+        let items: Vec<usize> = (0..batch).collect();
         let mut walls = Vec::new();
         for _ in 0..repeats.max(1) {
             let t0 = Instant::now();
-            let n: u64 = pool.install(|| (0..batch).into_par_iter().map(|_| rollout::rollout(&sc, &x, None).integration_steps).sum());
+            let n: u64 = crate::optim::parallel::map_each(&pool, &items, |_| rollout::rollout(&sc, &x, None).integration_steps).iter().sum();
             walls.push((t0.elapsed().as_secs_f64(), n));
         }
         walls.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -3,5 +3,6 @@
 
 pub mod checkpoint;
 pub mod cmaes;
+pub mod parallel;
 pub mod protocol;
 pub mod stop;

@@ -14,7 +14,6 @@ use crate::optim::checkpoint::Fields;
 use crate::optim::cmaes::Cmaes;
 use crate::rollout::{rollout, RolloutSummary};
 use crate::scenario::Scenario;
-use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -406,7 +405,7 @@ fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progre
     let asks: Vec<Vec<crate::optim::cmaes::Candidate>> = progress.runs.iter().map(|r| r.ask()).collect();
     let flat: Vec<(usize, usize)> = asks.iter().enumerate().flat_map(|(r, a)| (0..a.len()).map(move |k| (r, k))).collect();
     let tg = Instant::now();
-    let scores: Vec<Score> = pool.install(|| flat.par_iter().map(|&(r, k)| score(sc, &asks[r][k].x)).collect());
+    let scores: Vec<Score> = crate::optim::parallel::map_each(pool, &flat, |&(r, k)| score(sc, &asks[r][k].x));
     let dt = tg.elapsed().as_secs_f64();
     call.rollouts += scores.len() as u64;
     progress.evaluations += scores.len() as u64;
