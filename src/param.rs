@@ -99,6 +99,26 @@ pub fn parse_decl(text: &str, auto_std_factor: f64) -> Result<Decl, String> {
     Ok(Decl::Free { mean, std, min, max })
 }
 
+/// Widest initial std over the narrowest that an optimization accepts. CMA-ES starts from
+/// the covariance diag(std^2); past a condition number of 1e14 (pycma's tolconditioncov) the
+/// eigen decomposition loses the narrow directions to round-off, and the step size then
+/// grows without bound.
+pub const MAX_STD_RATIO: f64 = 1e7;
+
+/// The (widest, narrowest) pair of `std` when their ratio exceeds `MAX_STD_RATIO`.
+pub fn std_ratio_violation(std: &[f64]) -> Option<(usize, usize)> {
+    let by = |a: &(usize, &f64), b: &(usize, &f64)| a.1.total_cmp(b.1);
+    let wide = std.iter().enumerate().max_by(by)?.0;
+    let narrow = std.iter().enumerate().min_by(by)?.0;
+    (std[wide] > std[narrow] * MAX_STD_RATIO).then_some((wide, narrow))
+}
+
+/// The message for `std_ratio_violation`'s pair.
+pub fn std_ratio_message(names: &[String], std: &[f64], (wide, narrow): (usize, usize)) -> String {
+    format!("initial std {:e} is {:.1e} times that of `{}` ({:e}); CMA-ES takes at most {:e} times (a covariance condition of 1e14)",
+        std[wide], std[wide] / std[narrow], names[narrow], std[narrow], MAX_STD_RATIO)
+}
+
 /// A number resolved at run time: fixed, or the value of free parameter `i`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ParamRef {

@@ -38,6 +38,10 @@ pub fn run(a: Args) -> CmdResult {
     if !(grf_threshold > 0.0 && grf_threshold < 1.0) {
         return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());
     }
+    // a pelvis-definition offset, a few degrees (Ong et al.'s 11.6); a quarter turn is already no pelvis
+    if !(hip_offset.abs() <= 90.0) {
+        return Err(InputError::new("command line", None, "--hip-offset", format!("must be within [-90, 90] degrees, got {hip_offset}")).into());
+    }
     let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
     if let Some(r) = result {
         let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));

@@ -75,7 +75,10 @@ fn open_loop(a: Args) -> CmdResult {
         model.integrator = parse_integrator(&i)?;
     }
     let duration = duration_arg(duration)?;
-    let step = positive_arg(step.unwrap_or(model.step), "--step")?;
+    let step = step_arg(step.unwrap_or(model.step), "--step")?;
+    if duration < step {
+        return Err(InputError::new("command line", None, "--duration", format!("{duration} s is shorter than one step of {step} s")).into());
+    }
     let exc = Excitation::Demo;
     let fresh = || crate::simulate::grounded_state(&model);
     let mut walls = Vec::new();

@@ -92,6 +92,18 @@ pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
     Ok(v)
 }
 
+/// `--step` (or a step a flag implies): within the scenario's bounds
+/// [`scenario::MIN_STEP`, `scenario::MAX_STEP`], so a typo is refused rather than run for
+/// hours or allocated.
+pub(crate) fn step_arg(v: f64, name: &str) -> Result<f64, InputError> {
+    let h = positive_arg(v, name)?;
+    if !(scenario::MIN_STEP..=scenario::MAX_STEP).contains(&h) {
+        return Err(InputError::new("command line", None, name, format!("the integration step {h} s lies outside [{}, {}] s",
+            scenario::MIN_STEP, scenario::MAX_STEP)));
+    }
+    Ok(h)
+}
+
 /// `--duration`: positive and at most the scenario limit (`scenario::MAX_DURATION`).
 pub(crate) fn duration_arg(v: f64) -> Result<f64, InputError> {
     let d = positive_arg(v, "--duration")?;

@@ -42,12 +42,16 @@ pub fn run(a: Args) -> CmdResult {
     let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
     let model = model_arg(&model)?;
     let duration = duration_arg(duration)?;
-    let step = positive_arg(step.unwrap_or(model.step), "--step")?;
+    let step = step_arg(step.unwrap_or(model.step), "--step")?;
     let output_interval = positive_arg(output_interval, "--output-interval")?;
     // Rows must fall on steps: use the largest step <= the requested one that divides
     // the output interval (a 2 ms model step with 1 ms output runs at 1 ms).
     let substeps = (output_interval / step - 1e-9).ceil().max(1.0);
     let effective = output_interval / substeps;
+    if effective < scenario::MIN_STEP {
+        return Err(InputError::new("command line", None, "--output-interval", format!(
+            "rows every {output_interval} s need an integration step of {effective} s, below the smallest, {} s", scenario::MIN_STEP)).into());
+    }
     if (effective - step).abs() > 1e-12 * step {
         eprintln!("note: integration step {step} s reduced to {effective} s so rows fall every {output_interval} s");
     }

@@ -28,6 +28,10 @@ impl PNode {
 /// Largest include depth (a cycle otherwise recurses forever).
 const MAX_INCLUDE_DEPTH: usize = 8;
 
+/// Deepest nesting of `{ }` blocks: SCONE's scenarios nest about 6 deep; a limit keeps a
+/// damaged or hostile file from exhausting the stack (the parser recurses per block).
+const MAX_NESTING: usize = 256;
+
 /// Parse a file and its includes.
 pub fn parse_file(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String>) -> Result<Vec<PNode>, InputError> {
     parse_file_depth(path, read, 0)
@@ -36,7 +40,7 @@ pub fn parse_file(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String>) 
 fn parse_file_depth(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String>, depth: usize) -> Result<Vec<PNode>, InputError> {
     let label = path.display().to_string();
     let text = read(path).map_err(|e| InputError::new(&label, None, "-", format!("cannot read: {e}")))?;
-    let mut p = Parser { s: text.as_bytes(), i: 0, line: 1, file: path, read, depth };
+    let mut p = Parser { s: text.as_bytes(), i: 0, line: 1, file: path, read, depth, nesting: 0 };
     let nodes = p.block(false)?;
     Ok(nodes)
 }
@@ -48,6 +52,8 @@ struct Parser<'a> {
     file: &'a Path,
     read: &'a dyn Fn(&Path) -> std::io::Result<String>,
     depth: usize,
+    /// `{ }` blocks open at the cursor.
+    nesting: usize,
 }
 
 impl Parser<'_> {
@@ -102,6 +108,20 @@ impl Parser<'_> {
 
     /// Children until `}` (nested) or the end of the file (top level).
     fn block(&mut self, nested: bool) -> Result<Vec<PNode>, InputError> {
+        if nested {
+            self.nesting += 1;
+            if self.nesting > MAX_NESTING {
+                return Err(self.err("{", format!("blocks nest deeper than {MAX_NESTING}")));
+            }
+        }
+        let out = self.block_items(nested);
+        if nested {
+            self.nesting -= 1;
+        }
+        out
+    }
+
+    fn block_items(&mut self, nested: bool) -> Result<Vec<PNode>, InputError> {
         let mut out = Vec::new();
         loop {
             self.skip()?;

@@ -176,6 +176,11 @@ pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &See
             seed.std[i] = s;
         }
     }
+    if let Some(pair) = crate::param::std_ratio_violation(&seed.std) {
+        let names = set.names();
+        let line = entries.iter().find(|e| e.name == names[pair.0]).map(|e| e.line);
+        return Err(InputError::new(path, line, names[pair.0].clone(), crate::param::std_ratio_message(&names, &seed.std, pair)));
+    }
     Ok((seed, missing))
 }
 

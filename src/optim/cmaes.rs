@@ -88,6 +88,9 @@ pub struct Cmaes {
     pub(crate) p_c: DVector<f64>,
     pub(crate) lower: Vec<f64>,
     pub(crate) upper: Vec<f64>,
+    /// The run has stopped: an update would have left its distribution unsound (`sound`),
+    /// so it keeps the last sound one and asks no more candidates (pycma's tolconditioncov).
+    pub halted: bool,
     // eigen decomposition of cov, refreshed after each tell
     b: DMatrix<f64>,
     d: DVector<f64>,
@@ -96,6 +99,10 @@ pub struct Cmaes {
 /// Most free parameters a run takes: the paper's controller has 90; the covariance of
 /// 10 000 is 800 MB, beyond which a checkpoint is taken to be damaged.
 pub const MAX_DIMENSION: usize = 10_000;
+
+/// Largest condition number of the covariance a run goes on with (pycma's tolconditioncov):
+/// beyond it the eigen decomposition loses the narrow directions to round-off.
+pub const MAX_CONDITION: f64 = 1e14;
 
 /// A candidate: the point to evaluate, clipped to the bounds.
 #[derive(Debug, Clone)]
@@ -131,6 +138,7 @@ impl Cmaes {
             p_c: DVector::zeros(n),
             lower: lower.to_vec(),
             upper: upper.to_vec(),
+            halted: false,
             b: DMatrix::identity(n, n),
             d: DVector::from_iterator(n, std.iter().copied()),
         };
@@ -166,9 +174,20 @@ impl Cmaes {
         DVector::from_iterator(self.p.n, (0..self.p.n).map(|_| StandardNormal.sample(&mut rng)))
     }
 
-    /// The lambda candidates of this generation, clipped to the bounds.
+    /// Whether the distribution can be sampled and updated: a finite positive step size, a
+    /// finite mean and covariance, and the covariance's condition within `MAX_CONDITION`
+    /// (a matrix that is not positive definite has eigenvalues clamped near 0, so it fails too).
+    pub fn sound(&self) -> bool {
+        let (d_min, d_max) = (self.d.min(), self.d.max());
+        self.sigma.is_finite() && self.sigma > 0.0 && (self.sigma * d_max).is_finite()
+            && self.mean.iter().chain(self.cov.iter()).all(|v| v.is_finite())
+            && d_min > 0.0 && d_max * d_max <= MAX_CONDITION * d_min * d_min
+    }
+
+    /// The lambda candidates of this generation, clipped to the bounds; none once halted.
     pub fn ask(&self) -> Vec<Candidate> {
-        (0..self.p.lambda).map(|k| {
+        let count = if self.halted { 0 } else { self.p.lambda };
+        (0..count).map(|k| {
             let z = self.draw(k);
             let y = &self.b * z.component_mul(&self.d);
             let x = &self.mean + y * self.sigma;
@@ -178,7 +197,23 @@ impl Cmaes {
 
     /// Update from the costs of `ask`'s candidates (same order). The clipped points are the
     /// ones used for the update ("repair" of the tutorial's boundary handling).
+    /// A halted run only counts the generation; an update that would leave the distribution
+    /// unsound is undone and halts the run.
     pub fn tell(&mut self, cands: &[Candidate], costs: &[f64]) {
+        if self.halted || cands.is_empty() {
+            self.generation += 1;
+            return;
+        }
+        let before = self.clone();
+        self.update(cands, costs);
+        if !self.sound() {
+            *self = before;
+            self.halted = true;
+            self.generation += 1;
+        }
+    }
+
+    fn update(&mut self, cands: &[Candidate], costs: &[f64]) {
         let n = self.p.n;
         let mut order: Vec<usize> = (0..cands.len()).collect();
         // NaN sorts last; ties keep candidate order (stable sort), so the update is deterministic
@@ -244,6 +279,9 @@ impl Cmaes {
         if !self.p.negative_weights.is_empty() {
             s.push_str("active 1\n");
         }
+        if self.halted {
+            s.push_str("halted 1\n");
+        }
         s.push_str(&format!("mean {}\n", v(self.mean.as_slice())));
         s.push_str(&format!("p_sigma {}\n", v(self.p_sigma.as_slice())));
         s.push_str(&format!("p_c {}\n", v(self.p_c.as_slice())));
@@ -289,6 +327,11 @@ impl Cmaes {
         c.p_c = DVector::from_vec(f.vec("p_c", n)?);
         c.cov = DMatrix::from_vec(n, n, cov);
         c.decompose();
+        c.halted = f.has("halted") && f.text("halted")? == "1";
+        // a halted run keeps the distribution it had (its stds go into best.par), sound or not
+        if !c.halted && !c.sound() {
+            return Err(f.err("cov", format!("with sigma {:e}, not a sound distribution: not positive definite, or its condition exceeds {MAX_CONDITION:e}", c.sigma)));
+        }
         Ok(c)
     }
 }

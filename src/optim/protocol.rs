@@ -203,8 +203,9 @@ impl Progress {
     }
 
     /// The progress in a checkpoint's text (`file` names it in errors): refused, with the
-    /// line and key, when it does not match `names` or holds a value no run can have.
-    pub fn from_text(file: &str, text: &str, names: &[String]) -> Result<Progress, InputError> {
+    /// line and key, when it does not match `names` or holds a value no run can have, or
+    /// (given the recorded `settings`) one no run with those settings can have.
+    pub fn from_text(file: &str, text: &str, names: &[String], settings: Option<&Settings>) -> Result<Progress, InputError> {
         let mut parts = text.split("=== run ");
         let head_text = parts.next().unwrap_or("");
         let head = Fields::parse(file, head_text, 1);
@@ -228,11 +229,22 @@ impl Progress {
             if c.p.n != names.len() {
                 return Err(fields.err("n", format!("the run has {} parameters, the scenario {}", c.p.n, names.len())));
             }
+            if let Some(st) = settings {
+                check_run(&fields, &c, st, runs.first().map(|r: &Cmaes| r.generation))?;
+            }
             runs.push(c);
             line += 1 + body.lines().count() as u64;
         }
         if runs.is_empty() {
             return Err(InputError::new(file, Some(line), "=== run", "the checkpoint holds no run"));
+        }
+        if let Some(st) = settings {
+            if runs.len() != st.runs {
+                return Err(InputError::new(file, Some(line), "=== run", format!("the checkpoint holds {} runs, settings.yaml records {}", runs.len(), st.runs)));
+            }
+            if set > st.max_sets {
+                return Err(head.err("set", format!("set {set} is past max_sets {} (settings.yaml)", st.max_sets)));
+            }
         }
         let best_run = head.int("best_run")? as usize;
         if best_run >= runs.len() {
@@ -249,6 +261,27 @@ impl Progress {
             finished: head.text("finished")? == "true",
         })
     }
+}
+
+/// A checkpoint's run against the settings the optimization recorded: the same lambda, mu
+/// and active CMA, a generation within max_generations and equal to the first run's.
+fn check_run(f: &Fields, c: &Cmaes, st: &Settings, first_generation: Option<u64>) -> Result<(), InputError> {
+    let want = crate::optim::cmaes::CmaParams::new(c.p.n, st.lambda, st.mu).with_active(st.active_cma);
+    for (key, has, wants) in [("lambda", c.p.lambda, want.lambda), ("mu", c.p.mu, want.mu)] {
+        if has != wants {
+            return Err(f.err(key, format!("{key} {has}, but settings.yaml records settings that give {wants}")));
+        }
+    }
+    if c.p.negative_weights.is_empty() != want.negative_weights.is_empty() {
+        return Err(f.err("active", format!("active CMA {}, settings.yaml records {}", !c.p.negative_weights.is_empty(), st.active_cma)));
+    }
+    if c.generation > st.max_generations as u64 {
+        return Err(f.err("generation", format!("generation {} is past max_generations {} (settings.yaml)", c.generation, st.max_generations)));
+    }
+    if first_generation.is_some_and(|g| g != c.generation) {
+        return Err(f.err("generation", format!("generation {}, the first run's is {}; a set's runs advance together", c.generation, first_generation.unwrap_or(0))));
+    }
+    Ok(())
 }
 
 /// history.csv's header: the protocol's columns, then every term of J (`objective::TERMS`).
@@ -379,7 +412,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         done_here += 1;
         let rate = run_generation(sc, &pool, &mut progress, &mut call);
         let generation = progress.generation() as usize;
-        let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.max_std() < CONVERGED_STD);
+        let set_done = generation >= st.max_generations || progress.runs.iter().all(|r| r.halted || r.max_std() < CONVERGED_STD);
         let ended_set = progress.set;
         if set_done {
             end_set(sc, st, &mut progress);
@@ -413,6 +446,11 @@ fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progre
     for (r, a) in asks.iter().enumerate() {
         let s = &scores[i..i + a.len()];
         i += a.len();
+        if a.is_empty() {
+            // a halted run (Cmaes::sound) sits out the rest of its set
+            progress.runs[r].tell(a, &[]);
+            continue;
+        }
         let costs: Vec<f64> = s.iter().map(|x| x.cost).collect();
         let mut sorted = costs.clone();
         sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));

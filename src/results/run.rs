@@ -210,7 +210,7 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
     let ck = dir.join(CHECKPOINT_FILE);
     let progress = if ck.exists() {
         let ckl = ck.display().to_string();
-        Progress::from_text(&ckl, &crate::io::read_input(&ck)?, &sc.params.names())?
+        Progress::from_text(&ckl, &crate::io::read_input(&ck)?, &sc.params.names(), Some(&settings))?
     } else {
         let init = dir.join(INIT_FILE).display().to_string();
         let seed = crate::io::par::read_seed(&init, &sc.params, &SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 })?.0;

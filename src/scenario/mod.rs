@@ -164,8 +164,12 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let simulation = simulation::compile(&sim_s, &mut model)?;
     let mut params = ParamSet::default();
     let initial = initial_state::compile(init_s.as_ref(), &model, fs, &mut params, &mut sources)?;
+    let n_offsets = params.len();
     let (ctrl_spec, ctrl_file) = controller::resolve(ctrl_s, fs, &mut sources)?;
     let controller = GaitController::compile(&model, &ctrl_file.display().to_string(), &ctrl_spec, &mut params)?;
+    if let Some(pair) = crate::param::std_ratio_violation(&params.stds()) {
+        return Err(std_ratio_error(&params, pair, (n_offsets, init_s.as_ref()), &ctrl_file));
+    }
     let objective = match &obj_s {
         Some(o) => Objective::compile(&model, &o.file.display().to_string(), &o.value)?,
         None => Objective::compile(&model, &sim_s.file.display().to_string(), &ObjectiveSpec::default())?,
@@ -182,6 +186,22 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
         optimizer,
         sources,
     })
+}
+
+/// The error for initial stds too far apart (`param::std_ratio_violation`), at the
+/// declaration of the widest: an initial-state offset (the first `n_offsets` parameters)
+/// or a controller parameter.
+fn std_ratio_error(params: &ParamSet, pair: (usize, usize), (n_offsets, init): (usize, Option<&base::Sourced<InitialStateSpec>>), ctrl_file: &Path) -> InputError {
+    let names = params.names();
+    let message = crate::param::std_ratio_message(&names, &params.stds(), pair);
+    match init.filter(|_| pair.0 < n_offsets) {
+        Some(i) => {
+            let speed = names[pair.0].ends_with("_u.offset") && i.value.speed_offset.is_some();
+            let (key, v) = if speed { ("initial_state.speed_offset", &i.value.speed_offset) } else { ("initial_state.offset", &i.value.offset) };
+            InputError::new(&i.file.display().to_string(), v.as_ref().map(|v| v.referenced.line()), format!("{key} ({})", names[pair.0]), message)
+        }
+        None => InputError::new(&ctrl_file.display().to_string(), None, names[pair.0].clone(), message),
+    }
 }
 
 #[cfg(test)]

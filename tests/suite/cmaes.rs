@@ -36,6 +36,9 @@ fn evaluations_with(f: fn(&[f64]) -> f64, x0: f64, sigma: f64, seed: u64, budget
             return Some(evals);
         }
         c.tell(&cands, &costs);
+        if c.halted {
+            return None;
+        }
     }
     None
 }
@@ -154,3 +157,38 @@ fn active_cma_learns_the_ellipsoid_faster() {
     assert!(active < passive, "active {active} vs default {passive}");
     assert!((1..=4).filter(|&s| evaluations_with(rosenbrock, 0.1, 0.5, s, 16000, true).is_some()).count() >= 3);
 }
+
+/// Widths 1e8 and 1e-2 give a starting covariance of condition 1e20, past what the eigen
+/// decomposition resolves (the scenario loader refuses such widths; a caller or a damaged
+/// checkpoint might not). Without a halt the narrow directions' round-off sends sigma to
+/// infinity within a few generations; with it the run keeps its last sound distribution,
+/// asks nothing more and still counts its generations, and the checkpoint keeps the halt.
+#[test]
+fn an_unsound_covariance_halts_the_run_with_finite_widths() {
+    // the paper's 90 parameters, the first 15 (as many as the initial-state offsets) wide;
+    // a third of the candidates tie at a fall's penalty, the rest cost in proportion to x^2
+    let n = 90;
+    let std: Vec<f64> = (0..n).map(|i| if i < 15 { 1e8 } else { 1e-2 }).collect();
+    let mut c = Cmaes::new(&vec![0.0; n], &std, &vec![-1e8; n], &vec![1e8; n], Some(16), Some(8), 3);
+    for _ in 0..20 {
+        let cands = c.ask();
+        let costs: Vec<f64> = cands.iter().enumerate().map(|(k, x)| if k % 3 == 0 { 1e4 } else { 1e20 * sphere(&x.x) }).collect();
+        c.tell(&cands, &costs);
+    }
+    assert!(c.sigma.is_finite() && c.stds().iter().all(|s| s.is_finite() && *s > 0.0), "sigma {} stds {:?}", c.sigma, c.stds());
+    assert!(c.halted, "a covariance of condition 1e20 must halt the run");
+    assert!(c.ask().is_empty());
+    assert_eq!(c.generation, 20);
+    let d = Cmaes::from_text(&c.to_text()).unwrap();
+    assert!(d.halted && d.ask().is_empty());
+
+    // a sound start of the same size never halts on the sphere
+    let mut c = Cmaes::new(&vec![1.0; n], &vec![0.3; n], &vec![-1e8; n], &vec![1e8; n], Some(16), Some(8), 3);
+    for _ in 0..200 {
+        let cands = c.ask();
+        let costs: Vec<f64> = cands.iter().map(|k| sphere(&k.x)).collect();
+        c.tell(&cands, &costs);
+    }
+    assert!(!c.halted && c.max_std() < 0.1, "halted {} max std {}", c.halted, c.max_std());
+}
+

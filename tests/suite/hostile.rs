@@ -397,6 +397,24 @@ fn limits(c: &mut Corpus) {
     }
     // today it spawns threads until the memory cap stops it, each spinning for work
     c.cases.iter_mut().find(|c| c.name == "bench_threads_1e5").unwrap().solo = true;
+
+    // steps the flags ask for, or imply, outside the scenario's [1e-5, 0.02] s: a 1 ns row
+    // interval ran 5e7 steps and wrote gigabytes before it was refused
+    let d = c.dir("sim_output_interval_1e-9");
+    c.add(2, "sim_output_interval_1e-9", s(&["simulate", "--duration", "0.05", "--output-interval", "1e-9", "--out", &p(&d.join("x.csv"))]),
+        vec![has("--output-interval")]);
+    let d = c.dir("sim_step_0.5");
+    c.add(2, "sim_step_0.5", s(&["simulate", "--duration", "2", "--step", "0.5", "--output-interval", "0.5", "--out", &p(&d.join("x.csv"))]),
+        vec![has("--step")]);
+    c.add(2, "bench_model_step_1e-9", s(&["bench", "--duration", "0.01", "--step", "1e-9", "--repeats", "1"]), vec![has("--step")]);
+    c.add(2, "bench_model_duration_below_step", s(&["bench", "--duration", "0.001", "--step", "0.005", "--repeats", "1"]), vec![has("--duration")]);
+
+    // blocks nested 20 000 deep overflowed the parser's stack (an abort)
+    let name = "scone_nesting_20000";
+    let d = c.dir(name);
+    let f = d.join("deep.scone");
+    fs::write(&f, format!("CmaOptimizer {{\n{}{}}}\n", "A {\n".repeat(20_000), "}\n".repeat(20_000))).unwrap();
+    c.add(2, name, s(&["check", &p(&f)]), vec![at("deep.scone", 257), has("nest")]);
 }
 
 /// Class 3: files without an end, and the wrong kind of file.
@@ -470,6 +488,19 @@ fn invalid_values(c: &mut Corpus, ck_base: &Path) {
         c.add(4, &name, s(&["check", &f]), vec![at(model_file, i + 1), has("pos")]);
     }
 
+    // an initial-state offset 1e10 times wider than the narrowest parameter: CMA-ES's
+    // covariance (condition 1e20) sent sigma to infinity and best.par filled with NaN
+    let name = "offset_std_1e8";
+    let d = c.dir(name);
+    let mut v = Variant::smoke();
+    let line = v.set("offset", "\"0~1e8<-1e8,1e8>\"");
+    let f = v.write(&d, SCENARIO);
+    c.add(4, name, s(&["check", &f]), vec![at(SCENARIO, line), has("initial_state.offset"), has("1e7")]);
+
+    let d = c.dir("analyze_hip_offset_nan");
+    c.add(4, "analyze_hip_offset_nan", s(&["analyze", "results/ong2019/healthy_self_selected", "--hip-offset", "nan", "--out", &p(&d.join("a"))]),
+        vec![has("--hip-offset")]);
+
     let d = c.dir("excitation_csv_dup_column");
     let csv = d.join("dup_column.csv");
     fs::write(&csv, "time,soleus_r,tib_ant_r,soleus_r\n0,0.1,0.2,0.9\n1,0.1,0.2,0.9\n").unwrap();
@@ -510,6 +541,19 @@ fn invalid_values(c: &mut Corpus, ck_base: &Path) {
         v.push(("set_0", t, Some(l), "set"));
         let (t, l) = edit_line(&ck_text, "lambda ", |_| "lambda 0".into());
         v.push(("lambda_0", t, Some(l), "lambda"));
+        let (t, l) = edit_line(&ck_text, "cov ", |l| {
+            let mut tok: Vec<&str> = l.split(' ').collect();
+            tok[1] = "-5";
+            tok.join(" ")
+        });
+        v.push(("cov_negative", t, Some(l), "cov"));
+        // values a run can have, but not one with the settings settings.yaml records
+        let (t, l) = edit_line(&ck_text, "mu ", |_| "mu 3".into());
+        v.push(("mu_not_recorded", t, Some(l), "mu"));
+        let (t, l) = edit_line(&ck_text, "set ", |_| "set 99".into());
+        v.push(("set_past_max_sets", t, Some(l), "set"));
+        let (t, l) = edit_line(&ck_text, "generation ", |_| "generation 99999999".into());
+        v.push(("generation_past_max", t, Some(l), "generation"));
         let cut = ck_text.find("=== run").expect("checkpoint has run sections");
         v.push(("runs_removed", ck_text[..cut].to_string(), None, "run"));
         v

@@ -62,7 +62,7 @@ fn resume_continues_exactly() {
     std::fs::write(part.join("history.csv"), h).unwrap();
     let names: Vec<String> = sc.params.names();
     let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
-    let p = Progress::from_text("checkpoint.txt", &text, &names).unwrap();
+    let p = Progress::from_text("checkpoint.txt", &text, &names, None).unwrap();
     assert_eq!(p.generation(), 2);
     let c = optimize(&sc, &st, &part, p, |_| {}, |_, _, _| Ok(())).unwrap();
     assert!(c.progress.finished);
@@ -74,5 +74,5 @@ fn resume_continues_exactly() {
     // a checkpoint of another scenario is refused
     let mut other = names.clone();
     other[0] = "something_else".into();
-    assert!(Progress::from_text("checkpoint.txt", &text, &other).is_err());
+    assert!(Progress::from_text("checkpoint.txt", &text, &other, None).is_err());
 }
