@@ -30,6 +30,8 @@ pub fn run(a: Args) -> CmdResult {
     let summ = out.join("summary.yaml");
     check_overwrite(&traj, force)?;
     check_overwrite(&summ, force)?;
+    // an optimization folder: not while its optimization writes it (--force replaces files, not a running process's)
+    let _lock = if out.join(crate::results::run::LOCK_FILE).exists() { Some(crate::results::run::lock_folder(&out, "--out")?) } else { None };
     let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref(), None)?;
     match s.fall_time {
         Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),

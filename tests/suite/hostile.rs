@@ -497,6 +497,19 @@ fn invalid_values(c: &mut Corpus, ck_base: &Path) {
     let f = v.write(&d, SCENARIO);
     c.add(4, name, s(&["check", &f]), vec![at(SCENARIO, line), has("initial_state.offset"), has("1e7")]);
 
+    // the same width from a seeding file's std column
+    let name = "init_par_std_1e8";
+    let d = c.dir(name);
+    let par_text = fs::read_to_string(ck_base.join("best.par")).unwrap();
+    let (text, line) = edit_line(&par_text, "pelvis_tilt.offset", |l| {
+        let mut tok: Vec<&str> = l.split_whitespace().collect();
+        *tok.last_mut().unwrap() = "1e8";
+        tok.join("\t")
+    });
+    fs::write(d.join("seed.par"), text).unwrap();
+    c.add(4, name, s(&["optimize", "scenarios/smoke.yaml", "--init", &p(&d.join("seed.par")), "--quiet", "--out", &p(&d.join("out"))]),
+        vec![at("seed.par", line), has("pelvis_tilt.offset"), has("1e7")]);
+
     let d = c.dir("analyze_hip_offset_nan");
     c.add(4, "analyze_hip_offset_nan", s(&["analyze", "results/ong2019/healthy_self_selected", "--hip-offset", "nan", "--out", &p(&d.join("a"))]),
         vec![has("--hip-offset")]);

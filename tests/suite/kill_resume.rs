@@ -128,6 +128,12 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
     let again = Command::new(BIN).current_dir(ROOT).args(["optimize", "scenarios/smoke.yaml", "--quiet", "--out"]).arg(&out).output().expect("runs");
     assert!(!again.status.success(), "a second start into a running optimization's folder succeeded");
     assert!(String::from_utf8_lossy(&again.stderr).contains("--out"));
+    // nor does an evaluation with --force write its summary.yaml over the running one's
+    let ev = Command::new(BIN).current_dir(ROOT).args(["evaluate", "scenarios/smoke.yaml", "--force", "--par"]).arg(out.join("best.par"))
+        .arg("--out").arg(&out).output().expect("runs");
+    let ev_err = String::from_utf8_lossy(&ev.stderr);
+    assert!(!ev.status.success() && ev_err.contains("--out") && ev_err.contains("another gaitsim process"), "evaluate --force into a running optimization: {ev_err}");
+    assert!(!out.join("trajectory.csv").exists(), "the refused evaluation wrote trajectory.csv");
     first.get().kill().expect("kill -9");
     first.get().wait().expect("reaped");
     // no stale lock: a resume now runs (it is still running 2 s later, not refused)
