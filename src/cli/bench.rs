@@ -16,7 +16,7 @@ pub struct Args {
     #[arg(long)]
     pub integrator: Option<String>,
     /// Timed repetitions; the median is reported.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
     pub repeats: usize,
     /// Closed-loop mode: time rollouts of this scenario (controller, objective) instead.
     #[arg(long, conflicts_with = "model")]

@@ -407,6 +407,7 @@ fn limits(c: &mut Corpus) {
     c.add(2, "sim_step_0.5", s(&["simulate", "--duration", "2", "--step", "0.5", "--output-interval", "0.5", "--out", &p(&d.join("x.csv"))]),
         vec![has("--step")]);
     c.add(2, "bench_model_step_1e-9", s(&["bench", "--duration", "0.01", "--step", "1e-9", "--repeats", "1"]), vec![has("--step")]);
+    c.add(2, "bench_repeats_0", s(&["bench", "--duration", "0.01", "--repeats", "0"]), vec![has("--repeats")]);
     c.add(2, "bench_model_duration_below_step", s(&["bench", "--duration", "0.001", "--step", "0.005", "--repeats", "1"]), vec![has("--duration")]);
 
     // blocks nested 20 000 deep overflowed the parser's stack (an abort)
