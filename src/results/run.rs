@@ -116,16 +116,21 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
     // holds more than an interrupted start (checked before taking the lock, so that a
     // refused start leaves no lock file in somebody else's folder, and again under it)
     let occupied = || !only_temporaries(dir) && !unstarted_only(dir);
+    let cannot = |path: &Path, e: std::io::Error| InputError::new("command line", None, "--out", format!("cannot create the folder {}: {e}", path.display()));
+    if let Some(file) = dir.ancestors().find(|a| a.exists() && !a.is_dir()) {
+        let what = if file == dir { "is a file, not a result folder".to_string() } else { format!("lies below {}, a file", file.display()) };
+        return Err(InputError::new("command line", None, "--out", format!("{} {what}", dir.display())).into());
+    }
     if dir.exists() && occupied() {
         return Err(refuse().into());
     }
     if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| crate::io::with_path(e, parent))?;
+        std::fs::create_dir_all(parent).map_err(|e| cannot(parent, e))?;
     }
     match std::fs::create_dir(dir) {
         Ok(()) => {}
         Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir() => {}
-        Err(e) => return Err(crate::io::with_path(e, dir).into()),
+        Err(e) => return Err(cannot(dir, e).into()),
     }
     let lock = lock_folder(dir, "--out")?;
     // another start may have filled the folder meanwhile

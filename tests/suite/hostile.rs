@@ -656,6 +656,12 @@ fn cli_and_os(c: &mut Corpus) {
     fs::write(d.join("plain_file"), "x").unwrap();
     let out = d.join("plain_file").join("deeper").join("x.csv");
     c.add(6, "sim_out_parent_is_file", s(&["simulate", "--duration", "0.01", "--out", &p(&out)]), vec![has(p(&d.join("plain_file")))]);
+    // optimize: a result folder that is a file, or below one, or where the OS allows none
+    let d = c.dir("opt_out_is_file");
+    fs::write(d.join("plain_file"), "x").unwrap();
+    for (tag, out) in [("is_file", d.join("plain_file")), ("below_file", d.join("plain_file").join("run")), ("in_proc", PathBuf::from("/proc/gaitsim-x"))] {
+        c.add(6, &format!("opt_out_{tag}"), s(&["optimize", "scenarios/smoke.yaml", "--quiet", "--out", &p(&out)]), vec![has("--out"), has(p(&out))]);
+    }
     let d = c.dir("eval_out_parent_is_file");
     fs::write(d.join("plain_file"), "x").unwrap();
     let out = d.join("plain_file").join("ev");
