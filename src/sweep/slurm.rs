@@ -258,7 +258,8 @@ fn accounting(ids: &[&str]) -> HashMap<String, String> {
 /// folders, jobs.tsv, squeue and sacct.
 pub fn status_lines(sw: &Sweep) -> Result<Vec<String>, String> {
     let jobs = read_jobs(sw);
-    let queued = queue()?;
+    // a sweep never submitted (run on a workstation) has no jobs to ask the scheduler about
+    let queued = if jobs.is_empty() { HashMap::new() } else { queue()? };
     let gone: Vec<&str> = jobs.values().filter(|id| !queued.contains_key(*id)).map(|s| s.as_str()).collect();
     let acct = accounting(&gone);
     let mut states: Vec<&str> = Vec::new();

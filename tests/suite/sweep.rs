@@ -113,6 +113,13 @@ fn one_case_runs_alone_once_its_seed_case_is_done() {
     let (ok, out, err) = gaitsim(&["sweep", s, "--case", "a", "--quiet"]);
     assert!(ok && out.contains("case a: done"), "{out}{err}");
     assert!(!dir.join("out/b").exists() && !dir.join("out/sweep_summary.csv").exists(), "only the named case runs");
+    // --status of a sweep never submitted to Slurm reads the folders alone: no squeue on PATH
+    let st = Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(["sweep", s, "--status"]).env("PATH", dir.join("no-bin"))
+        .current_dir(root).output().unwrap();
+    let (st_out, st_err) = (String::from_utf8_lossy(&st.stdout), String::from_utf8_lossy(&st.stderr));
+    assert!(st.status.success(), "--status without a scheduler: {st_err}");
+    let line = |case: &str| st_out.lines().find(|l| l.trim_start().starts_with(case)).unwrap_or("").to_string();
+    assert!(line("a ").contains("done") && line("b ").contains("not submitted"), "{st_out}");
     let (ok, _, err) = gaitsim(&["sweep", s, "--case", "b", "--quiet"]);
     assert!(ok, "{err}");
     // b started from a's result, as in a whole-sweep run
