@@ -278,8 +278,8 @@ fn check_run(f: &Fields, c: &Cmaes, st: &Settings, first_generation: Option<u64>
     if c.generation > st.max_generations as u64 {
         return Err(f.err("generation", format!("generation {} is past max_generations {} (settings.yaml)", c.generation, st.max_generations)));
     }
-    if first_generation.is_some_and(|g| g != c.generation) {
-        return Err(f.err("generation", format!("generation {}, the first run's is {}; a set's runs advance together", c.generation, first_generation.unwrap_or(0))));
+    if let Some(g) = first_generation.filter(|g| *g != c.generation) {
+        return Err(f.err("generation", format!("generation {}, the first run's is {g}; a set's runs advance together", c.generation)));
     }
     Ok(())
 }

@@ -489,6 +489,32 @@ fn invalid_values(c: &mut Corpus, ck_base: &Path) {
         c.add(4, &name, s(&["check", &f]), vec![at(model_file, i + 1), has("pos")]);
     }
 
+    starting_widths(c, ck_base);
+
+    let d = c.dir("analyze_hip_offset_nan");
+    c.add(4, "analyze_hip_offset_nan", s(&["analyze", "results/ong2019/healthy_self_selected", "--hip-offset", "nan", "--out", &p(&d.join("a"))]),
+        vec![has("--hip-offset")]);
+
+    let d = c.dir("excitation_csv_dup_column");
+    let csv = d.join("dup_column.csv");
+    fs::write(&csv, "time,soleus_r,tib_ant_r,soleus_r\n0,0.1,0.2,0.9\n1,0.1,0.2,0.9\n").unwrap();
+    c.add(4, "excitation_csv_dup_column",
+        s(&["simulate", "--duration", "0.01", "--excitation-csv", &p(&csv), "--out", &p(&d.join("x.csv"))]),
+        vec![at("dup_column.csv", 1), has("soleus_r")]);
+
+    let name = "offset_exclude_unknown";
+    let d = c.dir(name);
+    let mut v = Variant::smoke();
+    let line = v.set("offset_exclude", "\"*_tx;*_ty;lumbar*;no_such_coordinate\"");
+    let file = SCENARIO.to_string();
+    let f = v.write(&d, &file);
+    c.add(4, name, s(&["check", &f]), vec![at(&file, line), has("offset_exclude")]);
+
+    checkpoint_corruptions(c, ck_base);
+}
+
+/// Class 4, starting widths CMA-ES cannot resolve, from the scenario and from a seeding file.
+fn starting_widths(c: &mut Corpus, ck_base: &Path) {
     // an initial-state offset 1e10 times wider than the narrowest parameter: CMA-ES's
     // covariance (condition 1e20) sent sigma to infinity and best.par filled with NaN
     let name = "offset_std_1e8";
@@ -510,26 +536,10 @@ fn invalid_values(c: &mut Corpus, ck_base: &Path) {
     fs::write(d.join("seed.par"), text).unwrap();
     c.add(4, name, s(&["optimize", "scenarios/smoke.yaml", "--init", &p(&d.join("seed.par")), "--quiet", "--out", &p(&d.join("out"))]),
         vec![at("seed.par", line), has("pelvis_tilt.offset"), has("1e7")]);
+}
 
-    let d = c.dir("analyze_hip_offset_nan");
-    c.add(4, "analyze_hip_offset_nan", s(&["analyze", "results/ong2019/healthy_self_selected", "--hip-offset", "nan", "--out", &p(&d.join("a"))]),
-        vec![has("--hip-offset")]);
-
-    let d = c.dir("excitation_csv_dup_column");
-    let csv = d.join("dup_column.csv");
-    fs::write(&csv, "time,soleus_r,tib_ant_r,soleus_r\n0,0.1,0.2,0.9\n1,0.1,0.2,0.9\n").unwrap();
-    c.add(4, "excitation_csv_dup_column",
-        s(&["simulate", "--duration", "0.01", "--excitation-csv", &p(&csv), "--out", &p(&d.join("x.csv"))]),
-        vec![at("dup_column.csv", 1), has("soleus_r")]);
-
-    let name = "offset_exclude_unknown";
-    let d = c.dir(name);
-    let mut v = Variant::smoke();
-    let line = v.set("offset_exclude", "\"*_tx;*_ty;lumbar*;no_such_coordinate\"");
-    let file = SCENARIO.to_string();
-    let f = v.write(&d, &file);
-    c.add(4, name, s(&["check", &f]), vec![at(&file, line), has("offset_exclude")]);
-
+/// Class 4, checkpoints: each a copy of the base optimization's folder with one entry broken.
+fn checkpoint_corruptions(c: &mut Corpus, ck_base: &Path) {
     // checkpoints: copies of the base optimization's folder (a finished one: its resume only
     // reports that, as the control below shows) with one entry of checkpoint.txt broken; a
     // resume must read the checkpoint and refuse it. The settings are those of the base run.
