@@ -14,28 +14,27 @@ use crate::simulate;
 
 /// Vertical ground force of a static pose (penetration only, no velocity terms).
 pub fn static_ground_force(model: &Model, st: &mut State) -> f64 {
-    ground_force(model, st, false)
-}
-
-/// Vertical ground force at the state's velocities (Hunt-Crossley with its damping term), as
-/// SCONE's GetTotalContactForce reads it from OpenSim.
-pub fn moving_ground_force(model: &Model, st: &mut State) -> f64 {
-    ground_force(model, st, true)
-}
-
-fn ground_force(model: &Model, st: &mut State, with_velocity: bool) -> f64 {
     engine::kinematics(model, st);
     model.spheres.iter().map(|s| {
-        let Some((depth, p)) = engine::sphere_contact(model, st, s) else { return 0.0 };
-        let rate = if with_velocity { -st.seg[s.segment].point_velocity(&p).y } else { 0.0 };
-        hunt_crossley(s.stiffness, s.material.dissipation, depth, rate).0
+        let Some((depth, _)) = engine::sphere_contact(model, st, s) else { return 0.0 };
+        hunt_crossley(s.stiffness, s.material.dissipation, depth, 0.0).0
     }).sum()
+}
+
+/// SCONE's Model::GetTotalContactForce: for each leg the length of its contact force vector
+/// (the sum over its spheres of normal and friction force at the state's velocities), summed
+/// over the legs (scone-core Model.cpp GetTotalContactForce, Leg.cpp GetContactForce,
+/// ContactForceOpenSim3.cpp UpdateForceValues). A sliding foot adds its friction here, so
+/// this is more than the vertical load whenever a foot moves along the ground.
+pub fn scone_total_contact_force(model: &Model, st: &mut State) -> f64 {
+    engine::ground_contact(model, st);
+    st.grf.iter().map(|f| f.norm()).sum()
 }
 
 /// SCONE's ModelOpenSim3::FixTkState for initial_load: step pelvis_ty up by 0.1 m until the
 /// contact force is at most the target, down until it exceeds it, then bisect until it is
-/// within 10 % (SCONE's fix_accuracy); if that fails, keep the height. The force includes the
-/// velocity terms, as in SCONE.
+/// within 10 % (SCONE's fix_accuracy); if that fails, keep the height. The force compared is
+/// `scone_total_contact_force`, as in SCONE (ModelOpenSim3.cpp FixTkState).
 pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
     const STEP: f64 = 0.1;
     const RANGE: f64 = 10.0;
@@ -44,7 +43,7 @@ pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
     let target = load * model.total_mass * model.gravity.norm();
     let init = st.q[ty];
     let mut top = init;
-    while moving_ground_force(model, st) > target && top - init < RANGE {
+    while scone_total_contact_force(model, st) > target && top - init < RANGE {
         top += STEP;
         st.q[ty] = top;
     }
@@ -52,14 +51,14 @@ pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
     loop {
         bottom -= STEP;
         st.q[ty] = bottom;
-        if !(moving_ground_force(model, st) <= target && bottom - init > -RANGE) {
+        if !(scone_total_contact_force(model, st) <= target && bottom - init > -RANGE) {
             break;
         }
     }
     for _ in 0..100 {
         let mid = 0.5 * (top + bottom);
         st.q[ty] = mid;
-        let f = moving_ground_force(model, st);
+        let f = scone_total_contact_force(model, st);
         if (f - target).abs() / target <= ACCURACY {
             return;
         }

@@ -168,6 +168,15 @@ pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64) {
     acceleration::solve(model, st, &mut a);
 }
 
+/// Kinematics and the contact stage alone at the current q and u: writes `seg`, `grf` and
+/// `sphere_force`, normal and friction forces at the state's velocities, as a contact force
+/// read after realizing Simbody's Dynamics stage gives them (no accelerations).
+pub fn ground_contact(model: &Model, st: &mut State) {
+    kinematics(model, st);
+    let mut unused = MatN::zeros();
+    contact_forces(model, st, &mut unused, 0.0);
+}
+
 /// Forces and explicit accelerations at the current state, for reading them out (sensors,
 /// output rows, analyses); stepping goes through `integrate`.
 pub fn forward(model: &Model, st: &mut State) {

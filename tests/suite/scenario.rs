@@ -218,3 +218,32 @@ fn measure_step_defaults_to_the_control_interval() {
     let s = with("  control_step: 0.004\n  measure_step: 0.01\n");
     assert_eq!((s.control_every(), s.measure_every()), (2, 5));
 }
+
+/// SCONE places the model where the ground carries `initial_load` as Model::
+/// GetTotalContactForce reads it: each leg's contact force vector, friction included, by its
+/// length (scone-core Model.cpp). Our healthy result in the published setup starts with the
+/// right foot sliding forward, so a search on the vertical force alone starts lower and misses
+/// that target (it did before this was fixed). Here the legs' forces are summed from the
+/// spheres themselves, apart from the function the search uses.
+#[test]
+fn scone_initial_load_counts_the_friction_of_a_sliding_foot() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/published/Unimpaired_model.scone")).unwrap();
+    let par = scenario_path("results/ong2019/healthy_self_selected/best.par");
+    let entries = gaitsim::io::par::read_par(&par).unwrap();
+    let x = values_from_par(&par, &entries, &sc.params).unwrap().0;
+    let mut st = initial_state(&sc, &x);
+    gaitsim::engine::forward(&sc.model, &mut st);
+    let mut legs = [nalgebra::Vector2::zeros(); 2];
+    for (s, f) in sc.model.spheres.iter().zip(&st.sphere_force) {
+        match s.side { 1 => legs[0] += f, -1 => legs[1] += f, _ => {} }
+    }
+    let bw = sc.model.total_mass * sc.model.gravity.norm();
+    let load = sc.initial.ground_load.expect("the published setup sets an initial load");
+    let total: f64 = legs.iter().map(|f| f.norm()).sum::<f64>() / bw;
+    let vertical: f64 = legs.iter().map(|f| f.y).sum::<f64>() / bw;
+    let horizontal: f64 = legs.iter().map(|f| f.x.abs()).sum::<f64>() / bw;
+    // the case is one that tells the two readings apart: friction is a large part of the load
+    assert!(horizontal > 0.3 * vertical, "the foot does not slide: {horizontal} BW along, {vertical} BW up");
+    // SCONE's fix_accuracy: within 10 % of the target, by the length of the leg forces
+    assert!((total - load).abs() <= 0.1 * load, "contact force {total} BW (vertical {vertical}), target {load} BW");
+}
