@@ -9,6 +9,7 @@ pub mod induced_cycles;
 pub mod induced_output;
 pub mod normative;
 pub mod output;
+pub mod paper;
 pub mod plot;
 pub mod static_opt;
 
@@ -439,14 +440,19 @@ fn stance_index(stance: f64) -> usize {
     stance.round().clamp(1.0, (POINTS_101 - 1) as f64) as usize
 }
 
-/// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference.
+/// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference. The ground
+/// reactions are compared over the group's stance only (0 % to its mean foot off), as Ong et
+/// al.'s Table 1 does: in swing both curves are zero, which would inflate the NCC and dilute
+/// the RMSE.
 fn compare_curves(g: &Group, curves: &HashMap<String, CurveStats>) -> Vec<(String, f64, f64)> {
     let mut comparison = Vec::new();
+    let stance_end = stance_index(g.foot_off.0);
     for name in CURVE_NAMES {
         if let Some((mean, sd)) = g.curves.get(name) {
             let (m101, s101) = (resample_51(mean, POINTS_101), resample_51(sd, POINTS_101));
             let sim = &curves[name][2].0;
-            comparison.push((name.to_string(), rmse_sd(sim, &m101, &s101), ncc(sim, &m101)));
+            let n = if name.starts_with("grf") { stance_end + 1 } else { POINTS_101 };
+            comparison.push((name.to_string(), rmse_sd(&sim[..n], &m101[..n], &s101[..n]), ncc(&sim[..n], &m101[..n])));
         }
     }
     comparison
@@ -532,5 +538,42 @@ impl Analysis {
             v["induced"] = induced_output::to_json(main, Some(other));
         }
         v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Curves equal to the group's mean (scaled by `k` in swing for the ground reactions).
+    fn curves_from(g: &Group, swing_scale: f64) -> HashMap<String, CurveStats> {
+        let end = stance_index(g.foot_off.0);
+        CURVE_NAMES.iter().map(|&n| {
+            let mut m = resample_51(&g.curves[n].0, POINTS_101);
+            if n.starts_with("grf") {
+                m.iter_mut().skip(end + 1).for_each(|v| *v = *v * swing_scale + 0.3);
+            }
+            let stats = (m.clone(), vec![0.0; POINTS_101]);
+            (n.to_string(), [stats.clone(), stats.clone(), stats])
+        }).collect()
+    }
+
+    #[test]
+    fn ground_reactions_are_compared_over_stance_only() {
+        let g = normative::select(0.43, Some("Free")).unwrap();
+        for scale in [1.0, 5.0] {
+            let c = compare_curves(&g, &curves_from(&g, scale));
+            for (name, rmse, ncc) in &c {
+                if name.starts_with("grf") {
+                    // what happens in swing does not count: the stance part is the mean itself
+                    assert!(rmse.abs() < 1e-9 && (ncc - 1.0).abs() < 1e-9, "{name}: {rmse} {ncc} with swing x{scale}");
+                }
+            }
+        }
+        // an angle still counts the whole cycle: a change in late swing shows
+        let mut curves = curves_from(&g, 1.0);
+        curves.get_mut("knee_flexion").unwrap()[2].0[95] += 10.0;
+        let c = compare_curves(&g, &curves);
+        assert!(c.iter().find(|c| c.0 == "knee_flexion").unwrap().1 > 0.1);
     }
 }

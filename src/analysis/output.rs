@@ -68,16 +68,6 @@ pub fn figures(dir: &Path, list: &[(&str, &Analysis)]) -> Result<Vec<String>, St
     Ok(written)
 }
 
-/// What Ong et al. 2019 (abstract, PLoS Comput Biol 15: e1006993) report for the agreement
-/// of their self-selected gait with Schwartz et al. 2008, per curve: RMSE and NCC as text.
-fn published_agreement(curve: &str) -> (&'static str, &'static str) {
-    match curve {
-        "pelvic_tilt" => ("-", "-"),
-        "knee_extension_moment" => ("< 1.6", "≤ 0.8"),
-        _ => ("< 1.6", "> 0.8"),
-    }
-}
-
 pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
@@ -100,7 +90,7 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
     h.push_str("<h2>Spatio-temporal</h2><table><tr><th>measure</th><th>unit</th>");
     for (label, _) in list { let _ = write!(h, "<th>{}</th>", esc(label)); }
     if list.len() == 2 { h.push_str("<th>difference</th>"); }
-    h.push_str("</tr>\n");
+    h.push_str("<th>Ong et al. 2019, self-selected</th></tr>\n");
     for (i, (name, _, unit)) in list[0].1.spatiotemporal.iter().enumerate() {
         let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), unit);
         let vals: Vec<f64> = list.iter().map(|(_, a)| a.spatiotemporal.get(i).map(|s| s.1).unwrap_or(f64::NAN)).collect();
@@ -108,6 +98,10 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
         let digits = if *unit == "count" { 0 } else { 3 };
         for v in &vals { let _ = write!(h, "<td>{}</td>", f(*v, digits)); }
         if list.len() == 2 { let _ = write!(h, "<td>{}</td>", f(vals[1] - vals[0], digits)); }
+        match super::paper::self_selected(name) {
+            Some((v, source)) => { let _ = write!(h, "<td title=\"{}\">{} <small>({})</small></td>", esc(&source), f(v, 2), esc(&source)); }
+            None => h.push_str("<td>-</td>"),
+        }
         h.push_str("</tr>\n");
     }
     h.push_str("</table>\n<h2>Discrete measures (Ong et al. 2019, Fig. 5)</h2><table><tr><th>measure</th><th>unit</th>");
@@ -123,19 +117,7 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
         let (m, s) = list[0].1.discrete_z.get(name).map(|z| (z.0, z.1)).unwrap_or((f64::NAN, f64::NAN));
         let _ = writeln!(h, "<td>{}</td><td>{}</td></tr>", f(m, 3), f(s, 3));
     }
-    h.push_str("</table>\n<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
-    for (label, _) in list { let _ = write!(h, "<th>{} RMSE (SD)</th><th>{} NCC</th>", esc(label), esc(label)); }
-    h.push_str("<th>Ong et al. 2019 RMSE (SD)</th><th>Ong et al. 2019 NCC</th></tr>\n");
-    for name in CURVE_NAMES {
-        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), curve_unit(name));
-        for (_, a) in list {
-            let c = a.comparison.iter().find(|c| c.0 == name);
-            let _ = write!(h, "<td>{}</td><td>{}</td>", f(c.map(|c| c.1).unwrap_or(f64::NAN), 2), f(c.map(|c| c.2).unwrap_or(f64::NAN), 2));
-        }
-        let (rmse, ncc) = published_agreement(name);
-        let _ = writeln!(h, "<td>{rmse}</td><td>{ncc}</td></tr>");
-    }
-    h.push_str("</table>\n<p>Ong et al. 2019's column: the bounds their abstract states for their self-selected gait (RMSE below 1.6 SD for every curve, NCC above 0.8 for all but the knee moment); the per-curve values of their Table 1 are not transcribed here (docs/analysis.md).</p>\n");
+    table1_section(&mut h, list);
     for (stem, title, _) in GROUPS {
         let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
         let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
@@ -150,6 +132,29 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
     }
     h.push_str("<p>Conventions: angles in degrees with flexion, dorsiflexion and anterior pelvic tilt positive; internal moments (sum of muscle and ligament torques at the joint) in N m/kg with hip and knee extensor and ankle plantarflexor positive; ground reaction in body weights, forward and upward positive. Cycles start at foot strike (vertical ground reaction rising through the threshold); the first steps are skipped.</p>\n</body></html>\n");
     Ok(h)
+}
+
+/// Table 1 of Ong et al. 2019: each result's RMSE, NCC and whether the paper's criterion
+/// holds, beside the paper's own values and where they stand in the article.
+fn table1_section(h: &mut String, list: &[(&str, &Analysis)]) {
+    h.push_str("</table>\n<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
+    for (label, _) in list { let _ = write!(h, "<th>{0} RMSE (SD)</th><th>{0} NCC</th><th>{0} criterion</th>", esc(label)); }
+    h.push_str("<th>Ong et al. 2019 RMSE (SD)</th><th>Ong et al. 2019 NCC</th><th>source</th></tr>\n");
+    for name in CURVE_NAMES {
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", pretty(name), curve_unit(name));
+        for (_, a) in list {
+            let c = a.comparison.iter().find(|c| c.0 == name);
+            let (rmse, ncc) = (c.map(|c| c.1).unwrap_or(f64::NAN), c.map(|c| c.2).unwrap_or(f64::NAN));
+            let met = match super::paper::criterion_met(name, rmse, ncc) { Some(true) => "met", Some(false) => "not met", None => "-" };
+            let _ = write!(h, "<td>{}</td><td>{}</td><td>{met}</td>", f(rmse, 2), f(ncc, 2));
+        }
+        match super::paper::table1(name) {
+            Some(r) => { let _ = writeln!(h, "<td>{}</td><td>{}</td><td>{}</td></tr>", f(r.rmse, 2), f(r.ncc, 2), esc(&r.source)); }
+            None => h.push_str("<td>-</td><td>-</td><td>not in Table 1</td></tr>\n"),
+        }
+    }
+    let _ = writeln!(h, "</table>\n<p>Criterion (the paper's abstract): RMSE below {} SD, and NCC above {} for every curve but the knee moment. The paper's columns are their self-selected gait (data/reference/ong2019/table1.csv); its GRF rows cover stance only, ours the whole cycle (docs/analysis.md).</p>",
+        super::paper::RMSE_BOUND, super::paper::NCC_BOUND);
 }
 
 /// Stick figure of the walk as an animated SVG (SMIL), camera following the pelvis.
