@@ -202,6 +202,7 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         head_point,
         total_mass,
         tree,
+        deficits: Vec::new(),
     })
 }
 

@@ -289,6 +289,20 @@ pub struct Model {
     /// on the path from the root, and all its ancestors. The mass matrix is zero between
     /// coordinates on different branches.
     pub(crate) tree: CoordinateTree,
+    /// Deficits applied by the scenario (weakness, contracture), in the order applied.
+    pub deficits: Vec<AppliedDeficit>,
+}
+
+/// One scale factor a scenario's `deficits:` applied to one muscle's property.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AppliedDeficit {
+    pub muscle: String,
+    /// `max_isometric_force`, `optimal_fiber_length` or `tendon_slack_length`.
+    pub property: &'static str,
+    pub factor: f64,
+    /// Where it was declared: file and line.
+    pub file: String,
+    pub line: u64,
 }
 
 #[derive(Debug, Clone, Default)]

@@ -129,6 +129,10 @@ fn bad_scenarios_are_refused_with_file_line_and_field() {
         ("bad_control_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  control_step: 0.0015\n"), 7, "control_step"),
         ("bad_measure_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  measure_step: 0.0001\n"), 7, "measure_step"),
         ("bad_deficit", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: both, max_isometric_force: -1}\ninitial_state:"), 3, "max_isometric_force"),
+        ("deficit_factor_1e300", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus,\n     max_isometric_force: 1e300}\ninitial_state:"), 4, "max_isometric_force"),
+        ("deficit_contracture_0.01", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, optimal_fiber_length: 0.01}\ninitial_state:"), 3, "optimal_fiber_length"),
+        ("deficit_side_up", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: up, max_isometric_force: 0.5}\ninitial_state:"), 3, "side"),
+        ("deficit_twice", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, max_isometric_force: 0.5}\n  - {muscle: soleus, side: left, max_isometric_force: 0.5}\ninitial_state:"), 4, "max_isometric_force"),
         ("bad_deficit_muscle", GOOD.replace("initial_state:", "deficits:\n  - {muscle: solues, max_isometric_force: 0.5}\ninitial_state:"), 3, "muscle"),
         ("unknown_shared", GOOD.replace("delay: 0.02", "delay: $nope"), 12, "delay"),
     ];
@@ -165,6 +169,21 @@ fn deficits_scale_the_named_muscles() {
     let (short, long) = (m(&sc.model, "gastroc_l"), m(&base, "gastroc_l"));
     let ratio = gaitsim::muscle::min_fiber_length(&short) / gaitsim::muscle::min_fiber_length(&long);
     assert!((ratio - 0.7).abs() < 1e-12, "shortest fiber scaled by {ratio}, not 0.7");
+}
+
+/// A deficit names its side; the model records each factor it applied, where it was declared,
+/// and a second property scaled on another muscle or side is no duplicate.
+#[test]
+fn deficits_name_their_side_and_are_recorded() {
+    let text = GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: right, max_isometric_force: 0.25}\n  - {muscle: soleus, side: left, optimal_fiber_length: 0.7}\n  - {muscle: soleus_l, max_isometric_force: 0.5}\ninitial_state:");
+    let sc = load_text("deficit-sides", &text).unwrap();
+    let base = common::model("ong2019");
+    let f = |model: &gaitsim::model::Model, n: &str| model.muscles[model.muscle_index(n).unwrap()].max_isometric_force;
+    assert_eq!(f(&sc.model, "soleus_r"), 0.25 * f(&base, "soleus_r"));
+    assert_eq!(f(&sc.model, "soleus_l"), 0.5 * f(&base, "soleus_l"));
+    let applied: Vec<(String, &str, f64, u64)> = sc.model.deficits.iter().map(|d| (d.muscle.clone(), d.property, d.factor, d.line)).collect();
+    assert_eq!(applied, vec![("soleus_r".to_string(), "max_isometric_force", 0.25, 3), ("soleus_l".to_string(), "optimal_fiber_length", 0.7, 4),
+        ("soleus_l".to_string(), "max_isometric_force", 0.5, 5)]);
 }
 
 #[test]
