@@ -133,10 +133,9 @@ pub(crate) fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec
         None => Ok(sc.params.means()),
         Some(p) => {
             let entries = read_par(p)?;
-            let (x, missing) = values_from_par(p, &entries, &sc.params)?;
-            eprintln!("{p}: {} of {} parameters set", sc.params.len() - missing.len(), sc.params.len());
-            if !missing.is_empty() {
-                eprintln!("note: not in {p}, declared mean used: {}", missing.join(", "));
+            let (x, coverage) = values_from_par(p, &entries, &sc.params)?;
+            for line in coverage.describe(p, "mean") {
+                eprintln!("{line}");
             }
             Ok(x)
         }
@@ -145,12 +144,13 @@ pub(crate) fn scenario_values(sc: &Scenario, par: &Option<String>) -> Result<Vec
 
 /// The starting distribution of an optimization seeded from the .par at `p`.
 pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<crate::io::par::Seed, InputError> {
-    let (seed, missing) = crate::io::par::read_seed(p, &sc.params, &st.seeding)?;
-    eprintln!("{p}: {} of {} parameters set (mean from the {} column, width from the {})", sc.params.len() - missing.len(), sc.params.len(),
+    let (seed, coverage) = crate::io::par::read_seed(p, &sc.params, &st.seeding)?;
+    let mut lines = coverage.describe(p, "mean and std");
+    lines[0].push_str(&format!(" (mean from the {} column, width from the {})",
         if st.seeding.mean == crate::io::par::InitMean::Mean { "mean" } else { "best" },
-        if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" });
-    if !missing.is_empty() {
-        eprintln!("note: not in {p}, declared mean and std used: {}", missing.join(", "));
+        if st.seeding.std == crate::io::par::InitStd::File { "file's std column" } else { "scenario" }));
+    for line in lines {
+        eprintln!("{line}");
     }
     Ok(seed)
 }

@@ -21,8 +21,9 @@ pub fn scone_to_yaml(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String
         [n] if n.key == "CmaOptimizer" => n,
         _ => return Err(InputError::new(&top, Some(1), "CmaOptimizer", "expected a single CmaOptimizer block at the top")),
     };
-    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario");
-    y.line_in(&top, opt.line, format!("name: {}", quoted(stem)));
+    // the file's name, made a plain folder name (`Unimpaired_model%5` -> `Unimpaired_model_5`)
+    let stem = crate::io::plain_name(&path.file_stem().map(|s| s.to_string_lossy()).unwrap_or("scenario".into()));
+    y.line_in(&top, opt.line, format!("name: {}", quoted(&stem)));
     let mut s = Scenario::default();
     optimizer(opt, &mut s)?;
     s.write(&mut y);

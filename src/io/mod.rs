@@ -263,6 +263,15 @@ pub fn push_num(out: &mut String, x: f64) {
 pub mod ordered;
 pub mod par;
 
+/// A file stem made a plain name for folders (`scenario::check_name`'s letters, digits and
+/// `. _ - +`): every other character becomes `_`. Published SCONE setups are named like
+/// `Unimpaired_model%5.scone`, and the name becomes results/<name>/; `%` is a pattern
+/// character in Slurm's file names and shells and URLs treat others specially. `.` and `..`
+/// are left as they are, for `check_name` to refuse.
+pub fn plain_name(stem: &str) -> String {
+    stem.chars().map(|c| if c.is_alphanumeric() || "._-+".contains(c) { c } else { '_' }).collect()
+}
+
 /// Lexical normalisation (`a/b/../c` -> `a/c`), no file-system access.
 pub fn normalize_path(p: &Path) -> PathBuf {
     let mut out = PathBuf::new();

@@ -51,17 +51,65 @@ pub fn read_par(path: &str) -> Result<Vec<ParEntry>, InputError> {
     parse_par(path, &text)
 }
 
+/// How a `.par` file met a scenario's free parameters: SCONE's "Imported N of M, skipped K
+/// parameters" (scone-core Optimizer.cpp line 88, from spot's objective_info::import_mean_std).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ParCoverage {
+    /// How many free parameters the file set.
+    pub imported: usize,
+    /// File entries that name no free parameter of the scenario, skipped as SCONE skips them
+    /// (a published deficit solution carries `S00011.ankle_angle.C0` and the like).
+    pub skipped: Vec<String>,
+    /// Free parameters the file lacks: they keep the scenario's declared mean (and std).
+    pub missing: Vec<String>,
+}
+
+/// Names shown in a note: the first few, then how many more.
+const NAMES_SHOWN: usize = 12;
+
+fn listed(names: &[String]) -> String {
+    let mut s = names.iter().take(NAMES_SHOWN).cloned().collect::<Vec<_>>().join(", ");
+    if names.len() > NAMES_SHOWN {
+        s.push_str(&format!(", ... ({} more)", names.len() - NAMES_SHOWN));
+    }
+    s
+}
+
+impl ParCoverage {
+    /// The counts as printed (`kept`: what a missing parameter keeps, "mean" or "mean and std").
+    pub fn describe(&self, path: &str, kept: &str) -> Vec<String> {
+        let mut out = vec![format!("{path}: imported {} of {} parameters, skipped {}", self.imported,
+            self.imported + self.missing.len(), self.skipped.len())];
+        if !self.skipped.is_empty() {
+            out.push(format!("note: skipped {} (not free parameters of this scenario): {}", self.skipped.len(), listed(&self.skipped)));
+        }
+        if !self.missing.is_empty() {
+            out.push(format!("note: {} not in {path} keep the scenario's {kept}: {}", self.missing.len(), listed(&self.missing)));
+        }
+        out
+    }
+
+    /// The file names exactly the scenario's free parameters.
+    pub fn exact(&self) -> bool {
+        self.skipped.is_empty() && self.missing.is_empty()
+    }
+}
+
 /// Values for every free parameter of `set`: the file's `best` where it names the
-/// parameter, the declared mean otherwise. A file entry that matches no parameter, or a
-/// value outside the declared bounds, is an error (it means the file belongs to another
-/// controller). Returns the values and the names that kept their mean.
-pub fn values_from_par(path: &str, entries: &[ParEntry], set: &ParamSet) -> Result<(Vec<f64>, Vec<String>), InputError> {
+/// parameter, the declared mean otherwise. Entries that name no parameter are skipped, as
+/// SCONE does (spot search_point::import_values, objective_info::import_mean_std); a value
+/// outside the declared bounds is an error, and so is a file none of whose entries is a
+/// parameter of the scenario (it belongs to another controller: the run would silently be
+/// the declared means). docs/scone.md, "Parameter files".
+pub fn values_from_par(path: &str, entries: &[ParEntry], set: &ParamSet) -> Result<(Vec<f64>, ParCoverage), InputError> {
     let mut x = set.means();
     let mut seen = vec![false; set.len()];
+    let mut cov = ParCoverage::default();
     for e in entries {
-        let i = set.index_of(&e.name).ok_or_else(|| {
-            InputError::new(path, Some(e.line), e.name.clone(), "is not a free parameter of this scenario (see `gaitsim check`)")
-        })?;
+        let Some(i) = set.index_of(&e.name) else {
+            cov.skipped.push(e.name.clone());
+            continue;
+        };
         let p = &set.params[i];
         if e.best < p.min || e.best > p.max {
             return Err(InputError::new(path, Some(e.line), e.name.clone(),
@@ -69,9 +117,14 @@ pub fn values_from_par(path: &str, entries: &[ParEntry], set: &ParamSet) -> Resu
         }
         x[i] = e.best;
         seen[i] = true;
+        cov.imported += 1;
     }
-    let missing = set.params.iter().zip(&seen).filter(|(_, s)| !**s).map(|(p, _)| p.name.clone()).collect();
-    Ok((x, missing))
+    if let (0, Some(first)) = (cov.imported, entries.first()) {
+        return Err(InputError::new(path, Some(first.line), first.name.clone(), format!(
+            "none of the file's {} parameters is a free parameter of this scenario (see `gaitsim check`)", entries.len())));
+    }
+    cov.missing = set.params.iter().zip(&seen).filter(|(_, s)| !**s).map(|(p, _)| p.name.clone()).collect();
+    Ok((x, cov))
 }
 
 /// Text of a .par file in SCONE's layout.
@@ -151,11 +204,12 @@ impl Seed {
 /// The starting distribution from a seeding file, after SCONE's import_mean_std: each
 /// named parameter starts at the chosen column (`best` where a file has no mean column)
 /// and, with `InitStd::File`, at std x factor + offset; parameters the file lacks, or
-/// lines without a std column, keep the scenario's mean or std. A resulting std of 0 or
+/// lines without a std column, keep the scenario's mean or std, and entries that name no
+/// parameter are skipped (`values_from_par`). A resulting std of 0 or
 /// less is an error naming the line (SCONE would lock the parameter; gaitsim declares
 /// fixed values in the scenario instead).
-pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
-    let (best, missing) = values_from_par(path, entries, set)?;
+pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
+    let (best, coverage) = values_from_par(path, entries, set)?;
     let mut seed = Seed { mean: best, std: set.stds() };
     for (e, i) in entries.iter().filter_map(|e| set.index_of(&e.name).map(|i| (e, i))) {
         let p = &set.params[i];
@@ -181,15 +235,15 @@ pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &See
         let line = entries.iter().find(|e| e.name == names[pair.0]).map(|e| e.line);
         return Err(InputError::new(path, line, names[pair.0].clone(), crate::param::std_ratio_message(&names, &seed.std, pair)));
     }
-    Ok((seed, missing))
+    Ok((seed, coverage))
 }
 
 /// `seed_from_par` on a file's text (`label` names it in errors).
-pub fn seed_from_text(label: &str, text: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
+pub fn seed_from_text(label: &str, text: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
     seed_from_par(label, &parse_par(label, text)?, set, opt)
 }
 
 /// `seed_from_par` on a file.
-pub fn read_seed(path: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, Vec<String>), InputError> {
+pub fn read_seed(path: &str, set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
     seed_from_par(path, &read_par(path)?, set, opt)
 }

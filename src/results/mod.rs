@@ -130,7 +130,7 @@ fn optimized_scenario(d: &std::path::Path, entries: &[crate::io::par::ParEntry])
                 stack.push(q);
             } else if q.extension().is_some_and(|e| e == "yaml")
                 && let Ok(sc) = scenario::load(&q.display().to_string())
-                    && values_from_par("best.par", entries, &sc.params).is_ok() && sc.params.len() == entries.len() {
+                    && values_from_par("best.par", entries, &sc.params).is_ok_and(|(_, c)| c.exact()) {
                         found = Some(sc);
                     }
         }

@@ -152,7 +152,7 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let name = match &name {
         Some(n) => check_name(path, Some(n.referenced.line()), &n.value)?,
         None => {
-            let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("scenario").to_string();
+            let stem = crate::io::plain_name(&file.file_stem().map(|s| s.to_string_lossy()).unwrap_or("scenario".into()));
             check_name(path, None, &stem).map_err(|mut e| { e.message.push_str(" (the name comes from the file name)"); e })?
         }
     };

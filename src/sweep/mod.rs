@@ -105,7 +105,7 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
             init: c.init.as_ref().map(|p| rel(&file, &p.value)) }
     }).collect();
     Ok(Sweep {
-        name: sf.name.clone().unwrap_or_else(|| file.file_stem().and_then(|s| s.to_str()).unwrap_or("sweep").to_string()),
+        name: sf.name.clone().unwrap_or_else(|| crate::io::plain_name(&file.file_stem().map(|s| s.to_string_lossy()).unwrap_or("sweep".into()))),
         out: crate::io::normalize_path(&rel(&file, &sf.out.value)),
         optimize: match sf.optimize {
             Some(o) => o.validate(path).map_err(|mut e| { e.field = e.field.replacen("optimizer.", "optimize.", 1); e })?,
@@ -167,7 +167,13 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
             _ => None,
         };
         let seed = match init {
-            Some(p) => read_seed(&p.display().to_string(), &sc.params, &st.seeding).map_err(|e| e.to_string())?.0,
+            Some(p) => {
+                let (seed, coverage) = read_seed(&p.display().to_string(), &sc.params, &st.seeding).map_err(|e| e.to_string())?;
+                for line in coverage.describe(&p.display().to_string(), "mean and std") {
+                    say(format!("[{}] {}: {line}", sw.name, c.name));
+                }
+                seed
+            }
             None => Seed::declared(&sc.params),
         };
         // init.par records the starting distribution (which case seeded this one, with what)

@@ -54,8 +54,8 @@ fn the_shipped_scenarios_have_the_documented_parameters() {
         let names: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
         let ours: Vec<&str> = sc.params.params.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ours);
-        let (x, missing) = values_from_par("p", &entries, &sc.params).unwrap();
-        assert!(missing.is_empty());
+        let (x, coverage) = values_from_par("p", &entries, &sc.params).unwrap();
+        assert!(coverage.exact());
         assert_eq!(x[sc.params.index_of("S00011.vasti.KF").unwrap()], 0.82139952);
     } else {
         assert_eq!(sc.params.len(), 53);
@@ -82,8 +82,8 @@ fn par_files_round_trip() {
         assert_eq!(e.mean.unwrap().to_bits(), mean[i].to_bits());
         assert_eq!(e.std.unwrap().to_bits(), std[i].to_bits());
     }
-    let (x, missing) = values_from_par("rt.par", &entries, &sc.params).unwrap();
-    assert!(missing.is_empty());
+    let (x, coverage) = values_from_par("rt.par", &entries, &sc.params).unwrap();
+    assert!(coverage.exact());
     assert_eq!(x, best);
     // atomic write and read back from disk
     let scratch = crate::common::Scratch::new("par");
@@ -101,16 +101,18 @@ fn bad_par_files_name_line_and_parameter() {
     assert_eq!((e.line, e.field.as_str()), (Some(2), "S00011.soleus.KF"), "{e}");
     let e = parse_par("x.par", "a 1\na 2\n").unwrap_err();
     assert_eq!(e.line, Some(2), "{e}");
-    let entries = parse_par("x.par", "stance_load_threshold 0.2\nS00011.gastroc.KF 1\n").unwrap();
+    // a file of another controller (no entry is a parameter here) is refused at its first line
+    let entries = parse_par("x.par", "S00011.gastroc.KF 1\nS00011.tib_ant.KL 2\n").unwrap();
     let e = values_from_par("x.par", &entries, &sc.params).unwrap_err();
-    assert_eq!((e.line, e.field.as_str()), (Some(2), "S00011.gastroc.KF"), "{e}");
+    assert_eq!((e.line, e.field.as_str()), (Some(1), "S00011.gastroc.KF"), "{e}");
+    assert!(e.message.contains("none of the file's 2 parameters"), "{e}");
     let entries = parse_par("x.par", "S00011.soleus.KF 11\n").unwrap();
     let e = values_from_par("x.par", &entries, &sc.params).unwrap_err();
     assert!(e.message.contains("outside"), "{e}");
     // a partial file keeps the declared means and reports which
     let entries = parse_par("x.par", "S00011.soleus.KF 2.5\n").unwrap();
-    let (x, missing) = values_from_par("x.par", &entries, &sc.params).unwrap();
-    assert_eq!(missing, ["stance_load_threshold"]);
+    let (x, coverage) = values_from_par("x.par", &entries, &sc.params).unwrap();
+    assert_eq!(coverage.missing, ["stance_load_threshold"]);
     assert_eq!(x, [0.2, 2.5]);
 }
 
@@ -246,4 +248,53 @@ fn scone_initial_load_counts_the_friction_of_a_sliding_foot() {
     assert!(horizontal > 0.3 * vertical, "the foot does not slide: {horizontal} BW along, {vertical} BW up");
     // SCONE's fix_accuracy: within 10 % of the target, by the length of the leg forces
     assert!((total - load).abs() <= 0.1 * load, "contact force {total} BW (vertical {vertical}), target {load} BW");
+}
+
+/// Copy `from` (a folder) into `to`, recursively.
+fn copy_tree(from: &std::path::Path, to: &std::path::Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let t = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() { copy_tree(&e.path(), &t) } else { std::fs::copy(e.path(), &t).map(|_| ()).unwrap() }
+    }
+}
+
+/// Published setups are named like `Unimpaired_model%5.scone`: they load, and the name that
+/// becomes results/<name>/ is made plain; a name that would leave results/ is still refused.
+#[test]
+fn scenario_files_named_with_percent_load_under_a_plain_name() {
+    let scratch = crate::common::Scratch::new("pct-name");
+    let dir = scratch.join("pct-name");
+    let published = root().join("scenarios/ong2019/published");
+    copy_tree(&published.join("import"), &dir.join("import"));
+    let scone = dir.join("Unimpaired_model%5.scone");
+    std::fs::copy(published.join("Unimpaired_model.scone"), &scone).unwrap();
+    let sc = scenario::load(scone.to_str().unwrap()).unwrap();
+    assert_eq!(sc.name, "Unimpaired_model_5");
+    assert_eq!(sc.params.len(), 90);
+    let st = gaitsim::optim::protocol::Settings::resolve(&scenario::OptimizerSpec::default(), &sc.optimizer, 1, true).unwrap();
+    let out = gaitsim::results::run::default_dir(&sc, &st, &None);
+    assert!(out.starts_with("results/Unimpaired_model_5") && out.components().count() == 3, "{}", out.display());
+    assert!(out.file_name().unwrap().to_str().unwrap().ends_with(&format!("-s{}", st.seed)), "{}", out.display());
+    // a YAML scenario so named, end to end: the default result folder
+    let smoke = root().join("scenarios/smoke.yaml");
+    let yaml = dir.join("smoke 100%+.yaml");
+    std::fs::write(&yaml, format!("base: {}\n", smoke.display())).unwrap();
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(&dir)
+        .args(["optimize", yaml.to_str().unwrap(), "--runs", "1", "--max-generations", "1", "--lambda", "4", "--mu", "2", "--threads", "1", "--quiet"])
+        .output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let made: Vec<_> = std::fs::read_dir(dir.join("results/smoke_100_+")).unwrap().map(|e| e.unwrap().path()).collect();
+    assert!(made.len() == 1 && made[0].join("best.par").exists(), "{made:?}");
+    // still refused: a stem of `..`, and written names with a path in them
+    let dots = dir.join("...yaml");
+    std::fs::write(&dots, format!("base: {}\n", smoke.display())).unwrap();
+    let e = scenario::load(dots.to_str().unwrap()).unwrap_err();
+    assert!(e.field == "name" && e.message.contains("comes from the file name"), "{e}");
+    for bad in ["..", "../up", "/tmp/abs", "a%5"] {
+        std::fs::write(&yaml, format!("base: {}\nname: \"{bad}\"\n", smoke.display())).unwrap();
+        let e = scenario::load(yaml.to_str().unwrap()).unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (Some(2), "name"), "{bad}: {e}");
+    }
 }

@@ -48,8 +48,8 @@ fn a_seeded_run_samples_its_first_generation_at_the_files_width() {
     let sc = smoke();
     let (text, best, mean, std) = seed_file(&sc);
     let opt = SeedOptions::default();
-    let (seed, missing) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
-    assert!(missing.is_empty());
+    let (seed, coverage) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
+    assert!(coverage.exact());
     assert_eq!(seed.mean, mean, "SCONE's default mean is the mean column");
     assert_eq!(seed.std, std);
     // 4000 candidates: the sample std is within ~1 % (3 sigma ~ 3.4 %) of the distribution's
@@ -97,8 +97,8 @@ fn seed_files_without_a_width_keep_the_scenarios_and_a_zero_width_is_refused() {
     let err = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap_err().to_string();
     assert!(err.contains("seed.par:2") && err.contains(&p1.name) && err.contains("> 0"), "{err}");
     let text = format!("{} {v}\n", p0.name);
-    let (seed, missing) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
-    assert_eq!(missing.len(), sc.params.len() - 1);
+    let (seed, coverage) = seed_from_text("seed.par", &text, &sc.params, &opt).unwrap();
+    assert_eq!(coverage.missing.len(), sc.params.len() - 1);
     assert_eq!(seed.mean[0], v, "no mean column: the best column");
     assert_eq!(seed.std, sc.params.stds(), "no std column, or not in the file: the scenario's std");
     assert_eq!(seed.mean[1..], sc.params.means()[1..]);
@@ -158,4 +158,131 @@ cases:\n  - {{name: a, scenario: {}}}\n", smoke.display())).unwrap();
     let st = Settings::resolve(&OptimizerSpec::default(), &sc.optimizer, 1, true).unwrap();
     assert_eq!(st.seeding, SeedOptions::default());
     assert_eq!(st.seeding, SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 });
+}
+
+/// Parameters of other controllers, in the shape of a published deficit solution's.
+const FOREIGN: [&str; 3] = ["S00011.ankle_angle.C0 0 0 0", "S00011.knee_angle.C0 0.5 0.4 0.01", "S00110.ankle_angle.C0 -0.2 -0.1 0.02"];
+
+/// The seed file of `seed_file` without its parameters 3 and 7, with the three `FOREIGN`
+/// lines in the middle: (text, the names left out).
+fn deficit_shaped(sc: &scenario::Scenario) -> (String, Vec<String>) {
+    let (text, _, _, _) = seed_file(sc);
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let left_out = vec![sc.params.params[7].name.clone(), sc.params.params[3].name.clone()];
+    lines.remove(7);
+    lines.remove(3);
+    for (k, f) in FOREIGN.iter().enumerate() {
+        lines.insert(5 + 2 * k, f.to_string());
+    }
+    (lines.join("\n") + "\n", left_out)
+}
+
+#[test]
+fn parameters_the_scenario_lacks_are_skipped_and_counted_as_scone_does() {
+    let sc = smoke();
+    let (full, best, mean, std) = seed_file(&sc);
+    let (text, left_out) = deficit_shaped(&sc);
+    let n = sc.params.len();
+    let entries = gaitsim::io::par::parse_par("d.par", &text).unwrap();
+    let (x, cov) = gaitsim::io::par::values_from_par("d.par", &entries, &sc.params).unwrap();
+    assert_eq!(cov.imported, n - 2);
+    assert_eq!(cov.skipped, ["S00011.ankle_angle.C0", "S00011.knee_angle.C0", "S00110.ankle_angle.C0"]);
+    let mut missing = left_out.clone();
+    missing.reverse();
+    assert_eq!(cov.missing, missing, "in the scenario's order");
+    let means = sc.params.means();
+    for i in 0..n {
+        let want = if i == 3 || i == 7 { means[i] } else { best[i] };
+        assert_eq!(x[i], want, "{}", sc.params.params[i].name);
+    }
+    let lines = cov.describe("d.par", "mean");
+    assert_eq!(lines[0], format!("d.par: imported {} of {n} parameters, skipped 3", n - 2));
+    assert!(lines[1].contains("S00011.ankle_angle.C0") && lines[2].contains("2 not in d.par keep the scenario's mean"), "{lines:?}");
+    // seeding: the file's mean and std where it names the parameter, the scenario's elsewhere
+    let (seed, cov) = seed_from_text("d.par", &text, &sc.params, &SeedOptions::default()).unwrap();
+    assert_eq!((cov.imported, cov.skipped.len(), cov.missing.len()), (n - 2, 3, 2));
+    let stds = sc.params.stds();
+    for i in 0..n {
+        let (m, s) = if i == 3 || i == 7 { (means[i], stds[i]) } else { (mean[i], std[i]) };
+        assert_eq!((seed.mean[i], seed.std[i]), (m, s), "{}", sc.params.params[i].name);
+    }
+    // the complete file still imports everything and skips nothing
+    let (_, cov) = seed_from_text("s.par", &full, &sc.params, &SeedOptions::default()).unwrap();
+    assert!(cov.exact() && cov.imported == n);
+}
+
+#[test]
+fn a_par_with_foreign_parameters_stays_strict_where_physics_would_change() {
+    let sc = smoke();
+    let (text, _) = deficit_shaped(&sc);
+    let p0 = &sc.params.params[0];
+    // each case: the file's text changed at one line, and the line and field the error names
+    let with_line = |k: usize, l: &str| -> String {
+        let mut v: Vec<&str> = text.lines().collect();
+        v[k] = l;
+        v.join("\n") + "\n"
+    };
+    let outside = format!("{} {} {} 0.01", p0.name, p0.max + 1.0, p0.mean);
+    let cases: Vec<(String, u64, String, &str)> = vec![
+        (with_line(0, &outside), 1, p0.name.clone(), "outside the declared range"),
+        (with_line(5, "S00011.ankle_angle.C0 zero 0 0"), 6, "S00011.ankle_angle.C0".into(), "not a number"),
+        (with_line(5, "S00011.ankle_angle.C0 nan 0 0"), 6, "S00011.ankle_angle.C0".into(), "finite"),
+        (with_line(5, &format!("{} inf", p0.name)), 6, p0.name.clone(), "finite"),
+        (with_line(9, "S00011.ankle_angle.C0 1 1 1"), 10, "S00011.ankle_angle.C0".into(), "defined twice (first on line 6)"),
+        (with_line(5, "S00011.ankle_angle.C0 1 2 3 4"), 6, "S00011.ankle_angle.C0".into(), "expected `name best [mean [std]]`"),
+    ];
+    for (t, line, field, msg) in cases {
+        let e = seed_from_text("d.par", &t, &sc.params, &SeedOptions::default()).unwrap_err();
+        assert_eq!((e.file.as_str(), e.line, e.field.as_str()), ("d.par", Some(line), field.as_str()), "{e}");
+        assert!(e.message.contains(msg), "{e}");
+    }
+    // only parameters of another controller: refused, not run at the declared means
+    let foreign = FOREIGN.join("\n") + "\n";
+    let e = seed_from_text("d.par", &foreign, &sc.params, &SeedOptions::default()).unwrap_err();
+    assert_eq!((e.line, e.field.as_str()), (Some(1), "S00011.ankle_angle.C0"), "{e}");
+}
+
+/// `evaluate --par`, `optimize --init`, a scenario's init_file and a sweep case's init all
+/// read a deficit-shaped file and print SCONE's counts.
+#[test]
+fn every_command_that_reads_a_par_prints_the_counts_and_keeps_the_values() {
+    let sc = smoke();
+    let n = sc.params.len();
+    let scratch = crate::common::Scratch::new("seed-counts");
+    let dir = scratch.join("seed-counts");
+    std::fs::create_dir_all(&dir).unwrap();
+    let (text, _) = deficit_shaped(&sc);
+    let par = dir.join("deficit.par");
+    std::fs::write(&par, &text).unwrap();
+    let p = par.to_str().unwrap();
+    let counts = format!("imported {} of {n} parameters, skipped 3", n - 2);
+    let run = |args: &[&str]| -> String {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gaitsim")).args(args).current_dir(root()).output().unwrap();
+        let all = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+        assert!(out.status.success(), "{args:?}: {all}");
+        all
+    };
+    let smoke_path = root().join("scenarios/smoke.yaml").display().to_string();
+    let out = run(&["evaluate", &smoke_path, "--par", p, "--out", dir.join("ev").to_str().unwrap()]);
+    assert!(out.contains(&format!("{p}: {counts}")) && out.contains("2 not in") && out.contains("S00110.ankle_angle.C0"), "{out}");
+    let quick = ["--runs", "1", "--max-generations", "1", "--lambda", "4", "--mu", "2", "--threads", "1", "--quiet"];
+    let opt = dir.join("opt");
+    let out = run(&[&["optimize", &smoke_path, "--init", p, "--out", opt.to_str().unwrap()][..], &quick].concat());
+    assert!(out.contains(&counts) && out.contains("keep the scenario's mean and std"), "{out}");
+    // init.par records the starting mean: the file's mean column where it names the parameter
+    let (_, _, mean, _) = seed_file(&sc);
+    let init = gaitsim::io::par::read_par(opt.join("init.par").to_str().unwrap()).unwrap();
+    assert_eq!(init[2].mean, Some(mean[2]));
+    assert_eq!(init[3].mean, Some(sc.params.means()[3]));
+    // the scenario's own init_file (SCONE's), relative to the scenario
+    let with_init = dir.join("with_init.yaml");
+    std::fs::write(&with_init, format!("base: {smoke_path}\noptimizer: {{lambda: 4, mu: 2, init_file: deficit.par}}\n")).unwrap();
+    let out = run(&[&["optimize", with_init.to_str().unwrap(), "--out", dir.join("opt2").to_str().unwrap()][..], &quick].concat());
+    assert!(out.contains(&counts), "{out}");
+    // a sweep case's init
+    let sweep = dir.join("sweep.yaml");
+    std::fs::write(&sweep, format!("name: t\nout: out\noptimize: {{runs: 1, max_generations: 1, max_sets: 1, lambda: 4, mu: 2}}\ncases:\n\
+  - {{name: a, scenario: {smoke_path}, init: deficit.par}}\n")).unwrap();
+    let out = run(&["sweep", sweep.to_str().unwrap(), "--case", "a", "--quiet", "--threads", "1"]);
+    assert!(out.contains(&format!("[t] a: {}: {counts}", dir.join("deficit.par").display())), "{out}");
 }
