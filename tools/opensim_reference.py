@@ -32,7 +32,9 @@ writes CSV tables into OUTDIR:
 Needs OpenSim's Python package (python3 -m venv venv && venv/bin/pip install opensim).
 Not part of CI.
 
-Usage: venv/bin/python tools/opensim_reference.py MODEL.osim OUTDIR
+Usage: venv/bin/python tools/opensim_reference.py MODEL.osim OUTDIR [--scaled]
+       --scaled: a model written by OpenSim's Scale tool (tools/scale_model.py): only mass.csv,
+       geometry.csv, points.csv and equilibrium.csv, the tables that scaling changes
 e.g.   venv/bin/python tools/opensim_reference.py \
            ../shared/reference/ong2019/import/models/gait9dof18musc_Thelen_20170320.osim /tmp/osim_ref
 
@@ -494,9 +496,10 @@ def write_equilibrium(model, state, outdir):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = [a for a in sys.argv[1:] if a != "--scaled"]
+    if len(args) != 2:
         sys.exit(__doc__)
-    model_path, outdir = sys.argv[1], sys.argv[2]
+    model_path, outdir = args
     os.makedirs(outdir, exist_ok=True)
     print(osim.GetVersionAndDate())
     model = osim.Model(model_path)
@@ -505,6 +508,11 @@ def main():
     print(f"  total mass {total}")
     write_geometry(model, state, outdir)
     write_points(model, state, outdir)
+    if "--scaled" in sys.argv:
+        # what scaling changes; the splines are MultiplierFunctions there (spline.csv copies
+        # SimmSplines), and the limit forces and the contact law do not scale
+        write_equilibrium(model, state, outdir)
+        return
     write_limits(model, state, outdir)
     write_spline(model, state, outdir)
     write_equilibrium(model, state, outdir)

@@ -316,7 +316,7 @@ fn read_axes(x: &Xml, j: Node) -> R<Vec<Axis>> {
         if a.tag_name().name() != "TransformAxis" {
             return Err(x.err(a, "SpatialTransform", format!("<{}> is not supported", a.tag_name().name())));
         }
-        x.only(a, &["coordinates", "axis", "function", "Constant", "LinearFunction", "SimmSpline"])?;
+        x.only(a, &["coordinates", "axis", "function", "Constant", "LinearFunction", "SimmSpline", "MultiplierFunction"])?;
         let coords: Vec<String> = x.text(a, "coordinates").unwrap_or("").split_whitespace().map(str::to_string).collect();
         if coords.len() > 1 {
             return Err(x.err(a, "coordinates", "a transform axis of more than one coordinate is not supported"));
@@ -333,7 +333,7 @@ fn read_axes(x: &Xml, j: Node) -> R<Vec<Axis>> {
 fn read_function(x: &Xml, n: Node) -> R<Option<Func>> {
     let f = match x.child(n, "function") {
         Some(w) => x.elements(w).next(),
-        None => x.elements(n).find(|c| matches!(c.tag_name().name(), "Constant" | "LinearFunction" | "SimmSpline")
+        None => x.elements(n).find(|c| matches!(c.tag_name().name(), "Constant" | "LinearFunction" | "SimmSpline" | "MultiplierFunction")
             || c.attribute("name").is_some_and(|a| a == "function" || a.ends_with("_location"))),
     };
     let Some(f) = f else { return Ok(None) };
@@ -372,8 +372,29 @@ fn func_of(x: &Xml, f: Node) -> R<Func> {
             }
             Ok(Func::Spline(xs, ys))
         }
-        other => Err(x.err(f, other, format!("function <{other}> is not supported (Constant, LinearFunction, SimmSpline)"))),
+        "MultiplierFunction" => multiplier(x, f),
+        other => Err(x.err(f, other, format!(
+            "function <{other}> is not supported (Constant, LinearFunction, SimmSpline, MultiplierFunction of these)"))),
     }
+}
+
+/// OpenSim's MultiplierFunction: `scale` (default 1) times its inner `function`
+/// (MultiplierFunction::calcValue, opensim-core 4.6 OpenSim/Common/MultiplierFunction.cpp
+/// line 175). OpenSim's Scale tool wraps the coupled knee's translations and the moving path
+/// points' locations in one. Each of our functions is linear in its values, so the product
+/// is the same kind of function with scaled values (a SimmSpline's coefficients are linear
+/// in its y).
+fn multiplier(x: &Xml, f: Node) -> R<Func> {
+    x.only(f, &["function", "scale"])?;
+    let scale = x.num(f, "scale")?.unwrap_or(1.0);
+    // OpenSim 3 and 4 both write the inner function as <function><SimmSpline/></function>
+    let inner = x.child(f, "function").and_then(|w| x.elements(w).next())
+        .ok_or_else(|| x.err(f, "function", "<MultiplierFunction> needs the <function> it scales"))?;
+    Ok(match func_of(x, inner)? {
+        Func::Constant(c) => Func::Constant(scale * c),
+        Func::Linear(s, i) => Func::Linear(scale * s, scale * i),
+        Func::Spline(xs, ys) => Func::Spline(xs, ys.into_iter().map(|y| scale * y).collect()),
+    })
 }
 
 /// OpenSim 4: bodies in BodySet, joints in JointSet, joint frames as PhysicalOffsetFrames.

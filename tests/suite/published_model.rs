@@ -22,7 +22,12 @@ fn model() -> Model {
 
 /// Rows of an OpenSim reference CSV as name -> text.
 fn rows(name: &str) -> Vec<HashMap<String, String>> {
-    let mut r = csv::Reader::from_path(root(&format!("tests/data/opensim46/{name}"))).unwrap();
+    rows_in("tests/data/opensim46", name)
+}
+
+/// Rows of the reference CSV `name` in `dir`.
+fn rows_in(dir: &str, name: &str) -> Vec<HashMap<String, String>> {
+    let mut r = csv::Reader::from_path(root(&format!("{dir}/{name}"))).unwrap();
     let head: Vec<String> = r.headers().unwrap().iter().map(str::to_string).collect();
     r.records().map(|rec| head.iter().cloned().zip(rec.unwrap().iter().map(str::to_string)).collect()).collect()
 }
@@ -42,28 +47,110 @@ fn total_mass_matches_opensim() {
 
 #[test]
 fn muscle_lengths_and_moment_arms_match_opensim_at_poses() {
-    let m = model();
-    let mut st = State::new(&m);
+    check_geometry(&model(), "tests/data/opensim46");
+}
+
+/// Muscle lengths and moment arms at the poses of `dir`/geometry.csv, to 1e-9 m.
+fn check_geometry(m: &Model, dir: &str) {
+    let mut st = State::new(m);
     let mut checked = 0;
-    for row in rows("geometry.csv") {
+    for row in rows_in(dir, "geometry.csv") {
         for (i, c) in m.coordinates.iter().enumerate() {
             st.q[i] = f(&row, &c.name);
         }
-        kinematics(&m, &mut st);
-        muscle_geometry(&m, &mut st);
+        kinematics(m, &mut st);
+        muscle_geometry(m, &mut st);
         for (mi, mu) in m.muscles.iter().enumerate() {
             let l = f(&row, &format!("{}.length", mu.name));
-            assert!((st.mtu_length[mi] - l).abs() < 1e-9, "{} length {} vs {l}", mu.name, st.mtu_length[mi]);
+            assert!((st.mtu_length[mi] - l).abs() < 1e-9, "{dir}: {} length {} vs {l}", mu.name, st.mtu_length[mi]);
             for (ci, c) in m.coordinates.iter().enumerate() {
                 if let Some(v) = row.get(&format!("{}.moment_arm.{}", mu.name, c.name)) {
                     let r: f64 = v.parse().unwrap();
-                    assert!((-st.dl_dq[mi][ci] - r).abs() < 1e-9, "{} moment arm about {}: {} vs {r}", mu.name, c.name, -st.dl_dq[mi][ci]);
+                    assert!((-st.dl_dq[mi][ci] - r).abs() < 1e-9, "{dir}: {} moment arm about {}: {} vs {r}", mu.name, c.name, -st.dl_dq[mi][ci]);
                     checked += 1;
                 }
             }
         }
     }
     assert!(checked >= 288, "only {checked} moment arms compared");
+}
+
+/// Contact sphere centres and body origins in ground at the poses of `dir`/points.csv, to
+/// 1e-9 m (the head is a massless body; gaitsim keeps it as the head point).
+fn check_points(m: &Model, dir: &str) {
+    let mut st = State::new(m);
+    let mut checked = 0;
+    for row in rows_in(dir, "points.csv") {
+        for (i, c) in m.coordinates.iter().enumerate() {
+            st.q[i] = f(&row, &c.name);
+        }
+        kinematics(m, &mut st);
+        let mut near = |what: &str, p: nalgebra::Vector2<f64>| {
+            let want = [f(&row, &format!("{what}.x")), f(&row, &format!("{what}.y"))];
+            assert!((p.x - want[0]).abs() < 1e-9 && (p.y - want[1]).abs() < 1e-9, "{dir} pose {}: {what} at {p:?}, OpenSim {want:?}", row["pose"]);
+            checked += 1;
+        };
+        for s in &m.spheres {
+            near(&s.name, st.seg[s.segment].point(&s.pos));
+        }
+        for (bi, b) in m.bodies.iter().enumerate() {
+            near(&format!("{}.origin", b.name), gaitsim::engine::body_point(m, &st, bi, nalgebra::Vector2::zeros()));
+        }
+    }
+    assert!(checked >= 12 * (6 + 12), "only {checked} points compared");
+}
+
+/// Fiber lengths after equilibrium against OpenSim's, to 1e-4 optimal fiber lengths.
+fn check_equilibrium(m: &Model, dir: &str) {
+    let mut worst = 0.0f64;
+    for row in rows_in(dir, "equilibrium.csv") {
+        let mut st = State::new(m);
+        for (i, c) in m.coordinates.iter().enumerate() {
+            st.q[i] = f(&row, &c.name);
+            st.u[i] = f(&row, &format!("{}.u", c.name));
+        }
+        let mi = m.muscle_index(&row["muscle"]).unwrap();
+        st.activation.iter_mut().for_each(|a| *a = f(&row, "activation"));
+        equilibrate_fibers(m, &mut st);
+        let want = f(&row, "fiber_length");
+        worst = worst.max((st.fiber_length[mi] - want).abs() / m.muscles[mi].optimal_fiber_length);
+    }
+    assert!(worst < 1e-4, "{dir}: worst fiber length difference {worst} l_opt");
+}
+
+#[test]
+fn body_and_sphere_positions_match_opensim_at_poses() {
+    check_points(&model(), "tests/data/opensim46");
+}
+
+/// Models written by OpenSim 4.6's Scale tool (tools/scale_model.py: every body x 0.9 and
+/// x 1.1; the knee's splines and the moving points wrapped in MultiplierFunction) load and
+/// match OpenSim's own numbers for them (tests/data/opensim46/scaled_*).
+#[test]
+fn models_scaled_by_opensim_match_opensim() {
+    let generic = model();
+    for factor in ["0.9", "1.1"] {
+        let m = load_model(&root(&format!("tests/data/opensim_models/gait9dof18musc_scaled_{factor}.osim"))).expect("scaled model loads");
+        let dir = format!("tests/data/opensim46/scaled_{factor}");
+        let total = rows_in(&dir, "mass.csv").into_iter().find(|r| r["body"] == "total").map(|r| f(&r, "mass")).unwrap();
+        assert!((m.total_mass - total).abs() < 1e-9, "{factor}: {} vs OpenSim {total}", m.total_mass);
+        let k: f64 = factor.parse().unwrap();
+        let l_opt = |m: &Model| m.muscles[m.muscle_index("vasti_r").unwrap()].optimal_fiber_length;
+        assert!((l_opt(&m) / l_opt(&generic) - k).abs() < 1e-12, "optimal fiber lengths scale with the body");
+        check_geometry(&m, &dir);
+        check_points(&m, &dir);
+        check_equilibrium(&m, &dir);
+    }
+    // a broken MultiplierFunction names its line and field
+    let good = std::fs::read_to_string(root("tests/data/opensim_models/gait9dof18musc_scaled_0.9.osim")).unwrap();
+    let line = good.lines().position(|l| l.contains("<scale>0.9")).unwrap() + 1;
+    let e = err_of(&good.replacen("<scale>0.90000000000000002<", "<scale>ninety<", 1), "s.osim");
+    assert!(e.starts_with(&format!("s.osim:{line}:")) && e.contains("scale"), "{e}");
+    // the first MultiplierFunction's inner function, two lines below it
+    let line = good.lines().position(|l| l.contains("<MultiplierFunction")).unwrap() + 1 + 2;
+    let e = err_of(&good.replacen("<SimmSpline name=\"function\">", "<StepFunction name=\"function\">", 1)
+        .replacen("</SimmSpline>", "</StepFunction>", 1), "t.osim");
+    assert!(e.starts_with(&format!("t.osim:{line}:")) && e.contains("StepFunction"), "{e}");
 }
 
 #[test]
@@ -107,21 +194,7 @@ fn single_sphere_contact_follows_simbody() {
 /// OpenSim's equilibrateMuscles shares the MTU speed between fiber and tendon (Thelen).
 #[test]
 fn fiber_equilibrium_matches_opensim_with_and_without_speeds() {
-    let m = model();
-    let mut worst = 0.0f64;
-    for row in rows("equilibrium.csv") {
-        let mut st = State::new(&m);
-        for (i, c) in m.coordinates.iter().enumerate() {
-            st.q[i] = f(&row, &c.name);
-            st.u[i] = f(&row, &format!("{}.u", c.name));
-        }
-        let mi = m.muscle_index(&row["muscle"]).unwrap();
-        st.activation.iter_mut().for_each(|a| *a = f(&row, "activation"));
-        equilibrate_fibers(&m, &mut st);
-        let want = f(&row, "fiber_length");
-        worst = worst.max((st.fiber_length[mi] - want).abs() / m.muscles[mi].optimal_fiber_length);
-    }
-    assert!(worst < 1e-4, "worst fiber length difference {worst} l_opt");
+    check_equilibrium(&model(), "tests/data/opensim46");
 }
 
 #[test]
