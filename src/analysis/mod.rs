@@ -3,6 +3,7 @@
 //! numbers, Ong et al. 2019's discrete measures, and comparison with Schwartz et al. 2008.
 //! Conventions and definitions are in docs/analysis.md.
 
+pub mod convergence_plot;
 pub mod frames;
 pub mod induced;
 pub mod induced_cycles;
@@ -10,6 +11,7 @@ pub mod induced_output;
 pub mod normative;
 pub mod output;
 pub mod plot;
+pub mod spread;
 pub mod static_opt;
 
 use crate::error::InputError;
@@ -53,12 +55,20 @@ pub struct Trajectory {
 
 impl Trajectory {
     pub fn read(path: &str) -> Result<Trajectory, InputError> {
-        let t = read_numeric_csv(path)?;
+        Ok(Trajectory::from_table(path, read_numeric_csv(path)?))
+    }
+
+    /// A trajectory from CSV text held in memory (a rollout's rows); `label` names it in errors.
+    pub fn parse(label: &str, text: &str) -> Result<Trajectory, InputError> {
+        Ok(Trajectory::from_table(label, crate::io::parse_numeric_csv(label, text)?))
+    }
+
+    fn from_table(path: &str, t: crate::io::Table) -> Trajectory {
         let mut columns: HashMap<String, Vec<f64>> = HashMap::new();
         for (i, c) in t.columns.iter().enumerate() {
             columns.insert(c.clone(), t.rows.iter().map(|r| r[i]).collect());
         }
-        Ok(Trajectory { file: path.to_string(), columns })
+        Trajectory { file: path.to_string(), columns }
     }
     pub fn col(&self, name: &str) -> Result<&[f64], InputError> {
         self.columns.get(name).map(|v| v.as_slice())
@@ -249,6 +259,9 @@ pub struct Analysis {
     /// Induced accelerations under the default foot constraint and under the other one,
     /// when the caller computed them from the result's frames (`gaitsim analyze` does).
     pub induced: Option<(induced_cycles::InducedCycles, induced_cycles::InducedCycles)>,
+    /// The run-to-run spread of the optimization the gait came from (its summary.yaml's
+    /// `spread:` block), when the caller has one; shown in the report beside this gait.
+    pub spread: Option<spread::Spread>,
 }
 
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
@@ -320,6 +333,7 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
         comparison,
         discrete_z,
         induced: None,
+        spread: None,
     })
 }
 
@@ -530,6 +544,9 @@ impl Analysis {
         });
         if let Some((main, other)) = &self.induced {
             v["induced"] = induced_output::to_json(main, Some(other));
+        }
+        if let Some(sp) = &self.spread {
+            v["run_spread"] = serde_json::to_value(sp).unwrap_or(Value::Null);
         }
         v
     }

@@ -123,7 +123,12 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
         let (m, s) = list[0].1.discrete_z.get(name).map(|z| (z.0, z.1)).unwrap_or((f64::NAN, f64::NAN));
         let _ = writeln!(h, "<td>{}</td><td>{}</td></tr>", f(m, 3), f(s, 3));
     }
-    h.push_str("</table>\n<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
+    h.push_str("</table>\n");
+    // beside the best run's measures: how far the optimization's runs scatter
+    if let (1, Some(sp)) = (list.len(), &list[0].1.spread) {
+        h.push_str(&super::spread::spread_html(sp));
+    }
+    h.push_str("<h2>Curves against the normative group (Ong et al. 2019, Table 1)</h2><table><tr><th>curve</th><th>unit</th>");
     for (label, _) in list { let _ = write!(h, "<th>{} RMSE (SD)</th><th>{} NCC</th>", esc(label), esc(label)); }
     h.push_str("<th>Ong et al. 2019 RMSE (SD)</th><th>Ong et al. 2019 NCC</th></tr>\n");
     for name in CURVE_NAMES {

@@ -9,7 +9,7 @@ use std::sync::Once;
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
-fn fonts() {
+pub(crate) fn fonts() {
     REGISTER.call_once(|| {
         // DejaVu Sans is built in, so text renders the same on every machine.
         let _ = register_font("sans-serif", FontStyle::Normal, FONT);
@@ -183,7 +183,7 @@ pub struct StackedPanel<'a> {
     pub x_max: f64,
 }
 
-const LAYER_COLORS: [RGBColor; 14] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40),
+pub(crate) const LAYER_COLORS: [RGBColor; 14] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40),
     RGBColor(148, 103, 189), RGBColor(140, 86, 75), RGBColor(227, 119, 194), RGBColor(188, 189, 34), RGBColor(23, 190, 207),
     RGBColor(127, 127, 127), RGBColor(174, 199, 232), RGBColor(255, 187, 120), RGBColor(152, 223, 138), RGBColor(255, 152, 150)];
 

@@ -49,6 +49,8 @@ pub fn run(a: Args) -> CmdResult {
         let (tr, sc, cot) = resolve_result(&r, &out.join("evaluate"), &|l| eprintln!("{l}"))?;
         let mut a = crate::analysis::analyse(&tr, &sc.model, &opts, cot)?;
         a.induced = induced_of(&r, &opts);
+        // an optimize folder's summary.yaml holds the spread of its runs (none: an evaluation, or an older result)
+        a.spread = crate::results::Summary::read(&PathBuf::from(&r).join("summary.yaml")).ok().and_then(|s| s.spread);
         let files = crate::analysis::output::write_all(&out, &a, &sc.model, &tr)?;
         outln!("reference: {}, dimensionless speed {:.3}", a.reference.as_ref().map(|g| g.name.as_str()).unwrap_or("-"), a.dimensionless_speed);
         for (k, v, u) in &a.spatiotemporal {

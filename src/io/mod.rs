@@ -204,7 +204,11 @@ pub struct Table {
 }
 
 pub fn read_numeric_csv(path: &str) -> Result<Table, InputError> {
-    let text = read_input(Path::new(path))?;
+    parse_numeric_csv(path, &read_input(Path::new(path))?)
+}
+
+/// A numeric CSV table from its text; `path` names it in errors.
+pub fn parse_numeric_csv(path: &str, text: &str) -> Result<Table, InputError> {
     let mut rdr = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .comment(Some(b'#'))

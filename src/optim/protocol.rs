@@ -132,6 +132,27 @@ pub struct Progress {
     pub(crate) best_run: usize,
     pub evaluations: u64,
     pub finished: bool,
+    /// Each run's best point in the current set (after the last set: the independent
+    /// searches whose spread `results::spread` reports).
+    pub run_best: Vec<RunBest>,
+    /// False for a checkpoint written before run bests were kept, until `optimize` has
+    /// recovered their J from history.csv (`recover_run_bests`).
+    pub(crate) run_best_recorded: bool,
+}
+
+/// The best point one run of the current set has found: its J (infinite before the run's
+/// first generation) and its parameter vector. The vector is None only for a run resumed
+/// from a checkpoint that did not keep it, until the run finds a better point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunBest {
+    pub f: f64,
+    pub x: Option<Vec<f64>>,
+}
+
+impl RunBest {
+    fn none() -> RunBest {
+        RunBest { f: f64::INFINITY, x: None }
+    }
 }
 
 fn mix(a: u64, b: u64) -> u64 {
@@ -176,6 +197,8 @@ impl Progress {
             best_run: 0,
             evaluations: 0,
             finished: false,
+            run_best: vec![RunBest::none(); st.runs],
+            run_best_recorded: true,
         }
     }
 
@@ -198,8 +221,36 @@ impl Progress {
         for (i, r) in self.runs.iter().enumerate() {
             s.push_str(&format!("=== run {i}\n"));
             s.push_str(&r.to_text());
+            // the run's own best, after the CMA-ES state (a checkpoint without these lines
+            // is of an earlier build; `from_text` reads both)
+            if let Some(b) = self.run_best.get(i) {
+                s.push_str(&format!("run_best_f {:?}\n", b.f));
+                if let Some(x) = &b.x {
+                    s.push_str(&format!("run_best_x {}\n", x.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(" ")));
+                }
+            }
         }
         s
+    }
+
+    /// J of each run's best in the current set, from history.csv's rows of that set, for a
+    /// checkpoint that did not keep them; the vector is known only for the run that found
+    /// the overall best in this set (it is best_x).
+    pub(crate) fn recover_run_bests(&mut self, history: &str) {
+        if self.run_best_recorded {
+            return;
+        }
+        for l in history.lines().skip(1) {
+            if let Some((set, run, best)) = history_run_best(l)
+                && set == self.set && run < self.run_best.len() && best < self.run_best[run].f {
+                    self.run_best[run].f = best;
+                }
+        }
+        if let Some(b) = self.run_best.get_mut(self.best_run)
+            && b.f.to_bits() == self.best_f.to_bits() {
+                b.x = Some(self.best_x.clone());
+            }
+        self.run_best_recorded = true;
     }
 
     /// The progress in a checkpoint's text (`file` names it in errors): refused, with the
@@ -221,6 +272,7 @@ impl Progress {
             return Err(head.err("set", "sets count from 1"));
         }
         let mut runs = Vec::new();
+        let mut run_best: Vec<Option<RunBest>> = Vec::new();
         let mut line = 1 + head_text.lines().count() as u64;
         for p in parts {
             let body = p.split_once('\n').map(|(_, b)| b).unwrap_or("");
@@ -233,6 +285,7 @@ impl Progress {
                 check_run(&fields, &c, st, runs.first().map(|r: &Cmaes| r.generation))?;
             }
             runs.push(c);
+            run_best.push(read_run_best(&fields, names.len())?);
             line += 1 + body.lines().count() as u64;
         }
         if runs.is_empty() {
@@ -259,8 +312,27 @@ impl Progress {
             best_run,
             evaluations: head.int("evaluations")?,
             finished: head.text("finished")? == "true",
+            run_best_recorded: run_best.iter().all(Option::is_some),
+            run_best: run_best.into_iter().map(|b| b.unwrap_or_else(RunBest::none)).collect(),
         })
     }
+}
+
+/// A checkpoint run section's own best (`run_best_f`, `run_best_x`); None when the section
+/// has neither (a checkpoint of a build that did not keep them).
+fn read_run_best(f: &Fields, n: usize) -> Result<Option<RunBest>, InputError> {
+    if !f.has("run_best_f") {
+        if f.has("run_best_x") {
+            return Err(f.err("run_best_x", "given without run_best_f"));
+        }
+        return Ok(None);
+    }
+    let best = f.num("run_best_f")?;
+    let x = if f.has("run_best_x") { Some(f.vec("run_best_x", n)?) } else { None };
+    if x.is_some() && !best.is_finite() {
+        return Err(f.err("run_best_f", "a run with a best point has a finite J"));
+    }
+    Ok(Some(RunBest { f: best, x }))
 }
 
 /// A checkpoint's run against the settings the optimization recorded: the same lambda, mu
@@ -312,6 +384,16 @@ pub fn history_position(row: &str) -> Option<(usize, u64)> {
     let set = c.next()?.parse().ok()?;
     let generation = c.nth(1)?.parse().ok()?;
     Some((set, generation))
+}
+
+/// (set, run, best J of the generation) of a history.csv row; None for a row that does not
+/// parse or holds no finite J.
+pub fn history_run_best(row: &str) -> Option<(usize, usize, f64)> {
+    let mut c = row.split(',');
+    let set = c.next()?.parse().ok()?;
+    let run = c.next()?.parse().ok()?;
+    let best: f64 = c.nth(2)?.parse().ok()?;
+    best.is_finite().then_some((set, run, best))
 }
 
 /// Keep history rows up to the checkpoint's generation (rows of a generation that was
@@ -388,6 +470,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
     let pool = rayon::ThreadPoolBuilder::new().num_threads(st.threads.max(1)).build()
         .map_err(|e| std::io::Error::other(e.to_string()))?;
     let t0 = Instant::now();
+    progress.recover_run_bests(&history);
     let mut call = Call { history, best_summary: None, rollouts: 0 };
     if progress.evaluations > 0 {
         // resumed: the files may be behind or ahead of the checkpoint (a stop between
@@ -461,6 +544,9 @@ fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progre
             progress.best_run = r;
             call.best_summary = s[kbest].summary.clone();
         }
+        if costs[kbest] < progress.run_best[r].f {
+            progress.run_best[r] = RunBest { f: costs[kbest], x: Some(a[kbest].x.clone()) };
+        }
         let run = &mut progress.runs[r];
         let sigma = run.sigma;
         call.history.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
@@ -485,6 +571,7 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
         RestartStd::Previous => progress.best_cma().stds(),
     };
     progress.runs = new_set(sc, st, progress.set, &progress.best_x, &std);
+    progress.run_best = vec![RunBest::none(); st.runs];
 }
 
 /// history.csv and best.par as of `progress` (the checkpoint is written after them).

@@ -3,7 +3,9 @@
 //! holds again (`resolve_result`, for analyze and sweep summaries). `run.rs`: starting and
 //! resuming an optimization's folder; `summary.rs`: summary.yaml.
 
+pub mod convergence;
 pub mod run;
+pub mod spread;
 pub mod summary;
 
 pub use summary::Summary;
@@ -33,25 +35,37 @@ pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_int
     Ok((s, wall))
 }
 
-/// Run the optimization protocol into `dir` and keep its files current: `set<N>.par` and
-/// summary.yaml whenever a set ends (before the checkpoint that records it), and at the end
-/// `set<N>.par` and summary.yaml of the best rollout again, which repairs a folder whose
-/// process stopped after its last checkpoint but before these.
+/// Run the optimization protocol into `dir` and keep its files current: `set<N>.par`,
+/// summary.yaml and the convergence figure whenever a set ends (before the checkpoint that
+/// records it), and at the end `set<N>.par`, the figure and summary.yaml of the best
+/// rollout again, now with each run's convergence and the run-to-run spread (runs + 1
+/// rollouts, once); this also repairs a folder whose process stopped after its last
+/// checkpoint but before these.
 pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progress: Progress,
     on_generation: impl FnMut(&GenerationReport)) -> std::io::Result<crate::optim::protocol::Outcome> {
-    let write_summary = |s: &RolloutSummary| write_atomic(&dir.join("summary.yaml"), Summary::new(sc, s, Some("best.par")).to_yaml().as_bytes());
+    let title = format!("{}: best J so far by generation, a line per run", sc.name);
+    let write_summary = |s: &RolloutSummary, convergence, spread| {
+        let summary = Summary { convergence, spread, ..Summary::new(sc, s, Some("best.par")) };
+        write_atomic(&dir.join("summary.yaml"), summary.to_yaml().as_bytes())
+    };
     let mut summary_is_final = false;
     let outcome = optimize(sc, st, dir, progress, on_generation, |set, p, s| {
         write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
-        write_summary(s)?;
+        // the last set's figure follows at the end, with the spread
+        let convergence = if p.finished { Vec::new() } else { convergence::write_convergence(dir, &title)? };
+        write_summary(s, convergence, None)?;
         summary_is_final = p.finished;
         Ok(())
     })?;
-    if outcome.progress.finished && !summary_is_final {
+    if outcome.progress.finished {
         let set = outcome.progress.set;
-        write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
+        if !summary_is_final {
+            write_atomic(&dir.join(format!("set{set}.par")), std::fs::read(dir.join("best.par"))?.as_slice())?;
+        }
+        let convergence = convergence::write_convergence(dir, &title)?;
+        let spread = spread::spread(sc, &outcome.progress, st.threads)?;
         if let Some(b) = &outcome.best {
-            write_summary(b)?;
+            write_summary(b, convergence, Some(spread))?;
         }
     }
     Ok(outcome)

@@ -76,6 +76,13 @@ pub struct Summary {
     pub(crate) measure_step_s: Option<f64>,
     pub(crate) integration_steps: u64,
     pub objective: ObjectiveSummary,
+    /// An optimization's runs: each one's final best and the generation it came within 1 %
+    /// of it (`results::convergence`); empty for an evaluation.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub convergence: Vec<super::convergence::RunConvergence>,
+    /// A finished optimization's run-to-run spread of the gait (`results::spread`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spread: Option<crate::analysis::spread::Spread>,
 }
 
 impl Summary {
@@ -104,6 +111,8 @@ impl Summary {
             integration_steps: s.integration_steps,
             objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
                 step_speeds_m_s: t.step_speeds.clone() },
+            convergence: Vec::new(),
+            spread: None,
         }
     }
 

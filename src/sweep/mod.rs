@@ -331,11 +331,39 @@ impl Queue {
     }
 }
 
+/// sweep_summary.csv's spread columns: runs analysed, then per measure the best run's value
+/// and the mean, SD, min and max over the last set's runs (summary.yaml's `spread:`).
+fn spread_header() -> Vec<String> {
+    let mut h = vec!["spread_runs_analysed".to_string()];
+    for (k, u) in crate::analysis::spread::SPREAD_MEASURES {
+        h.push(format!("{k}_best [{u}]"));
+        h.extend(["mean", "sd", "min", "max"].map(|s| format!("{k}_runs_{s}")));
+    }
+    h
+}
+
+/// A case's cells under `spread_header` (empty for a result without a spread, as those of
+/// builds before it, and for a statistic that is not defined, as the SD of one run).
+fn spread_cells(sp: Option<&crate::analysis::spread::Spread>) -> Vec<String> {
+    let n = 1 + 5 * crate::analysis::spread::SPREAD_MEASURES.len();
+    let Some(sp) = sp else { return vec![String::new(); n] };
+    let cell = |v: Option<f64>| v.filter(|v| v.is_finite()).map(|v| v.to_string()).unwrap_or_default();
+    let mut cells = vec![sp.analysed.to_string()];
+    for (k, _) in crate::analysis::spread::SPREAD_MEASURES {
+        let m = sp.measures.iter().find(|m| m.measure == k);
+        let s = m.and_then(|m| m.runs.as_ref());
+        cells.push(cell(m.and_then(|m| m.best)));
+        cells.extend([s.map(|s| s.mean), s.and_then(|s| s.sd), s.map(|s| s.min), s.map(|s| s.max)].map(cell));
+    }
+    cells
+}
+
 /// Analyse every finished case and write sweep_summary.csv and the Z-score figure.
 /// Cases that cannot be analysed are reported through `say` and left out of the figure.
 pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
     let mut header: Vec<String> = vec!["case".into(), "scenario".into(), "status".into(), "J".into(), "walked_s".into(), "fell".into()];
+    header.extend(spread_header());
     let mut zs: Vec<(String, Vec<(String, f64)>)> = Vec::new();
     let mut measure_names: Vec<String> = Vec::new();
     for c in &sw.cases {
@@ -362,6 +390,11 @@ pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std:
         };
         let mut row = vec![c.name.clone(), c.scenario.display().to_string(), st.to_string(), summary.objective.total.to_string(),
             summary.duration_s.to_string(), summary.fell.to_string()];
+        row.extend(spread_cells(summary.spread.as_ref()));
+        let mut a = a;
+        if let Some(a) = &mut a {
+            a.spread = summary.spread.clone();
+        }
         if let Some(a) = &a {
             if let Err(e) = crate::analysis::output::write_all(&dir.join("analysis"), a, &sc.model, &tr) {
                 say(format!("{}: analysis files not written: {e}", c.name));

@@ -10,6 +10,7 @@ mod analysis;
 mod cli;
 mod cmaes;
 mod controller;
+mod convergence;
 mod engine;
 mod fastmath;
 mod geometry;

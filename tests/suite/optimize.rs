@@ -76,3 +76,41 @@ fn resume_continues_exactly() {
     other[0] = "something_else".into();
     assert!(Progress::from_text("checkpoint.txt", &text, &other, None).is_err());
 }
+
+/// A checkpoint written before each run's best was kept (no `run_best_f` / `run_best_x`
+/// lines) still resumes to the uninterrupted result; the runs' best J are recovered from
+/// history.csv, and a run whose best point is unknown is named, not guessed, in the spread.
+#[test]
+fn a_checkpoint_without_run_bests_resumes_to_the_same_result() {
+    let sc = smoke();
+    let x0 = Seed::declared(&sc.params);
+    let st = settings(2);
+    let full = dir("full-old");
+    let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
+    let part = dir("part-old");
+    let mut stopped = st.clone();
+    // stopped in the last set (set 2, generation 1), whose runs' bests the spread is of
+    stopped.stop_after = Some(4);
+    optimize(&sc, &stopped, &part, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
+    let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
+    assert!(text.contains("run_best_f ") && text.contains("run_best_x "), "the checkpoint keeps each run's best");
+    let old: String = text.lines().filter(|l| !l.starts_with("run_best_")).map(|l| format!("{l}\n")).collect();
+    let names: Vec<String> = sc.params.names();
+    let p = Progress::from_text("checkpoint.txt", &old, &names, None).unwrap();
+    assert_eq!(p.set, 2);
+    assert!(p.run_best.iter().all(|b| b.x.is_none() && b.f == f64::INFINITY));
+    let c = optimize(&sc, &st, &part, p, |_| {}, |_, _, _| Ok(())).unwrap();
+    for f in ["best.par", "history.csv"] {
+        assert_eq!(std::fs::read_to_string(full.join(f)).unwrap(), std::fs::read_to_string(part.join(f)).unwrap(), "{f}");
+    }
+    // every run's best J is known again (from history.csv), the same as without the stop
+    let js = |p: &Progress| p.run_best.iter().map(|b| b.f.to_bits()).collect::<Vec<_>>();
+    assert_eq!(js(&c.progress), js(&a.progress));
+    let sp = gaitsim::results::spread::spread(&sc, &c.progress, 2).unwrap();
+    let unknown = c.progress.run_best.iter().filter(|b| b.x.is_none()).count();
+    assert_eq!(sp.left_out.iter().filter(|w| w.contains("not kept")).count(), unknown);
+    // a run_best_x without its J is refused with its line
+    let bad = text.replacen("run_best_f ", "run_best_g ", 1);
+    let e = Progress::from_text("checkpoint.txt", &bad, &names, None).unwrap_err();
+    assert_eq!(e.field, "run_best_x", "{e}");
+}
