@@ -6,7 +6,7 @@
 use gaitsim::analysis::spread::{measure_spread, Stats, SPREAD_MEASURES};
 use gaitsim::io::par::{RestartStd, Seed, SeedOptions};
 use gaitsim::optim::protocol::{score, Progress, Settings};
-use gaitsim::results::convergence::{convergence_of, series_from_history};
+use gaitsim::results::convergence::{convergence_of, series_from_history, RunSeries};
 use gaitsim::results::{optimize_into, Summary};
 use gaitsim::scenario::{self, Scenario};
 use std::collections::BTreeSet;
@@ -81,12 +81,12 @@ const HISTORY: &str = "set,run,generation,evaluations,best,median,sigma,best_dur
 #[test]
 fn convergence_series_are_each_runs_best_so_far_from_history() {
     let s = series_from_history("history.csv", HISTORY).unwrap();
-    let got: Vec<(usize, usize, u64, Vec<(u64, f64)>)> = s.iter().map(|r| (r.set, r.run, r.start, r.points.clone())).collect();
-    assert_eq!(got, vec![
-        (1, 0, 0, vec![(1, 50.0), (2, 45.0), (3, 20.0)]),
-        (1, 1, 0, vec![(1, 40.0), (2, 40.0), (3, 39.9)]),
-        (2, 0, 3, vec![(1, 19.0), (2, 18.95)]),
-        (2, 1, 3, vec![(1, 18.0), (2, 18.0)]),
+    let series = |set, run, start, points: &[(u64, f64)]| RunSeries { set, run, start, points: points.to_vec() };
+    assert_eq!(s, vec![
+        series(1, 0, 0, &[(1, 50.0), (2, 45.0), (3, 20.0)]),
+        series(1, 1, 0, &[(1, 40.0), (2, 40.0), (3, 39.9)]),
+        series(2, 0, 3, &[(1, 19.0), (2, 18.95)]),
+        series(2, 1, 3, &[(1, 18.0), (2, 18.0)]),
     ]);
     let c: Vec<(usize, usize, f64, u64, u64)> = convergence_of(&s).iter().map(|c| (c.set, c.run, c.best, c.generations, c.within_1_percent_at)).collect();
     // run 1 of set 1: 40 is within 1 % of 39.9, so from generation 1; run 0 of set 2: 19 is

@@ -99,12 +99,19 @@ fn a_checkpoint_without_run_bests_resumes_to_the_same_result() {
     let p = Progress::from_text("checkpoint.txt", &old, &names, None).unwrap();
     assert_eq!(p.set, 2);
     assert!(p.run_best.iter().all(|b| b.x.is_none() && b.f == f64::INFINITY));
+    // resumed and stopped before its first generation: the runs' best J are those the
+    // checkpoint with run bests holds, recovered from history.csv
+    let kept = Progress::from_text("checkpoint.txt", &text, &names, None).unwrap();
+    let js = |p: &Progress| p.run_best.iter().map(|b| b.f.to_bits()).collect::<Vec<_>>();
+    let mut at_once = st.clone();
+    at_once.stop_after = Some(0);
+    let p = optimize(&sc, &at_once, &part, p, |_| {}, |_, _, _| Ok(())).unwrap().progress;
+    assert_eq!(js(&p), js(&kept));
     let c = optimize(&sc, &st, &part, p, |_| {}, |_, _, _| Ok(())).unwrap();
     for f in ["best.par", "history.csv"] {
         assert_eq!(std::fs::read_to_string(full.join(f)).unwrap(), std::fs::read_to_string(part.join(f)).unwrap(), "{f}");
     }
-    // every run's best J is known again (from history.csv), the same as without the stop
-    let js = |p: &Progress| p.run_best.iter().map(|b| b.f.to_bits()).collect::<Vec<_>>();
+    // and at the end the same as without the stop
     assert_eq!(js(&c.progress), js(&a.progress));
     let sp = gaitsim::results::spread::spread(&sc, &c.progress, 2).unwrap();
     let unknown = c.progress.run_best.iter().filter(|b| b.x.is_none()).count();
