@@ -154,6 +154,12 @@ pub struct RolloutSummary {
     pub fall_time: Option<f64>,
     /// The state became non-finite or unbounded (counted as a fall).
     pub diverged: bool,
+    /// Why, when the integrator gave up rather than the state (semi_explicit_euler2's
+    /// step limit).
+    pub diverged_reason: Option<&'static str>,
+    /// semi_explicit_euler2's accepted and rejected steps (0 for the fixed-step integrators).
+    pub substeps: u64,
+    pub rejected_substeps: u64,
     /// Forward displacement of the centre of mass (m).
     pub distance: f64,
     pub speed: f64,
@@ -266,6 +272,7 @@ impl<'a> Rollout<'a> {
         if st.diverged || !com.y.is_finite() || com.y < self.fall_y {
             self.out.fell = true;
             self.out.diverged = st.diverged || !com.y.is_finite();
+            self.out.diverged_reason = st.diverged_reason;
             self.out.fall_time = Some(st.time);
             return false;
         }
@@ -297,6 +304,8 @@ impl<'a> Rollout<'a> {
         let (model, obj) = (&*self.sc.model, &self.sc.objective);
         let mut out = self.out;
         out.duration = self.st.time;
+        out.substeps = self.st.se2.steps;
+        out.rejected_substeps = self.st.se2.rejected;
         out.speed = if self.st.time > 0.0 { out.distance / self.st.time } else { 0.0 };
         out.steps = self.cs.strikes[0] + self.cs.strikes[1];
         // Every step before the last state reached took a sample when its index was a

@@ -37,7 +37,9 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn stepping_does_not_allocate() {
-    for (name, integrator) in [("ong2019", None), ("h0918v3", None), ("ong2019", Some(gaitsim::model::Integrator::Rk4))] {
+    use gaitsim::model::Integrator::{Rk4, SemiExplicitEuler2};
+    for (name, integrator) in [("ong2019", None), ("h0918v3", None), ("ong2019", Some(Rk4)), ("ong2019", Some(SemiExplicitEuler2)),
+        ("h0918v3", Some(SemiExplicitEuler2))] {
         let mut m = load_model(&format!("{}/models/{name}.yaml", env!("CARGO_MANIFEST_DIR"))).unwrap();
         if let Some(i) = integrator {
             m.integrator = i;
@@ -61,10 +63,23 @@ fn stepping_does_not_allocate() {
 #[test]
 fn closed_loop_steps_do_not_allocate() {
     // the rollout loop itself (rollout::Rollout::step, which evaluate, optimize and bench run),
-    // with and without trajectory rows, from SCONE's initialisation and from ours
-    for (file, rows) in [("ong2019/healthy_self_selected.yaml", false), ("ong2019/healthy_self_selected.yaml", true), ("scone/h0918_rs2.yaml", false)] {
-        let sc = gaitsim::scenario::load(&format!("{}/scenarios/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-        let x = sc.params.means();
+    // with and without trajectory rows, from SCONE's initialisation and from ours, with the
+    // fixed step and with semi_explicit_euler2 (the published .scone file with its solution)
+    let root = env!("CARGO_MANIFEST_DIR");
+    let published = "ong2019/published/Unimpaired_model.scone";
+    let par = format!("{root}/scenarios/ong2019/published/import/initializations/SpecifiedSpeed-125.par");
+    for (file, rows, se2) in [("ong2019/healthy_self_selected.yaml", false, false), ("ong2019/healthy_self_selected.yaml", true, false),
+        ("scone/h0918_rs2.yaml", false, false), ("ong2019/healthy_self_selected.yaml", true, true), (published, true, false)] {
+        let mut sc = gaitsim::scenario::load(&format!("{root}/scenarios/{file}")).unwrap();
+        if se2 {
+            sc.override_integration(Some(gaitsim::model::Integrator::SemiExplicitEuler2), None, None).unwrap();
+        }
+        let x = if file == published {
+            let entries = gaitsim::io::par::parse_par(&par, &std::fs::read_to_string(&par).unwrap()).unwrap();
+            gaitsim::io::par::values_from_par(&par, &entries, &sc.params).unwrap().0
+        } else {
+            sc.params.means()
+        };
         let mut r = gaitsim::rollout::Rollout::new(&sc, &x);
         let mut table = String::with_capacity(1 << 22);
         let mut run = |n: usize, r: &mut gaitsim::rollout::Rollout| {

@@ -12,9 +12,13 @@ pub struct Args {
     pub duration: f64,
     #[arg(long)]
     pub step: Option<f64>,
-    /// Integrator override: semi_implicit_euler or rk4.
+    /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (with
+    /// --scenario, as `evaluate --integrator`).
     #[arg(long)]
     pub integrator: Option<String>,
+    /// semi_explicit_euler2's accuracy.
+    #[arg(long)]
+    pub accuracy: Option<f64>,
     /// Timed repetitions; the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
     pub repeats: usize,
@@ -37,17 +41,20 @@ pub fn run(a: Args) -> CmdResult {
 }
 
 fn closed_loop(path: String, a: Args) -> CmdResult {
-    let Args { par, threads, repeats, .. } = a;
+    let Args { par, threads, repeats, integrator, step, accuracy, .. } = a;
     // Closed-loop rollouts as the optimizer runs them: a batch of 16 identical
     // rollouts per thread count; rollouts/s is what one generation sees.
     for &t in &threads {
         check_threads(t)?;
     }
-    let sc = scenario::load(&path)?;
+    let mut sc = scenario::load(&path)?;
+    integration_overrides(&mut sc, &integrator, step, accuracy)?;
     let x = scenario_values(&sc, &par)?;
     let one = rollout::rollout(&sc, &x, None);
-    outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps",
-        sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps);
+    outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps{}",
+        sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps,
+        if one.substeps > 0 { format!(" ({} accepted substeps, {} rejected)", one.substeps, one.rejected_substeps) } else { String::new() });
+    outln!("integration: {}", integration_label(&sc.model));
     for &t in &threads {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
         let batch = 16 * t;
@@ -69,10 +76,16 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
 }
 
 fn open_loop(a: Args) -> CmdResult {
-    let Args { model, duration, step, integrator, repeats, .. } = a;
+    let Args { model, duration, step, integrator, accuracy, repeats, .. } = a;
     let mut model = model_arg(&model)?;
     if let Some(i) = integrator {
         model.integrator = parse_integrator(&i)?;
+    }
+    if let Some(acc) = accuracy {
+        if model.integrator != crate::model::Integrator::SemiExplicitEuler2 {
+            return Err(InputError::new("command line", None, "--accuracy", "only semi_explicit_euler2 takes an accuracy").into());
+        }
+        model.integration_accuracy = crate::model::check_accuracy(acc).map_err(|e| InputError::new("command line", None, "--accuracy", e))?;
     }
     let duration = duration_arg(duration)?;
     let step = step_arg(step.unwrap_or(model.step), "--step")?;
@@ -88,11 +101,11 @@ fn open_loop(a: Args) -> CmdResult {
         let t0 = Instant::now();
         let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval: duration }, None);
         walls.push(t0.elapsed().as_secs_f64());
-        last = Some(s);
+        last = Some((s, st.se2.steps, st.se2.rejected));
     }
     walls.sort_by(|a, b| a.total_cmp(b));
     let wall = walls[walls.len() / 2];
-    let s = last.unwrap();
+    let (s, substeps, rejected) = last.unwrap();
     // Integration error: the same start and excitation at step/10, compared every 10 ms
     // over the first second (before the open-loop model has fallen).
     let window = duration.min(1.0);
@@ -127,8 +140,11 @@ fn open_loop(a: Args) -> CmdResult {
     }
     outln!("model: {} ({} dof, {} muscles, {} contact spheres, {} ligaments)", model.name, model.ndof(),
         model.muscles.len(), model.spheres.len(), model.ligaments.len());
-    outln!("integrator: {:?}, step: {} s", model.integrator, step);
-    outln!("simulated: {:.3} s in {} steps{} (median of {} runs)", s.simulated_time, s.steps,
+    // (tools/bench_opensim.py reads "integrator: NAME, step: H s")
+    outln!("integrator: {}, step: {step} s{}", model.integrator.name(), if model.integrator == crate::model::Integrator::SemiExplicitEuler2 {
+        format!(" (its maximum step and the interval of each call), accuracy {}", model.integration_accuracy) } else { String::new() });
+    outln!("simulated: {:.3} s in {} steps{}{} (median of {} runs)", s.simulated_time, s.steps,
+        if substeps > 0 { format!(" ({substeps} accepted substeps, {rejected} rejected)") } else { String::new() },
         if s.diverged { " (diverged)" } else { "" }, walls.len());
     outln!("wall: {:.4} s, {:.3} us/step", wall, wall / s.steps.max(1) as f64 * 1e6);
     outln!("error_vs_step/10 over first {window} s: max joint angle {ang:.3} deg, max pelvis translation {lin:.3} mm, max vertical GRF {grf:.2} %BW");

@@ -21,6 +21,7 @@ pub fn run(a: Args) -> CmdResult {
         m.bodies[sc.controller.legs[1].foot_body].name, m.bodies[sc.controller.legs[0].base_body].name, sc.controller.legs[0].length);
     outln!("simulation: {} s, step {} s, control every {} step(s), objective sampled every {} step(s)", sc.simulation.duration, sc.simulation.step,
         sc.simulation.control_every, sc.simulation.measure_every);
+    outln!("integration: {}", integration_label(&sc.model));
     let w = sc.params.params.iter().map(|p| p.name.len()).max().unwrap_or(4).max(4);
     outln!("{:<w$}  {:>12} {:>12} {:>12} {:>12}", "name", "mean", "std", "min", "max");
     for p in &sc.params.params {

@@ -19,11 +19,24 @@ pub struct Args {
     /// Replace existing output files.
     #[arg(long)]
     pub force: bool,
+    /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (a .scone file
+    /// naming SemiExplicitEuler2 runs semi_explicit_euler2; `--integrator semi_implicit_euler`
+    /// runs it at the fixed 1 ms of before).
+    #[arg(long)]
+    pub integrator: Option<String>,
+    /// Integration step override (s); semi_explicit_euler2's maximum step. Must divide the
+    /// control interval.
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// semi_explicit_euler2's accuracy override (the .scone file's integration_accuracy).
+    #[arg(long)]
+    pub accuracy: Option<f64>,
 }
 
 pub fn run(a: Args) -> CmdResult {
-    let Args { scenario, par, out, output_interval, force } = a;
-    let sc = scenario::load(&scenario)?;
+    let Args { scenario, par, out, output_interval, force, integrator, step, accuracy } = a;
+    let mut sc = scenario::load(&scenario)?;
+    integration_overrides(&mut sc, &integrator, step, accuracy)?;
     let output_interval = positive_arg(output_interval, "--output-interval")?;
     let x = scenario_values(&sc, &par)?;
     let traj = out.join("trajectory.csv");
@@ -34,9 +47,15 @@ pub fn run(a: Args) -> CmdResult {
     let _lock = if out.join(crate::results::run::LOCK_FILE).exists() { Some(crate::results::run::lock_folder(&out, "--out")?) } else { None };
     let (s, wall) = evaluate_into(&sc, &x, &out, output_interval, par.as_deref(), None)?;
     match s.fall_time {
-        Some(t) => outln!("fell at {t:.3} s{}", if s.diverged { " (simulation diverged)" } else { "" }),
+        Some(t) => outln!("fell at {t:.3} s{}", match (s.diverged, s.diverged_reason) {
+            (true, Some(r)) => format!(" (simulation diverged: {r})"),
+            (true, None) => " (simulation diverged)".to_string(),
+            _ => String::new(),
+        }),
         None => outln!("walked the full {:.3} s", s.duration),
     }
+    outln!("integration: {}{}", integration_label(&sc.model), if s.substeps > 0 {
+        format!(", {} steps, {} rejected", s.substeps, s.rejected_substeps) } else { String::new() });
     outln!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
         wall, s.duration / wall.max(1e-9));
     let t = &s.terms;

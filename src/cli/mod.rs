@@ -85,6 +85,32 @@ pub(crate) fn parse_integrator(s: &str) -> Result<crate::model::Integrator, Inpu
         format!("unknown integrator `{s}` ({})", Integrator::NAMES)))
 }
 
+/// `--integrator`, `--step`, `--accuracy` on a loaded scenario (`Scenario::override_integration`).
+pub(crate) fn integration_overrides(sc: &mut Scenario, integrator: &Option<String>, step: Option<f64>, accuracy: Option<f64>)
+    -> Result<(), InputError> {
+    let integrator = integrator.as_deref().map(parse_integrator).transpose()?;
+    if let Some(h) = step {
+        step_arg(h, "--step")?;
+    }
+    if let Some(a) = accuracy
+        && !a.is_finite() {
+            return Err(InputError::new("command line", None, "--accuracy", format!("must be a finite number, got {a}")));
+        }
+    if integrator.is_none() && step.is_none() && accuracy.is_none() {
+        return Ok(());
+    }
+    sc.override_integration(integrator, step, accuracy)
+}
+
+/// How the scenario integrates, for the one-line reports: the integrator, its step (the
+/// maximum step of semi_explicit_euler2) and accuracy.
+pub(crate) fn integration_label(m: &Model) -> String {
+    match m.integrator {
+        crate::model::Integrator::SemiExplicitEuler2 => format!("semi_explicit_euler2 at accuracy {} (max step {} s)", m.integration_accuracy, m.step),
+        i => format!("{} at {} s", i.name(), m.step),
+    }
+}
+
 pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
     if !(v.is_finite() && v > 0.0) {
         return Err(InputError::new("command line", None, name, format!("must be a positive number, got {v}")));

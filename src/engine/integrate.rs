@@ -1,6 +1,7 @@
 //! The one integrator dispatch: which evaluation a step needs (`prepare`), the update
 //! (`advance`), and both (`step`); semi-implicit Euler (linearly implicit contact and
-//! ligaments, implicit activation, exponential-Euler stiff fibers) and classic RK4, each
+//! ligaments, implicit activation, exponential-Euler stiff fibers), classic RK4, and
+//! Simbody's SemiExplicitEuler2 (semi_explicit_euler2.rs, adaptive within each call), each
 //! followed by the finiteness check that turns a diverged state into a fall.
 
 use super::*;
@@ -15,13 +16,18 @@ pub(crate) fn check_finite(model: &Model, st: &mut State) {
     }
 }
 
-/// Advance one step of `dt` with the model's integrator.
+/// Advance one step of `dt` with the model's integrator (for semi_explicit_euler2, `dt` is
+/// the interval it integrates adaptively, and its maximum step).
 pub fn step(model: &Model, st: &mut State, dt: f64) {
     match model.integrator {
         Integrator::SemiImplicitEuler => step_semi_implicit(model, st, dt),
         Integrator::Rk4 => {
             step_rk4(model, st, dt);
             check_finite(model, st);
+        }
+        Integrator::SemiExplicitEuler2 => {
+            semi_explicit_euler2::prepare(model, st);
+            semi_explicit_euler2::advance(model, st, dt);
         }
     }
 }
@@ -131,11 +137,15 @@ pub fn step_rk4(model: &Model, st: &mut State, dt: f64) {
 
 /// Evaluate the state as the model's integrator needs it before `advance`: semi-implicit
 /// Euler with its linearly implicit forces and fiber slopes over `dt`; RK4 explicitly (for
-/// readouts; its stages evaluate again). Sensors and output rows read this evaluation.
+/// readouts; its stages evaluate again); semi_explicit_euler2 explicitly, recording the
+/// activation rates of the excitations in the state now (its first step uses them, as
+/// SCONE's cached start derivatives: semi_explicit_euler2.rs). Sensors and output rows read
+/// this evaluation.
 pub fn prepare(model: &Model, st: &mut State, dt: f64) {
     match model.integrator {
         Integrator::SemiImplicitEuler => evaluate(model, st, dt),
         Integrator::Rk4 => evaluate(model, st, 0.0),
+        Integrator::SemiExplicitEuler2 => semi_explicit_euler2::prepare(model, st),
     }
 }
 
@@ -148,5 +158,6 @@ pub fn advance(model: &Model, st: &mut State, dt: f64) {
             step_rk4(model, st, dt);
             check_finite(model, st);
         }
+        Integrator::SemiExplicitEuler2 => semi_explicit_euler2::advance(model, st, dt),
     }
 }

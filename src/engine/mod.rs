@@ -20,6 +20,7 @@ mod actuation;
 pub mod integrate;
 mod passive;
 mod position;
+pub mod semi_explicit_euler2;
 
 pub use acceleration::{mass_matrix, mass_matrix_and_forces};
 pub use actuation::equilibrate_fibers;
@@ -79,6 +80,9 @@ pub struct State {
     pub excitation: Vec<f64>,
     pub locked: [bool; MAX_DOF],
     pub diverged: bool,
+    /// Why, when the integrator rather than the state gave up (semi_explicit_euler2's
+    /// step limit); None for a non-finite or unbounded state.
+    pub diverged_reason: Option<&'static str>,
     // --- outputs of the last evaluation ---
     pub seg: Vec<SegmentKin>,
     pub mtu_length: Vec<f64>,
@@ -104,6 +108,8 @@ pub struct State {
     rk_acc_u: VecN,
     rk_acc_a: Vec<f64>,
     rk_acc_l: Vec<f64>,
+    /// semi_explicit_euler2's step size, statistics and scratch.
+    pub se2: semi_explicit_euler2::Se2,
 }
 
 impl State {
@@ -119,6 +125,7 @@ impl State {
             excitation: model.muscles.iter().map(|m| m.params.minimum_activation).collect(),
             locked: [false; MAX_DOF],
             diverged: false,
+            diverged_reason: None,
             seg: vec![SegmentKin::default(); model.segments.len()],
             mtu_length: vec![0.0; nm],
             mtu_speed: vec![0.0; nm],
@@ -139,6 +146,7 @@ impl State {
             rk_acc_u: VecN::zeros(),
             rk_acc_a: vec![0.0; nm],
             rk_acc_l: vec![0.0; nm],
+            se2: semi_explicit_euler2::Se2::new(nm),
         };
         equilibrate_fibers(model, &mut st);
         st

@@ -435,6 +435,14 @@ fn write_bodies(bodies: &[Body], y: &mut Yaml) {
 }
 
 fn write_joints(x: &Xml, joints: &[Joint], y: &mut Yaml) -> R<()> {
+    // every coordinate of the file is a generalized coordinate in OpenSim, a locked one
+    // too (held by a constraint); we weld the locked ones, and SemiExplicitEuler2's error
+    // norm counts them (docs/engine.md)
+    let locked: Vec<&Coord> = joints.iter().flat_map(|j| j.coords.iter()).filter(|c| c.locked).collect();
+    if !locked.is_empty() {
+        let names: Vec<String> = locked.iter().map(|c| quoted(&c.name)).collect();
+        y.line(Some(locked[0].line), format!("locked_coordinates: [{}]  # welded at their default_value", names.join(", ")));
+    }
     y.line(None, "joints:");
     for j in joints {
         super::osim_joint::write_joint(x, j, y)?;

@@ -186,7 +186,7 @@ fn simulation_objective(so: &PNode, s: &mut Scenario) -> R<()> {
 }
 
 fn opensim_model(m: &PNode, s: &mut Scenario) -> R<()> {
-    let mut integration = None;
+    let (mut integration, mut accuracy, mut control_step) = (None, None, None);
     // a SCONE model is always initialised as SCONE's ModelOpenSim3 does (docs/scone.md)
     s.initial_state.push((m.clone(), "scone: true".to_string()));
     for c in &m.children {
@@ -198,13 +198,17 @@ fn opensim_model(m: &PNode, s: &mut Scenario) -> R<()> {
             "initial_state_offset_exclude" => s.initial_state.push(l(format!("offset_exclude: {}", quoted(&c.value)))),
             "initial_load" => s.initial_state.push(l(format!("ground_load: {}", num(number(c)?)))),
             "integration_method" => integration = Some(c),
-            "integration_accuracy" => { number(c)?; }
+            "integration_accuracy" => accuracy = Some((c, number(c)?)),
             "use_fixed_control_step_size" => {
                 if !flag(c)? {
                     return Err(c.err("only a fixed control step is supported"));
                 }
             }
-            "fixed_control_step_size" => s.simulation.push(l(format!("control_step: {}", num(number(c)?)))),
+            "fixed_control_step_size" => {
+                let v = number(c)?;
+                control_step = Some((c, v));
+                s.simulation.push(l(format!("control_step: {}", num(v))));
+            }
             "fixed_measure_step_size" => s.simulation.push(l(format!("measure_step: {}", num(number(c)?)))),
             "sensor_delay_scaling_factor" => {
                 if number(c)? != 1.0 {
@@ -216,19 +220,32 @@ fn opensim_model(m: &PNode, s: &mut Scenario) -> R<()> {
             _ => return Err(unsupported(c, "OpenSimModel")),
         }
     }
-    if let Some(i) = integration {
-        // SCONE/OpenSim's variable-step SemiExplicitEuler2 runs here as our fixed-step
-        // semi-implicit Euler at the step of docs/scone.md (the same first-order
-        // symplectic scheme without step-size control).
-        match i.value.as_str() {
-            "SemiExplicitEuler2" | "SemiExplicitEuler" => s.simulation.push((i.clone(),
-                format!("integrator: semi_implicit_euler\nstep: {}", num(SEMI_EXPLICIT_STEP)))),
-            "RungeKuttaMerson" | "RungeKutta4" => s.simulation.push((i.clone(), "integrator: rk4".to_string())),
-            o => return Err(i.err(format!("integration_method `{o}` is not supported"))),
+    // SCONE's default method is SemiExplicitEuler2 at accuracy 1e-3 (ModelOpenSim3.cpp)
+    let method = integration.map(|i| i.value.as_str()).unwrap_or("SemiExplicitEuler2");
+    let at = integration.unwrap_or(m);
+    match method {
+        "SemiExplicitEuler2" => {
+            // Simbody's variable-step integrator (src/engine/semi_explicit_euler2.rs): its
+            // maximum step is SCONE's max_integration_step_size, the control step
+            // (scone Model.cpp), and each control interval is integrated adaptively
+            let h = control_step.map(|c| c.1).unwrap_or(SCONE_CONTROL_STEP);
+            s.simulation.push((at.clone(), format!("integrator: semi_explicit_euler2\nstep: {}", num(h))));
+            let (node, a) = accuracy.unwrap_or((at, SCONE_ACCURACY));
+            s.simulation.push((node.clone(), format!("accuracy: {}", num(a))));
         }
+        "SemiExplicitEuler" => s.simulation.push((at.clone(),
+            format!("integrator: semi_implicit_euler\nstep: {}", num(SEMI_EXPLICIT_STEP)))),
+        "RungeKuttaMerson" | "RungeKutta4" => s.simulation.push((at.clone(), "integrator: rk4".to_string())),
+        o => return Err(at.err(format!("integration_method `{o}` is not supported"))),
     }
     Ok(())
 }
 
-/// The fixed step that stands in for SemiExplicitEuler2 at accuracy 1e-3 (docs/scone.md).
+/// SCONE's defaults: fixed_control_step_size (scone Model.cpp) and integration_accuracy
+/// (ModelOpenSim3.cpp, as Simbody's own default).
+const SCONE_CONTROL_STEP: f64 = 0.001;
+const SCONE_ACCURACY: f64 = 0.001;
+
+/// The fixed step of our semi-implicit Euler for SCONE's fixed-step SemiExplicitEuler, and of
+/// `--integrator semi_implicit_euler` on a .scone file (docs/scone.md).
 pub const SEMI_EXPLICIT_STEP: f64 = 0.001;

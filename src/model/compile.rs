@@ -165,7 +165,7 @@ fn apply_params(file: &str, base: &mut MuscleParams, p: &MuscleParamsFile, prefi
 /// Validate and compile a parsed model file: the body tree into rigid segments, then mass
 /// properties, muscles, contact, ligaments and the head point.
 pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
-    let (muscle_model, integrator, step) = methods(mf, file)?;
+    let (muscle_model, integrator, step, integration_accuracy) = methods(mf, file)?;
     if mf.gravity.value.iter().any(|g| !g.is_finite()) {
         return Err(InputError::new(file, line(&mf.gravity), "gravity", "must be finite"));
     }
@@ -192,6 +192,8 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
         rigid_tendon: mf.rigid_tendon,
         integrator,
         step,
+        integration_accuracy,
+        locked_coordinates: locked_coordinates(mf, file, &coordinates)?,
         coordinates,
         segments,
         bodies,
@@ -205,8 +207,8 @@ pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
     })
 }
 
-/// The muscle model and the integrator with its step.
-fn methods(mf: &ModelFile, file: &str) -> R<(MuscleModel, Integrator, f64)> {
+/// The muscle model and the integrator with its step and accuracy.
+fn methods(mf: &ModelFile, file: &str) -> R<(MuscleModel, Integrator, f64, f64)> {
     let muscle_model = match mf.muscle_model.value.as_str() {
         "thelen2003" => MuscleModel::Thelen2003,
         "m2012fast" => MuscleModel::M2012Fast,
@@ -215,15 +217,32 @@ fn methods(mf: &ModelFile, file: &str) -> R<(MuscleModel, Integrator, f64)> {
                 format!("unknown muscle model `{other}` (expected thelen2003 or m2012fast)")))
         }
     };
-    let (integrator, step) = match &mf.integration {
-        None => (Integrator::SemiImplicitEuler, 0.001),
+    let (integrator, step, accuracy) = match &mf.integration {
+        None => (Integrator::SemiImplicitEuler, 0.001, DEFAULT_ACCURACY),
         Some(i) => {
             let m = Integrator::from_name(&i.method.value).ok_or_else(|| InputError::new(file, line(&i.method), "integration.method",
                 format!("unknown method `{}` (expected {})", i.method.value, Integrator::NAMES)))?;
-            (m, positive(file, &i.step, "integration.step")?)
+            let accuracy = match &i.accuracy {
+                None => DEFAULT_ACCURACY,
+                Some(a) if m != Integrator::SemiExplicitEuler2 => return Err(InputError::new(file, line(a), "integration.accuracy",
+                    format!("only semi_explicit_euler2 takes an accuracy, not {}", m.name()))),
+                Some(a) => check_accuracy(a.value).map_err(|e| InputError::new(file, line(a), "integration.accuracy", e))?,
+            };
+            (m, positive(file, &i.step, "integration.step")?, accuracy)
         }
     };
-    Ok((muscle_model, integrator, step))
+    Ok((muscle_model, integrator, step, accuracy))
+}
+
+/// `locked_coordinates`: names, none of them a coordinate of the model; their count.
+fn locked_coordinates(mf: &ModelFile, file: &str, coordinates: &[Coordinate]) -> R<usize> {
+    for (k, c) in mf.locked_coordinates.iter().enumerate() {
+        if coordinates.iter().any(|d| d.name == c.value) || mf.locked_coordinates[..k].iter().any(|d| d.value == c.value) {
+            return Err(InputError::new(file, line(c), "locked_coordinates",
+                format!("`{}` is a coordinate of the model or listed twice (list the source model's locked, welded coordinates)", c.value)));
+        }
+    }
+    Ok(mf.locked_coordinates.len())
 }
 
 /// Body names are unique and every body is the child of exactly one joint whose bodies

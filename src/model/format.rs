@@ -19,6 +19,10 @@ pub struct ModelFile {
     pub(crate) rigid_tendon: bool,
     #[serde(default)]
     pub(crate) integration: Option<IntegrationFile>,
+    /// Coordinates the source model locks (an .osim's `<locked>true`), welded here at their
+    /// default values: only SemiExplicitEuler2's error norm counts them (docs/engine.md).
+    #[serde(default)]
+    pub(crate) locked_coordinates: Vec<S<String>>,
     pub bodies: Vec<BodyFile>,
     pub joints: Vec<JointFile>,
     #[serde(default)]
@@ -38,6 +42,9 @@ pub struct ModelFile {
 pub struct IntegrationFile {
     pub method: S<String>,
     pub step: S<f64>,
+    /// semi_explicit_euler2 only (default 1e-3).
+    #[serde(default)]
+    pub accuracy: Option<S<f64>>,
 }
 
 #[derive(Debug, Deserialize)]

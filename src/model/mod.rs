@@ -17,6 +17,24 @@ pub fn rot(a: f64) -> nalgebra::Matrix2<f64> {
 
 /// Upper bound on generalized coordinates; fixed-size vectors keep the step loop on the stack.
 pub const MAX_DOF: usize = 12;
+
+/// Accuracy bounds of `semi_explicit_euler2` (model `integration.accuracy`, scenario
+/// `simulation.accuracy`, `--accuracy`). Simbody takes any positive number; below 1e-8 this
+/// first-order method needs microsecond steps, and above 1 the error test passes every step.
+pub const MIN_ACCURACY: f64 = 1e-8;
+pub const MAX_ACCURACY: f64 = 1.0;
+/// Simbody's default accuracy (IntegratorRep::setAccuracyAndTolerancesFromUserRequests),
+/// also SCONE's default integration_accuracy (ModelOpenSim3.cpp).
+pub const DEFAULT_ACCURACY: f64 = 1e-3;
+
+/// `v` as an accuracy: within [`MIN_ACCURACY`, `MAX_ACCURACY`], or the message saying so.
+pub fn check_accuracy(v: f64) -> Result<f64, String> {
+    if (MIN_ACCURACY..=MAX_ACCURACY).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("accuracy {v} must be within [{MIN_ACCURACY}, {MAX_ACCURACY}]"))
+    }
+}
 pub type VecN = SVector<f64, MAX_DOF>;
 pub type MatN = SMatrix<f64, MAX_DOF, MAX_DOF>;
 
@@ -32,16 +50,30 @@ pub enum Integrator {
     SemiImplicitEuler,
     /// Classic explicit Runge-Kutta 4 (reference runs, passive systems).
     Rk4,
+    /// Simbody 3.5.4's SemiExplicitEuler2Integrator: variable-step symplectic Euler, a full
+    /// step against two half steps for its error, at `Model::integration_accuracy`; the
+    /// model step is its maximum step and the interval it integrates per call
+    /// (docs/engine.md, src/engine/semi_explicit_euler2.rs).
+    SemiExplicitEuler2,
 }
 
 impl Integrator {
     /// The names used in model, scenario and command-line input.
-    pub const NAMES: &'static str = "semi_implicit_euler or rk4";
+    pub const NAMES: &'static str = "semi_implicit_euler, rk4 or semi_explicit_euler2";
     pub fn from_name(name: &str) -> Option<Integrator> {
         match name {
             "semi_implicit_euler" => Some(Integrator::SemiImplicitEuler),
             "rk4" => Some(Integrator::Rk4),
+            "semi_explicit_euler2" => Some(Integrator::SemiExplicitEuler2),
             _ => None,
+        }
+    }
+    /// The name `from_name` reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            Integrator::SemiImplicitEuler => "semi_implicit_euler",
+            Integrator::Rk4 => "rk4",
+            Integrator::SemiExplicitEuler2 => "semi_explicit_euler2",
         }
     }
 }
@@ -276,6 +308,13 @@ pub struct Model {
     pub(crate) rigid_tendon: bool,
     pub integrator: Integrator,
     pub step: f64,
+    /// SemiExplicitEuler2's accuracy (Simbody's Integrator::setAccuracy; Simbody's default
+    /// 1e-3); unused by the fixed-step integrators.
+    pub integration_accuracy: f64,
+    /// Coordinates that the source model has but locks, welded here (the model file's
+    /// `locked_coordinates`): Simbody keeps each as a generalized coordinate held by a
+    /// constraint, so SemiExplicitEuler2's RMS error norm over q and u counts them, with zero error.
+    pub(crate) locked_coordinates: usize,
     pub coordinates: Vec<Coordinate>,
     pub segments: Vec<Segment>,
     pub bodies: Vec<BodyFrame>,

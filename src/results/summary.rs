@@ -75,12 +75,26 @@ pub struct Summary {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(crate) measure_step_s: Option<f64>,
     pub(crate) integration_steps: u64,
+    /// The integrator (absent in summaries written before 2026-12-22), semi_explicit_euler2's
+    /// accuracy and its accepted and rejected steps, and why a diverged rollout diverged
+    /// when the integrator gave up.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) integrator: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) integration_accuracy: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) integration_substeps: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) rejected_substeps: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) diverged_reason: Option<String>,
     pub objective: ObjectiveSummary,
 }
 
 impl Summary {
     pub fn new(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Summary {
         let (t, o) = (&s.terms, &sc.objective);
+        let se2 = sc.model.integrator == crate::model::Integrator::SemiExplicitEuler2;
         let terms = o.reported().map(|term| (term.key.to_string(),
             TermSummary { value: (term.value)(t), weight: (term.weight)(o), unit: (term.unit)(o).to_string() })).collect();
         Summary {
@@ -102,6 +116,11 @@ impl Summary {
             control_step_s: Some(sc.simulation.step * sc.simulation.control_every as f64),
             measure_step_s: Some(sc.simulation.step * sc.simulation.measure_every as f64),
             integration_steps: s.integration_steps,
+            integrator: Some(sc.model.integrator.name().to_string()),
+            integration_accuracy: se2.then_some(sc.model.integration_accuracy),
+            integration_substeps: se2.then_some(s.substeps),
+            rejected_substeps: se2.then_some(s.rejected_substeps),
+            diverged_reason: s.diverged_reason.map(str::to_string),
             objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
                 step_speeds_m_s: t.step_speeds.clone() },
         }

@@ -188,6 +188,14 @@ fn load_sections(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     })
 }
 
+impl Scenario {
+    /// `simulation::override_integration` on this scenario's model and simulation.
+    pub fn override_integration(&mut self, integrator: Option<crate::model::Integrator>, step: Option<f64>,
+        accuracy: Option<f64>) -> Result<(), InputError> {
+        simulation::override_integration(&mut self.simulation, Arc::make_mut(&mut self.model), integrator, step, accuracy)
+    }
+}
+
 /// The error for initial stds too far apart (`param::std_ratio_violation`), at the
 /// declaration of the widest: an initial-state offset (the first `n_offsets` parameters)
 /// or a controller parameter.

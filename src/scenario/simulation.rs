@@ -1,9 +1,9 @@
-//! `simulation:`: duration, integrator and step, control and objective sampling intervals,
-//! and fall height.
+//! `simulation:`: duration, integrator, step and accuracy, control and objective sampling
+//! intervals, and fall height.
 
 use super::base::Sourced;
 use crate::error::InputError;
-use crate::model::{Integrator, Model};
+use crate::model::{check_accuracy, Integrator, Model};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
@@ -25,6 +25,9 @@ pub struct SimulationSpec {
     pub duration: Spanned<f64>,
     pub integrator: Option<Spanned<String>>,
     pub step: Option<Spanned<f64>>,
+    /// semi_explicit_euler2's accuracy (Simbody's; default 1e-3). With that integrator
+    /// `step` is its maximum step and the interval of each call (docs/engine.md).
+    pub accuracy: Option<Spanned<f64>>,
     /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
     pub control_step: Option<Spanned<f64>>,
     /// Objective sampling interval (SCONE's fixed_measure_step_size); default: the control interval.
@@ -77,6 +80,13 @@ pub(super) fn compile(sim_s: &Sourced<SimulationSpec>, model: &mut Model) -> Res
         }
         model.step = s.value;
     }
+    if let Some(a) = &sim.accuracy {
+        if model.integrator != Integrator::SemiExplicitEuler2 {
+            return Err(InputError::new(path, at(a), "simulation.accuracy",
+                format!("only semi_explicit_euler2 takes an accuracy; the integrator here is {}", model.integrator.name())));
+        }
+        model.integration_accuracy = check_accuracy(a.value).map_err(|e| InputError::new(path, at(a), "simulation.accuracy", e))?;
+    }
     let control_every = steps_per(&sim.control_step, model.step, path, "simulation.control_step")?.unwrap_or(1);
     // SCONE's default: the measures are updated with the controller
     let measure_every = steps_per(&sim.measure_step, model.step, path, "simulation.measure_step")?.unwrap_or(control_every);
@@ -97,4 +107,46 @@ fn steps_per(interval: &Option<Spanned<f64>>, step: f64, path: &str, field: &str
             format!("must be a whole multiple of the integration step {step} s, at most {MAX_STEP} s")));
     }
     Ok(Some(r.round() as u64))
+}
+
+/// Command-line overrides of a loaded scenario's integration (`--integrator`, `--step`,
+/// `--accuracy` of evaluate and bench): the control and objective sampling intervals stay
+/// as the scenario has them, so the step must divide them. Without `--step`,
+/// semi_explicit_euler2 takes the control interval as its step (its maximum step, as
+/// SCONE's max_integration_step_size) and another integrator keeps the scenario's step
+/// (so `--integrator semi_implicit_euler` on a .scone file is the fixed 1 ms of before).
+pub fn override_integration(sim: &mut Simulation, model: &mut Model, integrator: Option<Integrator>, step: Option<f64>,
+    accuracy: Option<f64>) -> Result<(), InputError> {
+    let cl = |field: &str, m: String| InputError::new("command line", None, field, m);
+    let integrator = integrator.unwrap_or(model.integrator);
+    let control = sim.step * sim.control_every as f64;
+    let measure = sim.step * sim.measure_every as f64;
+    let h = match step {
+        Some(h) => h,
+        None if integrator == Integrator::SemiExplicitEuler2 && model.integrator != integrator => control,
+        None => sim.step,
+    };
+    if !(MIN_STEP..=MAX_STEP).contains(&h) {
+        return Err(cl("--step", format!("the integration step {h} s lies outside [{MIN_STEP}, {MAX_STEP}] s")));
+    }
+    let whole = |interval: f64| {
+        let r = interval / h;
+        (r >= 0.999 && (r - r.round()).abs() <= 1e-6).then(|| r.round() as u64)
+    };
+    let (Some(control_every), Some(measure_every)) = (whole(control), whole(measure)) else {
+        return Err(cl("--step", format!("{h} s does not divide the scenario's control interval {control} s and objective \
+            sampling interval {measure} s")));
+    };
+    if let Some(a) = accuracy {
+        if integrator != Integrator::SemiExplicitEuler2 {
+            return Err(cl("--accuracy", format!("only semi_explicit_euler2 takes an accuracy, not {}", integrator.name())));
+        }
+        model.integration_accuracy = check_accuracy(a).map_err(|e| cl("--accuracy", e))?;
+    }
+    model.integrator = integrator;
+    model.step = h;
+    sim.step = h;
+    sim.control_every = control_every;
+    sim.measure_every = measure_every;
+    Ok(())
 }

@@ -231,3 +231,73 @@ fn mass_matrix_gives_the_kinetic_energy_of_the_segments() {
         assert!((kinetic - direct).abs() < 1e-10 * direct.max(1.0), "{kinetic} J from M, {direct} J from the segments");
     }
 }
+
+/// Simbody's SemiExplicitEuler2 on a passive pendulum chain: as the accuracy tightens the
+/// steps shrink (more of them, by about sqrt(10) a decade: the error estimate is second
+/// order) and the error against a converged RK4 run shrinks with them (first order in the
+/// step, so also about sqrt(10) a decade). A 10 ms interval is the maximum step.
+#[test]
+fn semi_explicit_euler2_error_and_step_count_follow_the_accuracy() {
+    let t = 0.4;
+    let reference = final_state(&pendulum_chain(3, "rk4", 1e-4), 1e-4, t);
+    let (mut errs, mut steps) = (vec![], vec![]);
+    for acc in [1e-3, 1e-4, 1e-5, 1e-6] {
+        let mut m = pendulum_chain(3, "semi_explicit_euler2", 0.01);
+        m.integration_accuracy = acc;
+        let mut st = State::new(&m);
+        st.q[0] = 1.2;
+        st.q[1] = -0.7;
+        st.q[2] = 0.3;
+        for _ in 0..(t / 0.01).round() as usize {
+            engine::step(&m, &mut st, 0.01);
+        }
+        assert!(!st.diverged && (st.time - t).abs() < 1e-12);
+        errs.push((st.q - reference).norm());
+        steps.push(st.se2.steps);
+    }
+    for k in 1..errs.len() {
+        let (e, s) = (errs[k - 1] / errs[k], steps[k] as f64 / steps[k - 1] as f64);
+        assert!((2.0..5.0).contains(&e), "error per decade of accuracy: {errs:?}");
+        assert!((2.0..5.0).contains(&s), "steps per decade of accuracy: {steps:?}");
+    }
+}
+
+/// The published solution (case (a)) over its first 0.2 s: the joint angles at each control
+/// time approach the converged run (accuracy 1e-7) as the accuracy tightens, with more steps.
+/// SCONE 2.4.4 at the published 1e-3 was within 3.2e-3 rad of its own converged run; ours
+/// is within 3.9e-3 (docs/scone.md).
+#[test]
+fn published_solution_converges_with_the_accuracy() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let par = format!("{root}/scenarios/ong2019/published/import/initializations/SpecifiedSpeed-125.par");
+    let run = |acc: f64| {
+        let mut sc = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/published/Unimpaired_model.scone")).unwrap();
+        sc.override_integration(None, None, Some(acc)).unwrap();
+        sc.simulation.duration = 0.2;
+        let entries = gaitsim::io::par::parse_par(&par, &std::fs::read_to_string(&par).unwrap()).unwrap();
+        let x = gaitsim::io::par::values_from_par(&par, &entries, &sc.params).unwrap().0;
+        let mut r = gaitsim::rollout::Rollout::new(&sc, &x);
+        let mut qs = vec![];
+        let mut see = |st: &State, _: &gaitsim::control::ControllerState| qs.push(st.q);
+        while r.step_observed(None, Some(&mut see)) {}
+        let s = r.summary();
+        assert!(!s.fell);
+        (qs, s.substeps)
+    };
+    let (reference, _) = run(1e-7);
+    let rotational: Vec<usize> = {
+        let sc = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/published/Unimpaired_model.scone")).unwrap();
+        sc.model.coordinates.iter().enumerate().filter(|(_, c)| !c.name.ends_with("_tx") && !c.name.ends_with("_ty")).map(|(i, _)| i).collect()
+    };
+    let mut last = (f64::INFINITY, 0);
+    for acc in [1e-3, 1e-4, 1e-5] {
+        let (qs, steps) = run(acc);
+        assert_eq!(qs.len(), reference.len());
+        let d = qs.iter().zip(&reference).map(|(a, b)| rotational.iter().map(|&i| (a[i] - b[i]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+        assert!(d < 0.6 * last.0 && steps > last.1, "accuracy {acc}: {d} rad in {steps} steps after {last:?}");
+        if acc == 1e-3 {
+            assert!(d < 4.5e-3, "at the published 1e-3: {d} rad from the converged run");
+        }
+        last = (d, steps);
+    }
+}

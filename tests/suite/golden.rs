@@ -65,13 +65,26 @@ fn smoke_evaluation_is_bit_identical_to_the_recorded_trajectory() {
     same_files(&out.join("evaluation"), "smoke_evaluate", &["trajectory.csv"]);
 }
 
+/// The published .scone file's solution under Simbody's SemiExplicitEuler2 at the file's
+/// accuracy 1e-3 (src/engine/semi_explicit_euler2.rs): the replay SCONE shows, falling at 1.343 s.
+#[test]
+fn published_scone_evaluation_is_bit_identical_to_the_recorded_trajectory() {
+    let out = Scratch::new("golden-published");
+    let o = Command::new(env!("CARGO_BIN_EXE_gaitsim")).current_dir(root())
+        .args(["evaluate", "scenarios/ong2019/published/Unimpaired_model.scone", "--par",
+            "scenarios/ong2019/published/import/initializations/SpecifiedSpeed-125.par", "--output-interval", "0.1", "--out"])
+        .arg(out.join("evaluation")).output().expect("binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    same_files(&out.join("evaluation"), "published_evaluate", &["trajectory.csv"]);
+}
+
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded
 /// runs: regenerating them (a change of results) fails this until the mark follows, so no
 /// evaluation cached by an earlier build is reused.
 #[test]
 fn the_behaviour_mark_is_the_digest_of_the_recorded_runs() {
     let files: Vec<Vec<u8>> = ["healthy_2gen/best.par", "healthy_2gen/history.csv", "smoke/best.par", "smoke/history.csv",
-        "smoke_evaluate/trajectory.csv"].iter()
+        "smoke_evaluate/trajectory.csv", "published_evaluate/trajectory.csv"].iter()
         .map(|f| std::fs::read(root().join("tests/data/golden").join(f)).unwrap()).collect();
     let digest = gaitsim::results::behaviour_digest(&files);
     assert_eq!(gaitsim::results::BEHAVIOUR, digest,

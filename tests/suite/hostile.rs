@@ -410,6 +410,21 @@ fn limits(c: &mut Corpus) {
     c.add(2, "bench_repeats_0", s(&["bench", "--duration", "0.01", "--repeats", "0"]), vec![has("--repeats")]);
     c.add(2, "bench_model_duration_below_step", s(&["bench", "--duration", "0.001", "--step", "0.005", "--repeats", "1"]), vec![has("--duration")]);
 
+    // integration overrides on the published .scone file (semi_explicit_euler2): accuracies
+    // outside [1e-8, 1], an accuracy for a fixed-step integrator, a step that does not divide
+    // the 1 ms control interval
+    let scone = "scenarios/ong2019/published/Unimpaired_model.scone";
+    for (extra, flag, tag) in [(&["--accuracy", "0"][..], "--accuracy", "0"), (&["--accuracy", "1e-20"], "--accuracy", "1e-20"),
+        (&["--accuracy", "nan"], "--accuracy", "nan"), (&["--integrator", "rk4", "--accuracy", "0.001"], "--accuracy", "rk4"),
+        (&["--step", "0.0015"], "--step", "step_0.0015"), (&["--integrator", "euler"], "--integrator", "unknown")] {
+        let name = format!("evaluate_scone_override_{tag}");
+        let d = c.dir(&name);
+        let mut args = s(&["evaluate", scone, "--out", &p(&d.join("ev"))]);
+        args.extend(s(extra));
+        c.add(2, &name, args, vec![has(flag)]);
+    }
+    c.add(2, "bench_scone_accuracy_5", s(&["bench", "--scenario", scone, "--repeats", "1", "--threads", "1", "--accuracy", "5"]), vec![has("--accuracy")]);
+
     // blocks nested 20 000 deep overflowed the parser's stack (an abort)
     let name = "scone_nesting_20000";
     let d = c.dir(name);

@@ -240,3 +240,70 @@ fn opensim4_document_reads_like_its_transcription() {
         }
     }
 }
+
+/// The published scenario, with parameters of the published solution, evaluated with the
+/// given accuracy (None: the file's); returns the fall time and the rollout.
+fn published_fall(integrator: Option<gaitsim::model::Integrator>, accuracy: Option<f64>) -> gaitsim::rollout::RolloutSummary {
+    let mut sc = gaitsim::scenario::load(&root(SCONE)).unwrap();
+    sc.override_integration(integrator, None, accuracy).unwrap();
+    let text = std::fs::read_to_string(root(PAR)).unwrap();
+    let entries = gaitsim::io::par::parse_par(PAR, &text).unwrap();
+    let x = gaitsim::io::par::values_from_par(PAR, &entries, &sc.params).unwrap().0;
+    gaitsim::rollout::rollout(&sc, &x, None)
+}
+
+/// The .scone file names SemiExplicitEuler2 at integration_accuracy 0.001 with a 1 ms control
+/// step: it runs Simbody's integrator at that accuracy, the control step its maximum step,
+/// and the osim's locked lumbar counted in its error norm.
+#[test]
+fn published_scone_runs_semi_explicit_euler2_at_its_accuracy() {
+    let sc = gaitsim::scenario::load(&root(SCONE)).unwrap();
+    assert_eq!(sc.model.integrator, gaitsim::model::Integrator::SemiExplicitEuler2);
+    assert_eq!(sc.model.integration_accuracy, 0.001);
+    assert_eq!((sc.simulation.step, sc.simulation.control_every()), (0.001, 1));
+    let top = root("scenarios/ong2019/published/import/ModelAndIntegrationSettings.scone");
+    let read = |p: &std::path::Path| {
+        let text = std::fs::read_to_string(p)?;
+        Ok(if p == std::path::Path::new(&top) { text.replacen("integration_accuracy = 0.001", "integration_accuracy = 0.0002", 1) } else { text })
+    };
+    let yaml = gaitsim::import::scone_to_yaml(std::path::Path::new(&root(SCONE)), &read).unwrap();
+    assert!(yaml.text.contains("integrator: semi_explicit_euler2\n  step: 0.001\n  accuracy: 0.0002"), "{}", yaml.text);
+    let osim = gaitsim::import::osim_to_yaml(&std::fs::read_to_string(root(OSIM)).unwrap(), OSIM).unwrap();
+    assert!(osim.text.contains("locked_coordinates: [\"lumbar_extension\"]"), "{}", osim.text);
+}
+
+/// Case (a), the published solution: SCONE 2.4.4 (OpenSim 3.3, Simbody 3.5.4) falls at
+/// 1.345 s at the published accuracy 1e-3 and at 1.304 s at 1e-5. Ours must agree within our
+/// own floor, the difference between 1e-5 and 1e-6. Our fixed 1 ms semi-implicit Euler,
+/// which stood in for it before, falls at 1.333 s.
+#[test]
+fn published_solution_falls_when_scone_falls() {
+    let fall = |acc: Option<f64>| published_fall(None, acc).fall_time.expect("the published solution falls");
+    let (t3, t5, t6) = (fall(None), fall(Some(1e-5)), fall(Some(1e-6)));
+    let floor = (t5 - t6).abs();
+    assert!(floor < 0.01, "accuracy floor {floor} s (1e-5: {t5}, 1e-6: {t6})");
+    assert!((t3 - 1.345).abs() <= floor, "at 1e-3: falls at {t3} s, SCONE at 1.345 s (floor {floor} s)");
+    assert!((t5 - 1.304).abs() <= floor, "at 1e-5: falls at {t5} s, SCONE at 1.304 s (floor {floor} s)");
+    let fixed = published_fall(Some(gaitsim::model::Integrator::SemiImplicitEuler), None);
+    assert!((fixed.fall_time.unwrap() - 1.333).abs() < 5e-4 && fixed.substeps == 0, "{fixed:?}");
+}
+
+/// Accuracies outside [1e-8, 1] are refused naming the .scone file, line and field; so is
+/// an accuracy for a fixed-step integrator in a YAML scenario.
+#[test]
+fn bad_accuracies_name_their_file_and_line() {
+    /// The files on disk, one line of one file replaced.
+    struct Patched(String, String);
+    impl gaitsim::scenario::Files for Patched {
+        fn read(&self, p: &std::path::Path) -> Result<String, gaitsim::io::ReadError> {
+            let text = gaitsim::scenario::Disk.read(p)?;
+            Ok(if p == std::path::Path::new(&self.0) { text.replacen("integration_accuracy = 0.001", &self.1, 1) } else { text })
+        }
+    }
+    let top = root("scenarios/ong2019/published/import/ModelAndIntegrationSettings.scone");
+    for bad in ["0", "-0.001", "2", "1e-9", "nan"] {
+        let fs = Patched(top.clone(), format!("integration_accuracy = {bad}"));
+        let e = gaitsim::scenario::load_from(&root(SCONE), &fs).expect_err("refused").to_string();
+        assert!(e.starts_with(&format!("{top}:6:")) && e.contains("accuracy"), "{bad}: {e}");
+    }
+}

@@ -131,6 +131,10 @@ fn bad_scenarios_are_refused_with_file_line_and_field() {
         ("bad_deficit", GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: both, max_isometric_force: -1}\ninitial_state:"), 3, "max_isometric_force"),
         ("bad_deficit_muscle", GOOD.replace("initial_state:", "deficits:\n  - {muscle: solues, max_isometric_force: 0.5}\ninitial_state:"), 3, "muscle"),
         ("unknown_shared", GOOD.replace("delay: 0.02", "delay: $nope"), 12, "delay"),
+        ("accuracy_of_a_fixed_step", GOOD.replace("  duration: 1\n", "  duration: 1\n  accuracy: 0.001\n"), 7, "simulation.accuracy"),
+        ("accuracy_too_tight", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler2\n  accuracy: 1e-12\n"), 8, "simulation.accuracy"),
+        ("accuracy_negative", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler2\n  accuracy: -0.1\n"), 8, "simulation.accuracy"),
+        ("unknown_integrator", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler\n"), 7, "simulation.integrator"),
     ];
     for (name, text, line, field) in cases {
         let e = match load_text(name, &text) {
