@@ -157,6 +157,17 @@ fn ctrl_c_stops_optimize_at_a_checkpoint_and_resume_finishes_it_exactly() {
     let history = stopped.join("history.csv");
     let mut cmd = Command::new(BIN);
     cmd.current_dir(ROOT).args(args).arg(&stopped);
+    // A test run started as a background job (nohup ... &) inherits SIGINT ignored, which
+    // gaitsim keeps by design (the next test): give the child the default disposition, as a
+    // terminal's Ctrl-C finds it.
+    use std::os::unix::process::CommandExt;
+    // SAFETY: only async-signal-safe signal(2) runs between fork and exec.
+    unsafe {
+        cmd.pre_exec(|| {
+            libc::signal(libc::SIGINT, libc::SIG_DFL);
+            Ok(())
+        });
+    }
     let (code, err, generation) = crate::common::stop_when_rows(cmd, &history, 6, "-INT", "after the checkpoint of set 1 generation ");
     assert_eq!(code, Some(75), "{err}");
     assert!(generation < 30 && err.contains("--resume"), "{err}");
