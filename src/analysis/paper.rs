@@ -18,24 +18,16 @@ pub struct Table1Row {
     pub source: String,
 }
 
-/// Split a CSV line on commas outside double quotes.
-fn fields(line: &str) -> Vec<String> {
-    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
-    for ch in line.chars() {
-        match ch {
-            '"' => quoted = !quoted,
-            ',' if !quoted => out.push(std::mem::take(&mut cur)),
-            c => cur.push(c),
-        }
-    }
-    out.push(cur);
-    out
+/// The data rows of a built-in CSV table (header skipped), read by the csv crate.
+fn rows(text: &str) -> Vec<Vec<String>> {
+    csv::Reader::from_reader(text.as_bytes()).records().filter_map(Result::ok)
+        .map(|r| r.iter().map(str::to_string).collect()).collect()
 }
 
 /// Table 1's row for one of our curve names (`analysis::CURVE_NAMES`); None for a curve the
 /// paper does not report (pelvic tilt).
 pub fn table1(curve: &str) -> Option<Table1Row> {
-    TABLE1.lines().skip(1).map(fields).find(|f| f[0] == curve).map(|f| Table1Row {
+    rows(TABLE1).into_iter().find(|f| f[0] == curve).map(|f| Table1Row {
         rmse: f[1].parse().unwrap_or(f64::NAN),
         ncc: f[2].parse().unwrap_or(f64::NAN),
         source: f[3].clone(),
@@ -44,7 +36,7 @@ pub fn table1(curve: &str) -> Option<Table1Row> {
 
 /// The paper's value of a spatio-temporal measure of the self-selected gait and its source.
 pub fn self_selected(measure: &str) -> Option<(f64, String)> {
-    SELF_SELECTED.lines().skip(1).map(fields).find(|f| f[0] == measure)
+    rows(SELF_SELECTED).into_iter().find(|f| f[0] == measure)
         .map(|f| (f[1].parse().unwrap_or(f64::NAN), f[3].clone()))
 }
 
@@ -64,16 +56,16 @@ mod tests {
 
     #[test]
     fn every_table1_curve_is_one_of_ours_with_finite_numbers() {
-        let rows: Vec<_> = TABLE1.lines().skip(1).map(fields).collect();
-        assert_eq!(rows.len(), 8, "Table 1 has eight curves");
-        for f in &rows {
+        let table = rows(TABLE1);
+        assert_eq!(table.len(), 8, "Table 1 has eight curves");
+        for f in &table {
             assert!(super::super::CURVE_NAMES.contains(&f[0].as_str()), "unknown curve {}", f[0]);
             let r = table1(&f[0]).unwrap();
             assert!(r.rmse.is_finite() && r.ncc.is_finite() && r.source.starts_with("Table 1"), "{f:?}");
         }
         assert!(table1("pelvic_tilt").is_none());
         // the paper's own values meet its abstract's criterion (which is how the abstract reads)
-        for f in &rows {
+        for f in &table {
             let r = table1(&f[0]).unwrap();
             assert_eq!(criterion_met(&f[0], r.rmse, r.ncc), Some(true), "{}", f[0]);
         }
