@@ -235,7 +235,7 @@ impl<'a> Rollout<'a> {
             ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64)
         };
         let com0 = center_of_mass(model, &st);
-        let mut measures = Measures::new((sim.duration * 4.0) as usize + 8);
+        let mut measures = Measures::for_rollout(model, &sc.objective, &st, sim.duration, (sim.duration * 4.0) as usize + 8);
         measures.strikes.push((0.0, com0.x));
         Rollout { sc, cp, st, cs, measures, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
             strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() } }
@@ -269,6 +269,11 @@ impl<'a> Rollout<'a> {
             f(st, cs);
         }
         let com = center_of_mass(model, st);
+        // SCONE samples its measures after every control step, the one that ends the
+        // rollout by a fall included (ModelOpenSim3::AdvanceSimulationTo)
+        if !sc.objective.measures.is_empty() && k > 0 && k % sim.control_every == 0 && !st.diverged && com.y.is_finite() {
+            self.measures.scone.sample(model, &sc.objective, st);
+        }
         if st.diverged || !com.y.is_finite() || com.y < self.fall_y {
             self.out.fell = true;
             self.out.diverged = st.diverged || !com.y.is_finite();
@@ -319,7 +324,7 @@ impl<'a> Rollout<'a> {
         if sampled_to > walked {
             measures.take_back((sampled_to - walked) as f64 * h);
         }
-        out.terms = obj.terms(model, &measures, self.end, out.duration, self.sc.simulation.duration);
+        out.terms = obj.terms(model, &measures, self.end, out.duration, self.sc.simulation.duration, out.fell);
         if out.diverged {
             // a diverged state says nothing about effort: score it as a fall at once
             out.terms.total = out.terms.total.max(obj.diverged_floor());

@@ -59,8 +59,16 @@ pub fn run(a: Args) -> CmdResult {
     outln!("distance {:.3} m, speed {:.3} m/s, {} steps; {:.2} s wall (real-time factor {:.0})", s.distance, s.speed, s.steps,
         wall, s.duration / wall.max(1e-9));
     let t = &s.terms;
-    let sum: Vec<String> = sc.objective.reported().map(|x| format!("{} x {} {:.4}", (x.weight)(&sc.objective), x.label, (x.value)(t))).collect();
+    let sum: Vec<String> = if sc.objective.measures.is_empty() {
+        sc.objective.reported().map(|x| format!("{} x {} {:.4}", (x.weight)(&sc.objective), x.label, (x.value)(t))).collect()
+    } else {
+        // SCONE's measures by name, as sconecmd prints them
+        sc.objective.measures.iter().zip(&t.parts).map(|(m, p)| format!("{} {p:.4}", m.name)).collect()
+    };
     outln!("J {:.4} = {}", t.total, sum.join(" + "));
+    if let Some(g) = &t.gait {
+        outln!("GaitMeasure: {} steps, step velocity {:.3} m/s", g.step_count, g.step_velocity);
+    }
     outln!("wrote {} and {}", traj.display(), summ.display());
     Ok(())
 }

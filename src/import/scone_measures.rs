@@ -1,11 +1,10 @@
-//! SCONE measures -> our objective terms (docs/scone.md). A CompositeMeasure is the sum of
-//! its children's weighted results, so its weight multiplies theirs. Each measure type maps
-//! onto the term that computes the same quantity, with the options that make it SCONE's:
-//! GaitMeasure -> `speed` (SCONE's step penalty), EffortMeasure -> `effort` (TotalForce) or
-//! `cost_of_transport` (Uchida2016), DofLimitMeasure -> `ligament_injury` (time average of
-//! the limit torque squared), BodyMeasure on the head -> `head_acceleration` (m/s^2, time
-//! average). Thresholds other than 0 (which never acts on these non-negative results) and
-//! other measure types are errors.
+//! SCONE measures -> our `objective.measures` (docs/scone.md, "SCONE's objective"): the
+//! measure tree as SCONE computes it, each top-level measure a reported part under its SCONE
+//! name. A CompositeMeasure at the top lists the parts (its weight multiplies theirs); one
+//! below it becomes a part summing its children. Supported: GaitMeasure, EffortMeasure
+//! (TotalForce, Uchida2016), DofLimitMeasure on the limit moment, BodyMeasure with an
+//! acceleration range; thresholds other than 0 (which never acts on these non-negative
+//! results) and every other option are errors naming their line.
 
 use super::ptree::{strtod_prefix, PNode};
 use super::yaml_out::{num, quoted};
@@ -22,41 +21,41 @@ fn number(n: &PNode) -> R<f64> {
     strtod_prefix(&n.value).ok_or_else(|| n.err(format!("`{}` is not a number", n.value)))
 }
 
-#[derive(Default)]
-struct Gathered {
-    dof_limits: Vec<(PNode, String, f64)>,
-    head: Vec<(PNode, [f64; 2], f64, f64)>,
-}
-
+/// The model's measure: `objective` gets the `measures:` list, `simulation` the
+/// GaitMeasure's termination height as `fall_height`.
 pub(super) fn measure(m: &PNode, objective: &mut Out, simulation: &mut Out) -> R<()> {
-    let mut g = Gathered::default();
-    walk(m, 1.0, objective, simulation, &mut g)?;
-    if let Some((n, _, w)) = g.dof_limits.first() {
-        if g.dof_limits.iter().any(|(_, _, x)| (x - w).abs() > 1e-12 * w.abs().max(1.0)) {
-            return Err(n.err("DofLimitMeasures with different weights are not supported"));
+    let w = weight(m)?;
+    let mut parts = Vec::new();
+    if kind(m) == "CompositeMeasure" {
+        for sub in composite_children(m)? {
+            parts.push((sub.clone(), entry(sub, w, simulation)?));
         }
-        let dofs: Vec<String> = g.dof_limits.iter().map(|(_, d, _)| quoted(d)).collect();
-        objective.push((n.clone(), format!("ligament_injury: {{weight: {}, average: true, coordinates: [{}]}}", num(*w), dofs.join(", "))));
+    } else {
+        parts.push((m.clone(), entry(m, w, simulation)?));
     }
-    if let Some((n, _, w, _)) = g.head.first() {
-        let mut limit = [None, None];
-        for (hn, dir, hw, lim) in &g.head {
-            let axis = if *dir == [1.0, 0.0] { 0 } else if *dir == [0.0, 1.0] { 1 } else {
-                return Err(hn.err("BodyMeasure direction must be [1 0 0] or [0 1 0]"));
-            };
-            if (hw - w).abs() > 1e-12 || limit[axis].is_some() {
-                return Err(hn.err("head BodyMeasures must share one weight, one per direction"));
-            }
-            limit[axis] = Some(*lim);
-        }
-        let l = |v: Option<f64>| v.map(num).unwrap_or_else(|| "1.0e300".to_string());
-        objective.push((n.clone(), format!("head_acceleration: {{weight: {}, limit_x: {}, limit_y: {}, unit: m/s2, average: true}}",
-            num(*w), l(limit[0]), l(limit[1]))));
-    }
+    objective.push((m.clone(), "measures:".to_string()));
+    objective.extend(parts.into_iter().map(|(n, e)| (n, format!("  - {e}"))));
     Ok(())
 }
 
-/// Weight and threshold of a measure (threshold 0 only).
+fn kind(m: &PNode) -> String {
+    m.get("type").map(|t| t.value.trim().to_string()).unwrap_or_default()
+}
+
+/// The `Measures` block of a CompositeMeasure.
+fn composite_children(m: &PNode) -> R<Vec<&PNode>> {
+    let mut out = Vec::new();
+    for c in &m.children {
+        match c.key.as_str() {
+            "type" | "name" | "weight" | "threshold" => {}
+            "Measures" => out.extend(c.children.iter()),
+            _ => return Err(unsupported(c, "CompositeMeasure")),
+        }
+    }
+    Ok(out)
+}
+
+/// Weight of a measure (threshold 0 only).
 fn weight(m: &PNode) -> R<f64> {
     let mut w = 1.0;
     for c in &m.children {
@@ -69,63 +68,69 @@ fn weight(m: &PNode) -> R<f64> {
     Ok(w)
 }
 
-fn walk(m: &PNode, scale: f64, objective: &mut Out, simulation: &mut Out, g: &mut Gathered) -> R<()> {
-    let kind = m.get("type").map(|t| t.value.clone()).unwrap_or_default();
-    let w = scale * weight(m)?;
-    match kind.as_str() {
-        "CompositeMeasure" => {
-            for c in &m.children {
-                match c.key.as_str() {
-                    "type" | "name" | "weight" | "threshold" => {}
-                    "Measures" => {
-                        for sub in &c.children {
-                            walk(sub, w, objective, simulation, g)?;
-                        }
-                    }
-                    _ => return Err(unsupported(c, "CompositeMeasure")),
-                }
-            }
-            Ok(())
-        }
-        "GaitMeasure" => gait(m, w, objective, simulation),
-        "EffortMeasure" => effort(m, w, objective),
-        "DofLimitMeasure" => dof_limit(m, w, g),
-        "BodyMeasure" => body(m, w, g),
-        _ => Err(m.err(format!("measure type `{kind}` is not supported (CompositeMeasure, GaitMeasure, EffortMeasure, \
-            DofLimitMeasure, BodyMeasure)"))),
-    }
+/// SCONE's name of a measure: `name`, else the dof, the effort type, the body or the type
+/// (Measure::GetName and the measures' constructors).
+fn name(m: &PNode) -> String {
+    let key = |k: &str| m.get(k).map(|n| n.value.trim().to_string());
+    key("name").or_else(|| match kind(m).as_str() {
+        "DofLimitMeasure" => key("dof"),
+        "EffortMeasure" => key("measure_type"),
+        "BodyMeasure" => key("body"),
+        _ => None,
+    }).unwrap_or_else(|| kind(m))
 }
 
-fn gait(m: &PNode, w: f64, objective: &mut Out, simulation: &mut Out) -> R<()> {
-    let (mut lo, mut hi) = (None, None);
+/// One flow-mapping entry of the list: name, weight (times `scale`) and its kind.
+fn entry(m: &PNode, scale: f64, simulation: &mut Out) -> R<String> {
+    let w = scale * weight(m)?;
+    let body = match kind(m).as_str() {
+        "CompositeMeasure" => {
+            let subs: R<Vec<String>> = composite_children(m)?.into_iter().map(|s| entry(s, 1.0, simulation)).collect();
+            format!("measures: [{}]", subs?.join(", "))
+        }
+        "GaitMeasure" => gait(m, simulation)?,
+        "EffortMeasure" => effort(m)?,
+        "DofLimitMeasure" => dof_limit(m)?,
+        "BodyMeasure" => body(m)?,
+        k => return Err(m.err(format!("measure type `{k}` is not supported (CompositeMeasure, GaitMeasure, EffortMeasure, \
+            DofLimitMeasure, BodyMeasure)"))),
+    };
+    Ok(format!("{{name: {}, weight: {}, {body}}}", quoted(&name(m)), num(w)))
+}
+
+fn gait(m: &PNode, simulation: &mut Out) -> R<String> {
+    let mut keys = Vec::new();
     for c in &m.children {
         match c.key.as_str() {
             "type" | "name" | "weight" | "threshold" => {}
-            "min_velocity" => lo = Some(number(c)?),
-            "max_velocity" => hi = Some(number(c)?),
+            k @ ("min_velocity" | "max_velocity" | "load_threshold" | "min_step_duration" | "min_norm_velocity") => {
+                keys.push(format!("{k}: {}", num(number(c)?)));
+            }
+            "initiation_steps" => {
+                let n = number(c)?;
+                if !(n >= 0.0 && n.fract() == 0.0 && n < 1e6) {
+                    return Err(c.err("initiation_steps must be a whole number of steps"));
+                }
+                keys.push(format!("initiation_steps: {n}"));
+            }
             "termination_height" => simulation.push((c.clone(), format!("fall_height: {}", num(number(c)?)))),
             _ => return Err(unsupported(c, "GaitMeasure")),
         }
     }
-    let mut s = format!("speed: {{weight: {}", num(w));
-    if let Some(v) = lo { s.push_str(&format!(", min: {}", num(v))); }
-    if let Some(v) = hi { s.push_str(&format!(", max: {}", num(v))); }
-    s.push_str(", scone: true}");
-    objective.push((m.clone(), s));
-    Ok(())
+    Ok(format!("gait: {{{}}}", keys.join(", ")))
 }
 
-fn effort(m: &PNode, w: f64, objective: &mut Out) -> R<()> {
+fn effort(m: &PNode) -> R<String> {
     let mut kind = String::new();
-    let mut cot = false;
-    let mut tension = None;
-    let mut slow: Vec<(PNode, String, f64)> = Vec::new();
+    let mut keys = Vec::new();
+    let mut slow: Vec<String> = Vec::new();
     for c in &m.children {
         match c.key.as_str() {
             "type" | "name" | "weight" | "threshold" => {}
             "measure_type" => kind = c.value.trim().to_string(),
-            "use_cost_of_transport" => cot = number(c)? == 1.0,
-            "specific_tension" => tension = Some(number(c)?),
+            "use_cost_of_transport" => keys.push(format!("cost_of_transport: {}", number(c)? != 0.0)),
+            "min_distance" => keys.push(format!("min_distance: {}", num(number(c)?))),
+            "specific_tension" => keys.push(format!("specific_tension: {}", num(number(c)?))),
             "MuscleProperties" => {
                 for p in &c.children {
                     let muscle = p.get("muscle").ok_or_else(|| p.err("MuscleProperties needs `muscle`"))?;
@@ -133,94 +138,97 @@ fn effort(m: &PNode, w: f64, objective: &mut Out) -> R<()> {
                     if let Some(o) = p.children.iter().find(|k| k.key != "muscle" && k.key != "slow_twitch_ratio") {
                         return Err(unsupported(o, "MuscleProperties"));
                     }
-                    slow.push((p.clone(), muscle.value.trim().trim_end_matches('*').to_string(), number(r)?));
+                    let v = number(r)?;
+                    if !(0.0..=1.0).contains(&v) {
+                        return Err(r.err("slow_twitch_ratio must be within [0, 1]"));
+                    }
+                    slow.push(format!("{}: {}", quoted(muscle.value.trim().trim_end_matches('*')), num(v)));
                 }
             }
             _ => return Err(unsupported(c, "EffortMeasure")),
         }
     }
-    match kind.as_str() {
+    let measure = match kind.as_str() {
         // TotalForce uses neither the specific tension nor the fibre ratios (SCONE's
         // EffortMeasure::GetTotalForce); they are read and checked only.
-        "TotalForce" => objective.push((m.clone(), format!("effort: {{weight: {}, measure: total_force, cost_of_transport: {cot}}}", num(w)))),
-        "Uchida2016" if cot => {
-            let st: Vec<String> = slow.iter().map(|(_, k, v)| format!("{}: {}", quoted(k), num(*v))).collect();
-            let t = tension.map(|t| format!(", specific_tension: {}", num(t))).unwrap_or_default();
-            objective.push((m.clone(), format!("cost_of_transport: {{weight: {}{t}, slow_twitch: {{{}}}}}", num(w), st.join(", "))));
+        "TotalForce" => {
+            keys.retain(|k| !k.starts_with("specific_tension"));
+            slow.clear();
+            "total_force"
         }
-        o => return Err(m.err(format!("EffortMeasure `{o}`{} is not supported (TotalForce, Uchida2016 with use_cost_of_transport)",
-            if cot { "" } else { " without use_cost_of_transport" }))),
+        "Uchida2016" => "uchida2016",
+        o => return Err(m.err(format!("EffortMeasure `{o}` is not supported (TotalForce, Uchida2016)"))),
+    };
+    if !slow.is_empty() {
+        keys.push(format!("slow_twitch: {{{}}}", slow.join(", ")));
     }
-    for (p, _, v) in &slow {
-        if !(0.0..=1.0).contains(v) {
-            return Err(p.err("slow_twitch_ratio must be within [0, 1]"));
-        }
-    }
-    Ok(())
+    keys.insert(0, format!("measure: {measure}"));
+    Ok(format!("effort: {{{}}}", keys.join(", ")))
 }
 
-fn dof_limit(m: &PNode, w: f64, g: &mut Gathered) -> R<()> {
+fn dof_limit(m: &PNode) -> R<String> {
     let mut dof = None;
-    let mut k = 0.0;
+    let mut keys = Vec::new();
     for c in &m.children {
         match c.key.as_str() {
             "type" | "name" | "weight" | "threshold" => {}
             "dof" => dof = Some(c.value.trim().to_string()),
-            "squared_force_penalty" => k = number(c)?,
+            k @ ("squared_force_penalty" | "abs_force_penalty") => keys.push(format!("{k}: {}", num(number(c)?))),
             _ => return Err(unsupported(c, "DofLimitMeasure")),
         }
     }
     let dof = dof.ok_or_else(|| m.err("DofLimitMeasure needs `dof`"))?;
-    g.dof_limits.push((m.clone(), dof, w * k));
-    Ok(())
+    keys.insert(0, format!("coordinate: {}", quoted(&dof)));
+    Ok(format!("dof_limit: {{{}}}", keys.join(", ")))
 }
 
-fn body(m: &PNode, w: f64, g: &mut Gathered) -> R<()> {
-    let mut dir = None;
-    let mut limit = None;
+fn body(m: &PNode) -> R<String> {
+    let (mut body, mut offset, mut dir, mut range) = (None, None, None, None);
     for c in &m.children {
         match c.key.as_str() {
             "type" | "name" | "weight" | "threshold" => {}
-            "body" if c.value.trim() == "head" => {}
-            "body" => return Err(c.err("only a BodyMeasure on the `head` body is supported")),
-            "offset" if vector(c)?.iter().all(|v| *v == 0.0) => {}
-            "offset" => return Err(c.err("only offset [0 0 0] is supported")),
-            "direction" => {
-                let v = vector(c)?;
-                if v.len() != 3 || v[2] != 0.0 {
-                    return Err(c.err("direction must be [x y 0]"));
-                }
-                dir = Some([v[0], v[1]]);
-            }
-            "acceleration" => limit = Some(range_penalty(c)?),
+            "body" => body = Some(c.value.trim().to_string()),
+            "offset" => offset = Some(planar(c, "offset")?),
+            "direction" => dir = Some(planar(c, "direction")?),
+            "acceleration" => range = Some(range_penalty(c)?),
             _ => return Err(unsupported(c, "BodyMeasure")),
         }
     }
-    let dir = dir.ok_or_else(|| m.err("BodyMeasure needs `direction`"))?;
-    let limit = limit.ok_or_else(|| m.err("only BodyMeasures with an `acceleration` range are supported"))?;
-    g.head.push((m.clone(), dir, w, limit));
-    Ok(())
+    let body = body.ok_or_else(|| m.err("BodyMeasure needs `body`"))?;
+    let dir = dir.ok_or_else(|| m.err("only a BodyMeasure with a `direction` is supported (not the magnitude)"))?;
+    let range = range.ok_or_else(|| m.err("only BodyMeasures with an `acceleration` range are supported"))?;
+    let offset = offset.map(|o| format!(", offset: [{}, {}]", num(o[0]), num(o[1]))).unwrap_or_default();
+    Ok(format!("body: {{body: {}{offset}, direction: [{}, {}], {range}}}", quoted(&body), num(dir[0]), num(dir[1])))
 }
 
-fn vector(c: &PNode) -> R<Vec<f64>> {
-    c.value.trim().trim_start_matches('[').trim_end_matches(']').split_whitespace()
-        .map(|t| t.parse::<f64>().map_err(|_| c.err(format!("`{t}` is not a number")))).collect()
+/// `[x y 0]`: a vector in the sagittal plane.
+fn planar(c: &PNode, what: &str) -> R<[f64; 2]> {
+    let v: Vec<f64> = c.value.trim().trim_start_matches('[').trim_end_matches(']').split_whitespace()
+        .map(|t| t.parse::<f64>().map_err(|_| c.err(format!("`{t}` is not a number")))).collect::<R<_>>()?;
+    match v[..] {
+        [x, y, 0.0] => Ok([x, y]),
+        _ => Err(c.err(format!("{what} must be [x y 0] (the model is planar)"))),
+    }
 }
 
-/// A symmetric squared range penalty { min = -x max = x squared_penalty = 1 }: returns x.
-fn range_penalty(c: &PNode) -> R<f64> {
-    let (mut lo, mut hi, mut sq) = (None, None, 0.0);
+/// A range penalty `{ min max squared_penalty abs_penalty mode = average }`.
+fn range_penalty(c: &PNode) -> R<String> {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    let mut keys = Vec::new();
     for k in &c.children {
         match k.key.as_str() {
-            "min" => lo = Some(number(k)?),
-            "max" => hi = Some(number(k)?),
-            "squared_penalty" => sq = number(k)?,
+            "min" => lo = number(k)?,
+            "max" => hi = number(k)?,
+            "squared_penalty" | "squared_range_penalty" => keys.push(format!("squared_penalty: {}", num(number(k)?))),
+            "abs_penalty" | "abs_range_penalty" => keys.push(format!("abs_penalty: {}", num(number(k)?))),
             "mode" if k.value.trim() == "average" => {}
             _ => return Err(unsupported(k, "range penalty")),
         }
     }
-    match (lo, hi) {
-        (Some(a), Some(b)) if a == -b && b >= 0.0 && sq == 1.0 => Ok(b),
-        _ => Err(c.err("only a symmetric range with squared_penalty = 1 is supported")),
+    if !(lo <= hi) {
+        return Err(c.err("min must not exceed max"));
     }
+    let bound = |v: f64| if v.is_finite() { num(v) } else if v > 0.0 { ".inf".into() } else { "-.inf".into() };
+    keys.insert(0, format!("min: {}, max: {}", bound(lo), bound(hi)));
+    Ok(keys.join(", "))
 }

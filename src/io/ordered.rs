@@ -9,6 +9,12 @@ use std::marker::PhantomData;
 #[derive(Debug, Clone)]
 pub struct OrderedMap<K, V>(pub Vec<(K, V)>);
 
+impl<K, V> OrderedMap<K, V> {
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
 impl<K, V> Default for OrderedMap<K, V> {
     fn default() -> Self {
         OrderedMap(Vec::new())

@@ -30,8 +30,9 @@ pub(crate) fn effort_measure(file: &str, spec: Option<&EffortSpec>) -> Result<bo
 pub(crate) fn rate(model: &Model, obj: &Objective, st: &State) -> f64 {
     let mut effort = 0.0;
     if obj.w_effort > 0.0 {
-        for (i, m) in model.muscles.iter().enumerate() {
-            effort += if obj.effort_total_force { st.fiber[i].tendon_force * m.max_isometric_force } else { st.activation[i].powf(obj.effort_exponent) };
+        // tendon_force is in newtons already (the controller's force sensor divides by F_max)
+        for i in 0..model.muscles.len() {
+            effort += if obj.effort_total_force { st.fiber[i].tendon_force } else { st.activation[i].powf(obj.effort_exponent) };
         }
     }
     if obj.effort_total_force { 1.0 + effort } else { effort }

@@ -8,12 +8,14 @@ mod cost_of_transport;
 mod effort;
 mod head_acceleration;
 mod ligament_injury;
+mod measures;
 mod speed;
 
 pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
 pub use effort::EffortSpec;
 pub use head_acceleration::HeadSpec;
 pub use ligament_injury::InjurySpec;
+pub use measures::{GaitOutcome, Measure, MeasureSpec, Samples};
 pub use speed::{out_of_range, scone_speed_term, speed_term, SpeedSpec};
 
 use crate::engine::{point_acceleration, State};
@@ -36,6 +38,9 @@ pub struct ObjectiveSpec {
     pub(crate) ligament_injury: Option<InjurySpec>,
     pub(crate) head_acceleration: Option<HeadSpec>,
     pub(crate) effort: Option<EffortSpec>,
+    /// SCONE's measures (`.scone` files): J is their weighted sum, and no other term may
+    /// be given.
+    pub(crate) measures: Option<Vec<MeasureSpec>>,
 }
 
 // ---------------------------------------------------------------- compiled objective
@@ -66,6 +71,8 @@ pub struct Objective {
     pub(crate) head_average: bool,
     pub(crate) effort_total_force: bool,
     pub(crate) effort_cot: bool,
+    /// SCONE's measures; when any, J is their sum (`measures`).
+    pub measures: Vec<Measure>,
 }
 
 impl Objective {
@@ -80,8 +87,31 @@ impl Objective {
         self.w_speed
     }
 
-    /// Ong 2019 defaults for every absent term.
+    /// Ong 2019 defaults for every absent term; or SCONE's measures alone.
     pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
+        let Some(list) = &spec.measures else { return Objective::compile_terms(model, file, spec) };
+        let others = [spec.cost_of_transport.is_some(), spec.speed.is_some(), spec.ligament_injury.is_some(),
+            spec.head_acceleration.is_some(), spec.effort.is_some()];
+        if others.iter().any(|o| *o) {
+            return Err(InputError::new(file, list.first().map(|m| m.name.referenced.line()), "objective.measures",
+                "SCONE's measures are the whole objective: give no other term beside them"));
+        }
+        let (measures, metabolics) = measures::compile(model, file, list)?;
+        let mut o = Objective::compile_terms(model, file, &ObjectiveSpec::default())?;
+        if let Some(m) = metabolics {
+            o.slow_twitch = m.slow_twitch;
+            o.metabolic_constants = model.muscles.iter().map(|x| cost_of_transport::MetabolicConstants::new(
+                x.max_isometric_force / m.specific_tension * MUSCLE_DENSITY * x.optimal_fiber_length, x.params.max_contraction_velocity)).collect();
+        }
+        // J is the measures' sum; the gait measures' weight is what a fall at once costs
+        o.w_speed = measures.iter().filter(|m| m.items.iter().any(|i| matches!(i.1, measures::Kind::Gait(_)))).map(|m| m.weight).sum();
+        // and the other terms carry the weighted sums of their kind (`Objective::terms`)
+        (o.w_cot, o.w_injury, o.w_head, o.w_effort) = (0.0, 1.0, 1.0, 1.0);
+        o.measures = measures;
+        Ok(o)
+    }
+
+    fn compile_terms(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
         let bad = |field: &str, msg: &str| InputError::new(file, None, format!("objective.{field}"), msg.to_string());
         let nonneg = |v: f64, field: &str| if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(bad(field, "must be a non-negative number")) };
         let cot = spec.cost_of_transport.clone();
@@ -117,6 +147,7 @@ impl Objective {
             head_average: head.as_ref().and_then(|h| h.average).unwrap_or(false),
             effort_total_force: effort_measure(file, spec.effort.as_ref())?,
             effort_cot: spec.effort.as_ref().and_then(|e| e.cost_of_transport).unwrap_or(false),
+            measures: Vec::new(),
         };
         if !(o.speed_min <= o.speed_max) {
             return Err(bad("speed", "min must not exceed max"));
@@ -139,11 +170,22 @@ pub struct Measures {
     /// The last sample's rates (metabolic power, effort, squared ligament torque, head
     /// penalty), to take back the part of its interval that outlasts the rollout.
     last: [f64; 4],
+    /// SCONE's measures' samples (empty without them).
+    pub scone: Samples,
 }
 
 impl Measures {
     pub fn new(capacity: usize) -> Measures {
         Measures { strikes: Vec::with_capacity(capacity), ..Default::default() }
+    }
+
+    /// `new`, with room for SCONE's measures of `obj` from the initial state `st`.
+    pub fn for_rollout(model: &Model, obj: &Objective, st: &State, duration: f64, capacity: usize) -> Measures {
+        let mut m = Measures::new(capacity);
+        if !obj.measures.is_empty() {
+            m.scone = Samples::new(model, &obj.measures, st, duration);
+        }
+        m
     }
 
     /// Add one sample standing for an interval `dt` from the evaluated state `st`
@@ -179,6 +221,10 @@ pub struct Terms {
     pub total: f64,
     /// Gross metabolic energy (J).
     pub(crate) metabolic_energy: f64,
+    /// SCONE's measures: each one's weighted result (`Objective::measures` order), and the
+    /// first GaitMeasure's outcome.
+    pub parts: Vec<f64>,
+    pub gait: Option<GaitOutcome>,
     /// Step speeds (m/s) between successive foot strikes.
     pub(crate) step_speeds: Vec<f64>,
 }
@@ -186,7 +232,7 @@ pub struct Terms {
 impl Objective {
     /// Combine the accumulated measures into J. `duration` is the time walked (fall or end),
     /// `t_des` the scenario duration, `distance` the forward displacement of the centre of mass.
-    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64) -> Terms {
+    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64, fell: bool) -> Terms {
         let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
         // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
         // backwards cannot make the cost of transport small or negative.
@@ -208,13 +254,40 @@ impl Objective {
             total: 0.0,
             metabolic_energy: m.metabolic_energy,
             step_speeds: speeds,
+            parts: Vec::new(),
+            gait: None,
         };
+        if !self.measures.is_empty() {
+            self.scone_terms(model, m, duration, t_des, fell, &mut t);
+        }
         t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury
             + self.w_head * t.head_acceleration + self.w_effort * t.effort;
         if !t.total.is_finite() {
             t.total = self.worst();
         }
         t
+    }
+}
+
+impl Objective {
+    /// SCONE's measures into `t`: each measure's weighted result in `parts`, and by kind
+    /// the speed term (the gait measures' sum over their weight), the ligament, head and
+    /// effort terms (their kind's weighted sums, weight 1), so that J = the parts' sum.
+    fn scone_terms(&self, model: &Model, m: &Measures, duration: f64, t_des: f64, fell: bool, t: &mut Terms) {
+        let (parts, gait) = measures::results(model, &self.measures, &m.scone, t_des.max(duration), fell);
+        let (mut speed, mut injury, mut head, mut effort) = (0.0, 0.0, 0.0, 0.0);
+        for (part, measure) in parts.iter().zip(&self.measures) {
+            match measure.items.first().map(|i| &i.1) {
+                Some(measures::Kind::Gait(_)) => speed += part,
+                Some(measures::Kind::DofLimit { .. }) => injury += part,
+                Some(measures::Kind::Body { .. }) => head += part,
+                _ => effort += part,
+            }
+        }
+        t.speed = if self.w_speed > 0.0 { speed / self.w_speed } else { 0.0 };
+        (t.ligament_injury, t.head_acceleration, t.effort) = (injury, head, effort + if self.w_speed > 0.0 { 0.0 } else { speed });
+        t.parts = parts;
+        t.gait = gait;
     }
 }
 
@@ -250,12 +323,13 @@ pub const MIN_COT_SPEED: f64 = 0.1;
 pub const TERMS: [TermInfo; 5] = [
     TermInfo { key: "cost_of_transport", label: "cot", unit: |_| "J/(kg m)", value: |t| t.cost_of_transport, weight: |o| o.w_cot, digits: 3, optional: false },
     TermInfo { key: "speed", label: "spd", unit: |_| "1", value: |t| t.speed, weight: |o| o.w_speed, digits: 4, optional: false },
-    TermInfo { key: "ligament_injury", label: "inj", unit: |o| if o.injury_average { "N^2 m^2" } else { "N^2 m^2 s" },
+    TermInfo { key: "ligament_injury", label: "inj", unit: |o| if !o.measures.is_empty() { "1" } else if o.injury_average { "N^2 m^2" } else { "N^2 m^2 s" },
         value: |t| t.ligament_injury, weight: |o| o.w_injury, digits: 1, optional: false },
     TermInfo { key: "head_acceleration", label: "head", unit: |o| match (o.head_unit == 1.0, o.head_average) {
+            _ if !o.measures.is_empty() => "1",
             (false, false) => "g^2 s", (false, true) => "g^2", (true, false) => "(m/s^2)^2 s", (true, true) => "(m/s^2)^2" },
         value: |t| t.head_acceleration, weight: |o| o.w_head, digits: 2, optional: false },
-    TermInfo { key: "effort", label: "effort", unit: |o| if o.effort_total_force { "N" } else { "1" }, value: |t| t.effort, weight: |o| o.w_effort,
+    TermInfo { key: "effort", label: "effort", unit: |o| if o.effort_total_force && o.measures.is_empty() { "N" } else { "1" }, value: |t| t.effort, weight: |o| o.w_effort,
         digits: 3, optional: true },
 ];
 

@@ -41,6 +41,20 @@ pub struct ObjectiveSummary {
     #[serde(rename = "metabolic_energy_J")]
     pub(crate) metabolic_energy: f64,
     pub(crate) step_speeds_m_s: Vec<f64>,
+    /// SCONE's measures (a `.scone` objective): each one's weighted result by its SCONE
+    /// name, as `sconecmd` prints them; they sum to J.
+    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
+    pub measures: OrderedMap<String, f64>,
+    /// The first GaitMeasure's steps (SCONE's step_count) and their mean velocity.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gait_measure: Option<GaitMeasureSummary>,
+}
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GaitMeasureSummary {
+    pub step_count: usize,
+    pub step_velocity_m_s: f64,
 }
 
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -129,7 +143,9 @@ impl Summary {
             rejected_substeps: se2.then_some(s.rejected_substeps),
             diverged_reason: s.diverged_reason.map(str::to_string),
             objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
-                step_speeds_m_s: t.step_speeds.clone() },
+                step_speeds_m_s: t.step_speeds.clone(),
+                measures: OrderedMap(o.measures.iter().zip(&t.parts).map(|(m, p)| (m.name.clone(), *p)).collect()),
+                gait_measure: t.gait.map(|g| GaitMeasureSummary { step_count: g.step_count, step_velocity_m_s: g.step_velocity }) },
             convergence: Vec::new(),
             spread: None,
         }

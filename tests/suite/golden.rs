@@ -9,6 +9,11 @@
 //!     cp DIR2/{best.par,history.csv} tests/data/golden/healthy_2gen/
 //!     gaitsim evaluate scenarios/smoke.yaml --par tests/data/golden/smoke/best.par --output-interval 0.1 --out DIR3
 //!     cp DIR3/trajectory.csv tests/data/golden/smoke_evaluate/
+//!     gaitsim evaluate scenarios/ong2019/published/Unimpaired_model.scone \
+//!         --par scenarios/ong2019/published/import/initializations/SpecifiedSpeed-125.par --output-interval 0.1 --out DIR4
+//!     cp DIR4/trajectory.csv tests/data/golden/published_evaluate/
+//!     awk '/^objective:/{on=1; print; next} on && /^[ -]/{print; next} {on=0}' DIR4/summary.yaml \
+//!         > tests/data/golden/published_evaluate/objective.yaml
 //!
 //! and then updates `gaitsim::results::BEHAVIOUR` to the digest the last test here prints.
 //! The evaluation's trajectory also pins what the optimizations do not see: every output
@@ -76,6 +81,12 @@ fn published_scone_evaluation_is_bit_identical_to_the_recorded_trajectory() {
         .arg(out.join("evaluation")).output().expect("binary runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     same_files(&out.join("evaluation"), "published_evaluate", &["trajectory.csv"]);
+    // and its objective, SCONE's measures by name (summary.yaml's `objective:` block)
+    let summary = std::fs::read_to_string(out.join("evaluation/summary.yaml")).unwrap();
+    let block: String = summary.lines().skip_while(|l| !l.starts_with("objective:")).enumerate()
+        .take_while(|(i, l)| *i == 0 || l.starts_with(' ') || l.starts_with('-')).map(|(_, l)| format!("{l}\n")).collect();
+    std::fs::write(out.join("objective.yaml"), block).unwrap();
+    same_files(out.path(), "published_evaluate", &["objective.yaml"]);
 }
 
 /// The build's behaviour mark, which keys cached evaluations, is the digest of the recorded
@@ -84,7 +95,8 @@ fn published_scone_evaluation_is_bit_identical_to_the_recorded_trajectory() {
 #[test]
 fn the_behaviour_mark_is_the_digest_of_the_recorded_runs() {
     let files: Vec<Vec<u8>> = ["healthy_2gen/best.par", "healthy_2gen/history.csv", "smoke/best.par", "smoke/history.csv",
-        "smoke_evaluate/trajectory.csv", "published_evaluate/trajectory.csv"].iter()
+        "smoke_evaluate/trajectory.csv", "published_evaluate/trajectory.csv",
+        "published_evaluate/objective.yaml"].iter()
         .map(|f| std::fs::read(root().join("tests/data/golden").join(f)).unwrap()).collect();
     let digest = gaitsim::results::behaviour_digest(&files);
     assert_eq!(gaitsim::results::BEHAVIOUR, digest,

@@ -380,3 +380,31 @@ fn bad_accuracies_name_their_file_and_line() {
         assert!(e.starts_with(&format!("{top}:6:")) && e.contains("accuracy"), "{bad}: {e}");
     }
 }
+
+/// Case (a) scored by SCONE's own measures (`objective.measures`, read from the .scone)
+/// against what sconecmd 2.4.4 prints for the same files: J 9917.8, the sum of Gait 9731.8,
+/// Effort 43.7, AnkleLimits 0, KneeLimits 34.0, HipLimits 106.7, HeadStabilityY 0.36 and
+/// HeadStabilityX 1.19, with 5 steps counted by its GaitMeasure (docs/scone.md, "SCONE's
+/// objective"). J, the gait and the effort measures agree within 1e-3 relative (beyond the
+/// printed digits); the limit and head measures are averages dominated by the last tens of
+/// milliseconds of the fall, where the two trajectories are 2 ms apart, so they agree
+/// within 10 % here.
+#[test]
+fn published_solution_scores_what_sconecmd_prints() {
+    let r = published_fall(None, None);
+    let sc = gaitsim::scenario::load(&root(SCONE)).unwrap();
+    let names: Vec<&str> = sc.objective.measures.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names, ["Gait", "Effort", "AnkleLimits", "KneeLimits", "HipLimits", "HeadStabilityY", "HeadStabilityX"]);
+    let part = |n: &str| r.terms.parts[names.iter().position(|x| *x == n).unwrap()];
+    let sum: f64 = r.terms.parts.iter().sum();
+    assert!((sum - r.terms.total).abs() < 1e-9 * sum, "J {} is the parts' sum {sum}", r.terms.total);
+    // (value, printed digits' half unit, tolerance relative to the value)
+    for (n, scone, half_unit, rel) in [("Gait", 9731.8, 0.05, 1e-3), ("Effort", 43.7, 0.05, 1e-3), ("KneeLimits", 34.0, 0.05, 0.1),
+        ("HipLimits", 106.7, 0.05, 0.1), ("HeadStabilityY", 0.36, 0.005, 0.1), ("HeadStabilityX", 1.19, 0.005, 0.1)] {
+        let got = part(n);
+        assert!((got - scone).abs() <= half_unit + rel * scone, "{n}: {got} against SCONE's {scone}");
+    }
+    assert!((r.terms.total - 9917.8).abs() <= 0.05 + 1e-3 * 9917.8, "J {} against SCONE's 9917.8", r.terms.total);
+    assert!(part("AnkleLimits") < 1e-6, "the ankles stay within their limits: {}", part("AnkleLimits"));
+    assert_eq!(r.terms.gait.map(|g| g.step_count), Some(5), "{:?}", r.terms.gait);
+}

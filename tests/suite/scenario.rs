@@ -141,6 +141,14 @@ fn bad_scenarios_are_refused_with_file_line_and_field() {
         ("accuracy_too_tight", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler2\n  accuracy: 1e-12\n"), 8, "simulation.accuracy"),
         ("accuracy_negative", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler2\n  accuracy: -0.1\n"), 8, "simulation.accuracy"),
         ("unknown_integrator", GOOD.replace("  duration: 1\n", "  duration: 1\n  integrator: semi_explicit_euler\n"), 7, "simulation.integrator"),
+        // SCONE's measures (objective.measures): alone, one kind each, names once, known parts
+        ("measures_beside_terms", format!("{GOOD}objective:\n  speed: {{weight: 1}}\n  measures:\n    - {{name: G, gait: {{}}}}\n"), 16, "objective.measures"),
+        ("measure_two_kinds", format!("{GOOD}objective:\n  measures:\n    - {{name: G, gait: {{}}, dof_limit: {{coordinate: knee_angle_r}}}}\n"), 15, "objective.measures[0]"),
+        ("measure_unknown_coordinate", format!("{GOOD}objective:\n  measures:\n    - {{name: K, dof_limit: {{coordinate: knee}}}}\n"), 15, "dof_limit.coordinate"),
+        ("measure_unknown_effort", format!("{GOOD}objective:\n  measures:\n    - {{name: E, effort: {{measure: wang2012}}}}\n"), 15, "effort.measure"),
+        ("measure_named_twice", format!("{GOOD}objective:\n  measures:\n    - {{name: G, gait: {{}}}}\n    - {{name: G, gait: {{}}}}\n"), 16, "objective.measures"),
+        ("measure_unknown_body", format!("{GOOD}objective:\n  measures:\n    - {{name: H, body: {{body: nose, direction: [0, 1], min: -1, max: 1}}}}\n"), 15, "body.body"),
+        ("measure_weight_nan", format!("{GOOD}objective:\n  measures:\n    - {{name: G, weight: .nan, gait: {{}}}}\n"), 15, "weight"),
     ];
     for (name, text, line, field) in cases {
         let e = match load_text(name, &text) {
