@@ -155,12 +155,25 @@ pub struct FreeParam {
     pub max: f64,
 }
 
+/// Another controller form's name for parameters of a set: the name a symmetric controller
+/// gives the per-leg parameters of both legs, or a per-leg name of a symmetric controller's
+/// parameter (docs/controller.md, "Per-leg controllers").
+#[derive(Debug, Clone, PartialEq)]
+pub enum Alias {
+    /// The symmetric name of these per-leg parameters (one per leg): a symmetric `.par`
+    /// seeds each of them.
+    Symmetric(Vec<usize>),
+    /// A per-leg name of this symmetric parameter: a per-leg `.par` cannot seed it.
+    PerLeg(usize),
+}
+
 /// Free parameters in declaration order. A name declared twice (e.g. by both legs of a
 /// symmetric controller) is one parameter, as in SCONE.
 #[derive(Debug, Clone, Default)]
 pub struct ParamSet {
     pub params: Vec<FreeParam>,
     index: HashMap<String, usize>,
+    aliases: HashMap<String, Alias>,
 }
 
 impl ParamSet {
@@ -184,6 +197,28 @@ impl ParamSet {
     pub fn stds(&self) -> Vec<f64> {
         self.params.iter().map(|p| p.std).collect()
     }
+    /// The parameters another controller form names `name` (`Alias`), if any.
+    pub fn alias(&self, name: &str) -> Option<&Alias> {
+        self.aliases.get(name)
+    }
+
+    /// Record `name` as the other controller form's name of free parameter `p`: its
+    /// symmetric name (`per_leg`: p is a per-leg parameter) or one of its per-leg names.
+    pub fn add_alias(&mut self, name: &str, p: ParamRef, per_leg: bool) {
+        let ParamRef::Free(i) = p else { return };
+        if self.index.contains_key(name) {
+            return;
+        }
+        if per_leg {
+            match self.aliases.entry(name.to_string()).or_insert_with(|| Alias::Symmetric(Vec::new())) {
+                Alias::Symmetric(list) if !list.contains(&i) => list.push(i),
+                _ => {}
+            }
+        } else {
+            self.aliases.entry(name.to_string()).or_insert(Alias::PerLeg(i));
+        }
+    }
+
     /// Register a declaration under `name`; fixed values need no entry.
     pub fn declare(&mut self, name: &str, decl: Decl) -> ParamRef {
         match decl {

@@ -60,6 +60,9 @@ pub struct ClipSpec {
 pub struct ConditionalSpec {
     /// Space-separated states in which these laws act (SCONE or Ong names).
     pub states: Spanned<String>,
+    /// Per-leg parameters for these laws when false; default the controller's `symmetric`
+    /// (SCONE's child controllers inherit it unless they set their own).
+    pub symmetric: Option<bool>,
     pub reflexes: Vec<ReflexSpec>,
 }
 

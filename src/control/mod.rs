@@ -156,6 +156,8 @@ pub struct GaitController {
     pub(crate) leg_load_delay: f64,
     /// Upper bound of every delay (s), sizing the sensor histories.
     pub(crate) max_delay: f64,
+    /// Every parameter shared by the legs (no `symmetric: false` on the controller or a
+    /// conditional entry).
     pub symmetric: bool,
     /// Muscles of the model (the length of the excitation sums).
     pub(crate) muscles: usize,
@@ -187,6 +189,16 @@ impl Ctx<'_> {
                 Ok(self.set.declare(name, d))
             }
         }
+    }
+
+    /// `value`, and a free parameter it declares also known by its name in the other
+    /// controller form (`other`, its symmetric name when `per_leg`, else a per-leg name).
+    fn value_also(&mut self, name: &str, other: &str, per_leg: bool, field: &str, v: &Value) -> Result<ParamRef, InputError> {
+        let r = self.value(name, field, v)?;
+        if matches!(&v.value, ParamValue::Text(t) if !t.starts_with('$')) {
+            self.set.add_alias(other, r, per_leg);
+        }
+        Ok(r)
     }
 }
 
@@ -258,8 +270,11 @@ impl GaitController {
         let mut channels: Vec<Channel> = (0..2).map(Channel::LegLoad).collect();
         let mut laws = Vec::new();
         let mut max_delay = leg_load_delay;
+        let mut all_symmetric = symmetric;
         for (ci, cc) in spec.conditional.iter().enumerate() {
             let (mask, mask_name) = state_mask(file, ci, cc)?;
+            let symmetric = cc.symmetric.unwrap_or(symmetric);
+            all_symmetric &= symmetric;
             for (ri, r) in cc.reflexes.iter().enumerate() {
                 for leg in 0..2 {
                     // `*`: every muscle of the leg (SCONE's FeedForwardController), in model order
@@ -282,7 +297,8 @@ impl GaitController {
                 }
             }
         }
-        Ok(GaitController { legs, laws, channels, minimum_excitation, leg_load_delay, max_delay, symmetric, muscles: model.muscles.len() })
+        Ok(GaitController { legs, laws, channels, minimum_excitation, leg_load_delay, max_delay, symmetric: all_symmetric,
+            muscles: model.muscles.len() })
     }
 
     /// Resolve every number for one parameter vector.
@@ -362,6 +378,9 @@ pub const MAX_DELAY: f64 = 1.0;
 /// and the scenario field they are written under.
 struct LawNames<'a> {
     base: String,
+    /// The prefix in the other controller form (per-leg when `base` is symmetric).
+    other: String,
+    per_leg: bool,
     field: &'a str,
 }
 
@@ -369,7 +388,8 @@ impl LawNames<'_> {
     /// The parameter `key` of the law, or `default` when the law does not give it.
     fn value(&self, ctx: &mut Ctx, key: &str, v: &Option<Value>, default: f64) -> Result<ParamRef, InputError> {
         match v {
-            Some(v) => ctx.value(&format!("{}.{key}", self.base), &format!("{}.{key}", self.field), v),
+            Some(v) => ctx.value_also(&format!("{}.{key}", self.base), &format!("{}.{key}", self.other), self.per_leg,
+                &format!("{}.{key}", self.field), v),
             None => Ok(ParamRef::Fixed(default)),
         }
     }
@@ -408,12 +428,16 @@ fn compile_law(ctx: &mut Ctx, channels: &mut Vec<Channel>, r: &ReflexSpec, tname
     let sline = r.source.as_ref().map(|s| s.referenced.line()).or(tline);
     let src_muscle = model.muscle_index(&format!("{src_base}{src_sfx}"));
     let src_coord = model.coordinate_index(&format!("{src_base}{src_sfx}")).or_else(|| model.coordinate_index(&src_base));
-    let side_tag = |n: &str| if symmetric { n.to_string() } else { format!("{n}{sfx}") };
-    let src_tag = match &r.source {
-        Some(s) if s.value != tname => format!("-{}", if symmetric { s.value.clone() } else { format!("{src_base}{src_sfx}") }),
-        _ => String::new(),
+    // SCONE's names (Reflex::GetParName, Location::GetParName): without sides when
+    // symmetric, else every name with its side, a coordinate's included
+    let name = |per_leg: bool| {
+        let src = match &r.source {
+            Some(s) if s.value != tname => format!("-{}", if per_leg { format!("{src_base}{src_sfx}") } else { s.value.clone() }),
+            _ => String::new(),
+        };
+        format!("S{mask_name}.{tname}{}{src}", if per_leg { sfx } else { "" })
     };
-    let names = LawNames { base: format!("S{mask_name}.{}{src_tag}", side_tag(tname)), field };
+    let names = LawNames { base: name(!symmetric), other: name(symmetric), per_leg: !symmetric, field };
     let delay = names.value(ctx, "delay", &r.delay, 0.0)?;
     let constant = names.value(ctx, "C0", &r.c0, 0.0)?;
     let terms = match (src_muscle, src_coord) {
@@ -746,7 +770,7 @@ pub fn next_states(prev: [Option<GaitState>; 2], load: [f64; 2], pos: [f64; 2], 
 }
 
 /// Both legs: their foot, upper and base bodies, SCONE's leg length, and the state-machine
-/// thresholds (shared parameters when symmetric, `leg<i>_<side>.` ones otherwise).
+/// thresholds (shared parameters when symmetric, `leg1_r.` and `leg0_l.` ones otherwise).
 fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<Vec<Leg>, InputError> {
     let (model, file) = (ctx.model, ctx.file);
     let body = |name: &str, field: &str, line: Option<u64>| {
@@ -767,10 +791,13 @@ fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<
         let base_body = model.bodies[upper_body].parent.ok_or_else(|| {
             InputError::new(file, upper.1, "upper_body", format!("`{}{sfx}` has no parent body", upper.0))
         })?;
-        let prefix = if symmetric { String::new() } else { format!("leg{side}{sfx}.") };
+        // SCONE's leg names (Leg.cpp, `leg<index>_<side>`): ModelOpenSim3 creates the left
+        // leg first (ModelOpenSim3.cpp, "create legs"), so leg0_l and leg1_r
+        let leg_prefix = format!("leg{}{sfx}.", 1 - side);
         let mut th = |name: &str, v: &Option<Value>, default: ParamRef| -> Result<ParamRef, InputError> {
+            let (own, other) = if symmetric { (name.to_string(), format!("{leg_prefix}{name}")) } else { (format!("{leg_prefix}{name}"), name.to_string()) };
             match v {
-                Some(v) => ctx.value(&format!("{prefix}{name}"), name, v),
+                Some(v) => ctx.value_also(&own, &other, !symmetric, name, v),
                 None => Ok(default),
             }
         };

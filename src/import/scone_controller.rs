@@ -34,7 +34,11 @@ pub(super) fn controllers(c: &PNode, out: &mut Out) -> R<()> {
     }
     // SCONE's OpenSim 3 model takes each leg's foot as the femur's first child's first child
     // (Model_Simbody::CreateLegs, scone 2018): the talus in Ong et al.'s model.
-    out.push(((*g).clone(), "symmetric: true\nfoot_body: upper_body_grandchild".into()));
+    let symmetric = match g.get("symmetric") {
+        Some(k) => flag(k)?,
+        None => true,
+    };
+    out.push(((*g).clone(), format!("symmetric: {symmetric}\nfoot_body: upper_body_grandchild")));
     for k in &g.children {
         let l = |t: String| (k.clone(), t);
         match k.key.as_str() {
@@ -42,11 +46,7 @@ pub(super) fn controllers(c: &PNode, out: &mut Out) -> R<()> {
             "landing_threshold" | "stance_load_threshold" | "swing_load_threshold" | "late_stance_threshold"
             | "liftoff_threshold" => out.push(l(format!("{}: {}", k.key, param(k)?))),
             "leg_load_sensor_delay" => out.push(l(format!("leg_load_sensor_delay: {}", k.value.trim()))),
-            "symmetric" => {
-                if !flag(k)? {
-                    return Err(k.err("only symmetric = 1 is supported"));
-                }
-            }
+            "symmetric" => {}
             "ConditionalControllers" => {
                 out.push((k.clone(), "conditional:".into()));
                 for cc in &k.children {
@@ -78,6 +78,12 @@ fn conditional(cc: &PNode, out: &mut Out) -> R<()> {
     // SCONE splits `states` on `,` and `;`: each group is its own controller instance.
     for group in states.value.split([',', ';']).map(str::trim).filter(|g| !g.is_empty()) {
         out.push((states.clone(), format!("  - states: {}", quoted(group))));
+        // a child controller that sets `symmetric` keeps it; otherwise it inherits the
+        // GaitStateController's (ReflexController, FeedForwardController: INIT_PROP with
+        // the location's symmetry as default)
+        if let Some(k) = ctrl.get("symmetric") {
+            out.push((k.clone(), format!("    symmetric: {}", flag(k)?)));
+        }
         out.push((ctrl.clone(), "    reflexes:".into()));
         for (n, t) in &body {
             out.push((n.clone(), t.clone()));
@@ -94,9 +100,7 @@ fn controller_body(ctrl: &PNode) -> R<Vec<(PNode, String)>> {
         match (kind.as_str(), k.key.as_str()) {
             (_, "type") => {}
             (_, "symmetric") => {
-                if !flag(k)? {
-                    return Err(k.err("only symmetric = 1 is supported"));
-                }
+                flag(k)?;
             }
             ("FeedForwardController", "Function") => feed_forward(k, &mut out)?,
             ("ReflexController", "Reflexes") => {

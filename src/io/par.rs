@@ -4,7 +4,7 @@
 
 use crate::error::InputError;
 use crate::io::write_atomic;
-use crate::param::ParamSet;
+use crate::param::{Alias, ParamSet};
 use std::path::Path;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +62,9 @@ pub struct ParCoverage {
     pub skipped: Vec<String>,
     /// Free parameters the file lacks: they keep the scenario's declared mean (and std).
     pub missing: Vec<String>,
+    /// Per-leg parameters set from their symmetric name (a symmetric controller's file),
+    /// counted in `imported`.
+    pub from_symmetric: usize,
 }
 
 /// Names shown in a note: the first few, then how many more.
@@ -86,6 +89,10 @@ impl ParCoverage {
         if !self.missing.is_empty() {
             out.push(format!("note: {} not in {path} keep the scenario's {kept}: {}", self.missing.len(), listed(&self.missing)));
         }
+        if self.from_symmetric > 0 {
+            out.push(format!("note: {} per-leg parameters start from their symmetric value in {path}, the same on both legs",
+                self.from_symmetric));
+        }
         out
     }
 
@@ -95,35 +102,64 @@ impl ParCoverage {
     }
 }
 
-/// Values for every free parameter of `set`: the file's `best` where it names the
-/// parameter, the declared mean otherwise. Entries that name no parameter are skipped, as
-/// SCONE does (spot search_point::import_values, objective_info::import_mean_std); a value
-/// outside the declared bounds is an error, and so is a file none of whose entries is a
-/// parameter of the scenario (it belongs to another controller: the run would silently be
-/// the declared means). docs/scone.md, "Parameter files".
-pub fn values_from_par(path: &str, entries: &[ParEntry], set: &ParamSet) -> Result<(Vec<f64>, ParCoverage), InputError> {
-    let mut x = set.means();
+/// Which free parameter each entry of a file sets: the one of its name, else, for per-leg
+/// parameters the file does not name, those its symmetric name stands for (a symmetric
+/// controller's file seeds both legs alike). Entries that name no parameter are skipped, as
+/// SCONE does; a per-leg name of a symmetric scenario's parameter is an error.
+fn assign<'e>(path: &str, entries: &'e [ParEntry], set: &ParamSet) -> Result<(Vec<(&'e ParEntry, usize)>, ParCoverage), InputError> {
+    let mut out = Vec::new();
     let mut seen = vec![false; set.len()];
     let mut cov = ParCoverage::default();
+    let mut symmetric = Vec::new();
     for e in entries {
-        let Some(i) = set.index_of(&e.name) else {
-            cov.skipped.push(e.name.clone());
-            continue;
-        };
+        match (set.index_of(&e.name), set.alias(&e.name)) {
+            (Some(i), _) => {
+                out.push((e, i));
+                seen[i] = true;
+            }
+            (None, Some(Alias::Symmetric(list))) => symmetric.push((e, list)),
+            (None, Some(Alias::PerLeg(i))) => return Err(InputError::new(path, Some(e.line), e.name.clone(), format!(
+                "is a per-leg parameter, and this scenario's controller is symmetric (its `{}` serves both legs): seed it \
+                 from a symmetric .par, or make the controller per-leg (`symmetric: false`)", set.params[*i].name))),
+            (None, None) => cov.skipped.push(e.name.clone()),
+        }
+    }
+    for (e, list) in symmetric {
+        for &i in list {
+            if seen[i] {
+                continue;
+            }
+            out.push((e, i));
+            seen[i] = true;
+            cov.from_symmetric += 1;
+        }
+    }
+    cov.imported = out.len();
+    cov.missing = set.params.iter().zip(&seen).filter(|(_, s)| !**s).map(|(p, _)| p.name.clone()).collect();
+    Ok((out, cov))
+}
+
+/// Values for every free parameter of `set`: the file's `best` where it names the
+/// parameter (`assign`), the declared mean otherwise. Entries that name no parameter are
+/// skipped, as SCONE does (spot search_point::import_values, objective_info::import_mean_std);
+/// a value outside the declared bounds is an error, and so is a file none of whose entries
+/// is a parameter of the scenario (it belongs to another controller: the run would silently
+/// be the declared means). docs/scone.md, "Parameter files".
+pub fn values_from_par(path: &str, entries: &[ParEntry], set: &ParamSet) -> Result<(Vec<f64>, ParCoverage), InputError> {
+    let mut x = set.means();
+    let (assigned, cov) = assign(path, entries, set)?;
+    for &(e, i) in &assigned {
         let p = &set.params[i];
         if e.best < p.min || e.best > p.max {
             return Err(InputError::new(path, Some(e.line), e.name.clone(),
                 format!("value {} lies outside the declared range [{}, {}]", e.best, p.min, p.max)));
         }
         x[i] = e.best;
-        seen[i] = true;
-        cov.imported += 1;
     }
     if let (0, Some(first)) = (cov.imported, entries.first()) {
         return Err(InputError::new(path, Some(first.line), first.name.clone(), format!(
             "none of the file's {} parameters is a free parameter of this scenario (see `gaitsim check`)", entries.len())));
     }
-    cov.missing = set.params.iter().zip(&seen).filter(|(_, s)| !**s).map(|(p, _)| p.name.clone()).collect();
     Ok((x, cov))
 }
 
@@ -211,7 +247,7 @@ impl Seed {
 pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
     let (best, coverage) = values_from_par(path, entries, set)?;
     let mut seed = Seed { mean: best, std: set.stds() };
-    for (e, i) in entries.iter().filter_map(|e| set.index_of(&e.name).map(|i| (e, i))) {
+    for (e, i) in assign(path, entries, set)?.0 {
         let p = &set.params[i];
         if let (InitMean::Mean, Some(m)) = (opt.mean, e.mean) {
             if m < p.min || m > p.max {

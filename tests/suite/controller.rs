@@ -171,7 +171,7 @@ fn per_leg_parameters_double_the_controller() {
         set.params.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
     };
     assert_eq!(names("true"), ["stance_load_threshold", "S00011.soleus.KF", "S00011.tib_ant-soleus.KF"]);
-    assert_eq!(names("false"), ["leg0_r.stance_load_threshold", "leg1_l.stance_load_threshold", "S00011.soleus_r.KF",
+    assert_eq!(names("false"), ["leg1_r.stance_load_threshold", "leg0_l.stance_load_threshold", "S00011.soleus_r.KF",
         "S00011.soleus_l.KF", "S00011.tib_ant_r-soleus_r.KF", "S00011.tib_ant_l-soleus_l.KF"]);
 }
 
@@ -240,4 +240,103 @@ conditional:
     let Err(e) = GaitController::from_yaml(&model, "range.yaml", &fixed, &mut ParamSet::default()) else { panic!("an upside-down fixed range loads") };
     let e = e.to_string();
     assert!(e.contains("range.yaml:5") && e.contains("max_control_value") && e.contains("below min_control_value 0.5"), "{e}");
+}
+
+/// The published setup copied into `dir`, its controller file passed through `edit`.
+fn published_copy(dir: &std::path::Path, edit: impl Fn(&str) -> String) -> std::path::PathBuf {
+    fn copy(from: &std::path::Path, to: &std::path::Path) {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let e = e.unwrap();
+            if e.file_type().unwrap().is_dir() { copy(&e.path(), &to.join(e.file_name())) } else { std::fs::copy(e.path(), to.join(e.file_name())).unwrap(); }
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    copy(&root.join("scenarios/ong2019/published"), dir);
+    let ctrl = dir.join("import/GaitController.scone");
+    let text = std::fs::read_to_string(&ctrl).unwrap();
+    std::fs::write(&ctrl, edit(&text)).unwrap();
+    dir.join("Unimpaired_model.scone")
+}
+
+fn per_leg(text: &str) -> String {
+    text.replacen("type = GaitStateController", "type = GaitStateController\n\t\tsymmetric = 0", 1).replace("symmetric = 1", "symmetric = 0")
+}
+
+/// The published controller with `symmetric = 0` on the GaitStateController and its child
+/// controllers loads with SCONE's per-leg names (`S00110.soleus_r.KF`, the coordinate sided
+/// too in `S00011.hamstrings_r-pelvis_tilt_r.KP`, `leg0_l.` and `leg1_r.` thresholds) and
+/// count: the 16 initial-state offsets, and every one of the 74 controller parameters twice.
+/// The published (symmetric) solution seeds it, the same value on both legs, and gives a
+/// bit-identical rollout; a per-leg file is refused by the symmetric scenario.
+#[test]
+fn an_asymmetric_scone_controller_has_scones_per_leg_parameters_and_a_symmetric_seed_rolls_out_the_same() {
+    let dir = common::Scratch::new("per-leg-scone");
+    let asym = gaitsim::scenario::load(published_copy(&dir.join("asym"), per_leg).to_str().unwrap()).unwrap();
+    let sym = gaitsim::scenario::load(published_copy(&dir.join("sym"), str::to_string).to_str().unwrap()).unwrap();
+    assert_eq!((sym.params.len(), asym.params.len()), (90, 16 + 2 * 74));
+    assert!(sym.controller.symmetric && !asym.controller.symmetric);
+    let names = asym.params.names();
+    for n in ["leg0_l.stance_load_threshold", "leg1_r.stance_load_threshold", "S00110.soleus_r.KF", "S00110.soleus_l.KF",
+        "S00011.hamstrings_r-pelvis_tilt_r.KP", "S00011.hamstrings_l-pelvis_tilt_l.KP", "S11111.tib_ant_r-soleus_r.KF", "S00011.glut_max_r.C0"] {
+        assert!(names.iter().any(|x| x == n), "{n} missing from {names:?}");
+    }
+    // the published symmetric solution seeds both legs of the per-leg controller
+    let par = dir.join("sym/import/initializations/SpecifiedSpeed-125.par");
+    let entries = gaitsim::io::par::read_par(par.to_str().unwrap()).unwrap();
+    let (xs, cs) = gaitsim::io::par::values_from_par("sym.par", &entries, &sym.params).unwrap();
+    let (xa, ca) = gaitsim::io::par::values_from_par("sym.par", &entries, &asym.params).unwrap();
+    assert_eq!((cs.imported, cs.from_symmetric), (90, 0));
+    assert_eq!((ca.imported, ca.from_symmetric, ca.missing.len()), (164, 148, 0), "{ca:?}");
+    assert!(ca.describe("sym.par", "mean").iter().any(|l| l.contains("148 per-leg parameters start from their symmetric value")));
+    let a = gaitsim::rollout::rollout(&asym, &xa, None);
+    let s = gaitsim::rollout::rollout(&sym, &xs, None);
+    assert_eq!((a.duration.to_bits(), a.distance.to_bits(), a.terms.total.to_bits()), (s.duration.to_bits(), s.distance.to_bits(), s.terms.total.to_bits()),
+        "per-leg copy of the symmetric solution: {} s {} m J {} against {} s {} m J {}", a.duration, a.distance, a.terms.total, s.duration, s.distance, s.terms.total);
+    // the reverse: a per-leg file into the symmetric scenario names the file's line
+    let text = gaitsim::io::par::format_par(&asym.params, &xa, &xa, &asym.params.stds());
+    let e = gaitsim::io::par::values_from_par("asym.par", &gaitsim::io::par::parse_par("asym.par", &text).unwrap(), &sym.params).unwrap_err();
+    assert!(e.line.is_some() && e.to_string().contains("per-leg parameter") && e.to_string().contains("symmetric: false"), "{e}");
+}
+
+/// An asymmetric GaitStateController whose child controllers keep `symmetric = 1` (as the
+/// published ones state it) has per-leg thresholds only: SCONE's children keep their own.
+#[test]
+fn child_controllers_keep_their_own_symmetry() {
+    let dir = common::Scratch::new("per-leg-child");
+    let only_gsc = |t: &str| t.replacen("type = GaitStateController", "type = GaitStateController\n\t\tsymmetric = 0", 1);
+    let sc = gaitsim::scenario::load(published_copy(&dir, only_gsc).to_str().unwrap()).unwrap();
+    let thresholds = sc.params.names().iter().filter(|n| n.starts_with("leg0_l.") || n.starts_with("leg1_r.")).count();
+    assert!(thresholds >= 2 && thresholds % 2 == 0, "{thresholds}");
+    assert_eq!(sc.params.len(), 90 + thresholds / 2, "the reflexes stay shared");
+    assert!(sc.params.names().iter().any(|n| n == "S00110.soleus.KF"));
+}
+
+/// Our healthy scenario written with `symmetric: false` and seeded from its symmetric
+/// solution (each parameter copied to both legs) walks the same 30 s bit for bit.
+#[test]
+fn a_per_leg_copy_of_a_symmetric_solution_walks_bit_identically() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = common::Scratch::new("per-leg-yaml");
+    let ctrl = std::fs::read_to_string(root.join("scenarios/ong2019/controller.yaml")).unwrap();
+    let ctrl = if ctrl.contains("\nsymmetric: true") { ctrl.replace("\nsymmetric: true", "\nsymmetric: false") } else { format!("symmetric: false\n{ctrl}") };
+    std::fs::write(dir.join("controller.yaml"), ctrl).unwrap();
+    let sym_path = root.join("scenarios/ong2019/healthy_self_selected.yaml");
+    let text = std::fs::read_to_string(&sym_path).unwrap()
+        .replace("../../models/ong2019.yaml", &root.join("models/ong2019.yaml").display().to_string())
+        .replace("file: published/", &format!("file: {}/", root.join("scenarios/ong2019/published").display()))
+        .replace("include: controller.yaml", &format!("include: {}", dir.join("controller.yaml").display()));
+    std::fs::write(dir.join("per_leg.yaml"), text).unwrap();
+    let sym = gaitsim::scenario::load(sym_path.to_str().unwrap()).unwrap();
+    let asym = gaitsim::scenario::load(dir.join("per_leg.yaml").to_str().unwrap()).unwrap();
+    assert_eq!(asym.params.len(), 16 + 2 * 74);
+    let par = root.join("results/ong2019/healthy_self_selected/best.par");
+    let entries = gaitsim::io::par::read_par(par.to_str().unwrap()).unwrap();
+    let xs = gaitsim::io::par::values_from_par("best.par", &entries, &sym.params).unwrap().0;
+    let (xa, cov) = gaitsim::io::par::values_from_par("best.par", &entries, &asym.params).unwrap();
+    assert_eq!(cov.from_symmetric, 148);
+    let (a, s) = (gaitsim::rollout::rollout(&asym, &xa, None), gaitsim::rollout::rollout(&sym, &xs, None));
+    assert!(!s.fell && s.steps > 20, "the symmetric solution walks: {s:?}");
+    assert_eq!((a.distance.to_bits(), a.steps, a.terms.total.to_bits()), (s.distance.to_bits(), s.steps, s.terms.total.to_bits()),
+        "{} m J {} against {} m J {}", a.distance, a.terms.total, s.distance, s.terms.total);
 }
