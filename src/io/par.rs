@@ -102,11 +102,14 @@ impl ParCoverage {
     }
 }
 
+/// Entries of a file with the free parameter each one sets.
+type Assigned<'e> = Vec<(&'e ParEntry, usize)>;
+
 /// Which free parameter each entry of a file sets: the one of its name, else, for per-leg
 /// parameters the file does not name, those its symmetric name stands for (a symmetric
 /// controller's file seeds both legs alike). Entries that name no parameter are skipped, as
 /// SCONE does; a per-leg name of a symmetric scenario's parameter is an error.
-fn assign<'e>(path: &str, entries: &'e [ParEntry], set: &ParamSet) -> Result<(Vec<(&'e ParEntry, usize)>, ParCoverage), InputError> {
+fn assign<'e>(path: &str, entries: &'e [ParEntry], set: &ParamSet) -> Result<(Assigned<'e>, ParCoverage), InputError> {
     let mut out = Vec::new();
     let mut seen = vec![false; set.len()];
     let mut cov = ParCoverage::default();
