@@ -340,3 +340,91 @@ fn a_per_leg_copy_of_a_symmetric_solution_walks_bit_identically() {
     assert_eq!((a.distance.to_bits(), a.steps, a.terms.total.to_bits()), (s.distance.to_bits(), s.steps, s.terms.total.to_bits()),
         "{} m J {} against {} m J {}", a.distance, a.terms.total, s.distance, s.terms.total);
 }
+
+/// `name` with its sides swapped: `_r`/`_l` where a name part ends (before `.`, `-`, `_` or
+/// the end) and SCONE's leg prefixes `leg1_r.`/`leg0_l.`.
+fn mirrored(name: &str) -> String {
+    let s = name.replace("leg1_r.", "\u{1}").replace("leg0_l.", "\u{2}");
+    let b = s.as_bytes();
+    let mut out = String::new();
+    let mut i = 0;
+    while i < b.len() {
+        let ends = |j: usize| j >= b.len() || matches!(b[j], b'.' | b'-' | b'_');
+        if b[i] == b'_' && i + 1 < b.len() && (b[i + 1] == b'r' || b[i + 1] == b'l') && ends(i + 2) {
+            out.push_str(if b[i + 1] == b'r' { "_l" } else { "_r" });
+            i += 2;
+        } else {
+            out.push(b[i] as char);
+            i += 1;
+        }
+    }
+    out.replace('\u{1}', "leg0_l.").replace('\u{2}', "leg1_r.")
+}
+
+/// Mirror symmetry of model, controller and deficits: a weak right soleus with per-leg
+/// parameters that differ between the legs, and its mirror (the weakness on the left, every
+/// per-leg parameter and the initial state with its sides swapped), give the same rollout
+/// with left and right swapped: every coordinate, speed and activation to 1e-9 over 2 s.
+#[test]
+fn a_unilateral_deficit_and_its_mirror_give_mirrored_gaits() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = common::Scratch::new("mirror");
+    let ctrl = std::fs::read_to_string(root.join("scenarios/ong2019/controller.yaml")).unwrap().replace("\nsymmetric: true", "\nsymmetric: false");
+    std::fs::write(dir.join("controller.yaml"), ctrl).unwrap();
+    let sto = std::fs::read_to_string(root.join("scenarios/ong2019/published/import/initializations/f0918_init_walk_20170205.sto")).unwrap();
+    let mut lines: Vec<String> = sto.lines().map(str::to_string).collect();
+    let h = lines.iter().position(|l| l.starts_with("time")).unwrap();
+    lines[h] = lines[h].split('\t').map(|c| mirrored(c.trim())).collect::<Vec<_>>().join("\t");
+    std::fs::write(dir.join("init_mirrored.sto"), lines.join("\n") + "\n").unwrap();
+    let scenario = |side: &str, init: &str| {
+        let text = std::fs::read_to_string(root.join("scenarios/ong2019/healthy_self_selected.yaml")).unwrap()
+            .replace("../../models/ong2019.yaml", &root.join("models/ong2019.yaml").display().to_string())
+            .replace("file: published/import/initializations/f0918_init_walk_20170205.sto", &format!("file: {init}"))
+            .replace("include: controller.yaml", &format!("include: {}", dir.join("controller.yaml").display()))
+            .replace("initial_state:", &format!("deficits:\n  - {{muscle: soleus, side: {side}, max_isometric_force: 0.5}}\ninitial_state:"))
+            .replace("duration: 30", "duration: 2");
+        let p = dir.join(format!("{side}.yaml"));
+        std::fs::write(&p, text).unwrap();
+        gaitsim::scenario::load(p.to_str().unwrap()).unwrap()
+    };
+    let original = root.join("scenarios/ong2019/published/import/initializations/f0918_init_walk_20170205.sto").display().to_string();
+    let (a, b) = (scenario("right", &original), scenario("left", &dir.join("init_mirrored.sto").display().to_string()));
+    let par = root.join("results/ong2019/healthy_self_selected/best.par");
+    let entries = gaitsim::io::par::read_par(par.to_str().unwrap()).unwrap();
+    let mut xa = gaitsim::io::par::values_from_par("best.par", &entries, &a.params).unwrap().0;
+    let names = a.params.names();
+    for (i, n) in names.iter().enumerate() {
+        if mirrored(n) != *n && (n.contains("_r.") || n.contains("_r-") || n.ends_with("_r")) {
+            let p = &a.params.params[i];
+            xa[i] = (xa[i] + 0.05 * p.std).clamp(p.min, p.max); // the right leg's own values
+        }
+    }
+    let xb: Vec<f64> = names.iter().map(|n| xa[a.params.index_of(&mirrored(n)).unwrap_or_else(|| panic!("{n} has no mirror"))]).collect();
+    let run = |sc: &gaitsim::scenario::Scenario, x: &[f64]| {
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let mut r = gaitsim::rollout::Rollout::new(sc, x);
+        let n = sc.model.ndof();
+        let mut see = |st: &State, _: &ControllerState| rows.push(st.q.iter().take(n).chain(st.u.iter().take(n)).chain(st.activation.iter()).copied().collect());
+        while r.step_observed(None, Some(&mut see)) {}
+        (rows, r.summary())
+    };
+    let ((ra, sa), (rb, sb)) = (run(&a, &xa), run(&b, &xb));
+    assert!(sa.steps >= 2 && ra.len() == rb.len() && sa.fell == sb.fell, "{sa:?} against {sb:?}");
+    let m = &a.model;
+    let cols: Vec<String> = m.coordinates.iter().map(|c| c.name.clone()).chain(m.coordinates.iter().map(|c| format!("{}_u", c.name)))
+        .chain(m.muscles.iter().map(|x| x.name.clone())).collect();
+    let mirror_col: Vec<usize> = cols.iter().map(|c| cols.iter().position(|d| *d == mirrored(c)).unwrap()).collect();
+    let mut worst = (0.0f64, String::new());
+    for (k, (ya, yb)) in ra.iter().zip(&rb).enumerate() {
+        for (j, &mj) in mirror_col.iter().enumerate() {
+            let d = (ya[j] - yb[mj]).abs();
+            if d > worst.0 {
+                worst = (d, format!("{} at step {k}", cols[j]));
+            }
+        }
+    }
+    assert!(worst.0 < 1e-9, "largest mirror difference {} ({})", worst.0, worst.1);
+    // and the deficit made the gait asymmetric: the mirror is not the identity
+    let hip = cols.iter().position(|c| c == "hip_flexion_r").unwrap();
+    assert!(ra.iter().zip(&rb).any(|(x, y)| (x[hip] - y[hip]).abs() > 1e-3), "the two gaits differ");
+}
