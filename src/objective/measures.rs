@@ -376,7 +376,8 @@ fn step(s: &mut Steps, model: &Model, st: &State, g: &Gait, t: f64, distance: f6
     }
 }
 
-/// Outcome of a GaitMeasure: its result, the steps it counted and their mean velocity.
+/// Outcome of a GaitMeasure: its result, its steps and SCONE's `step_velocity` (the counted
+/// steps' length over their time, with the time left after a fall).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct GaitOutcome {
     pub result: f64,
@@ -403,10 +404,11 @@ fn gait_result(g: &Gait, s: &Steps, last: (f64, f64), duration: f64, fell: bool)
             length += len;
         }
     }
-    let step_velocity = if time > 0.0 { length / time } else { 0.0 };
     if last.0 < duration && fell {
         time += duration - last.0;
     }
+    // SCONE reports the counted length over the time including the fall's remainder
+    let step_velocity = if time > 0.0 { length / time } else { 0.0 };
     GaitOutcome { result: if time > 0.0 { 1.0 - measure / time } else { 1.0 }, step_count: steps.len(), step_velocity }
 }
 
@@ -475,6 +477,7 @@ mod tests {
         // after a fall the time left to the duration counts with q = 0
         let fell = gait_result(&g, &s, (2.25, 2.5), 10.0, true);
         assert!((fell.result - (1.0 - measure / (1.25 + 7.75))).abs() < 1e-15, "{fell:?}");
+        assert!((fell.step_velocity - 1.3 / 9.0).abs() < 1e-15, "SCONE's step_velocity counts the fall's time: {fell:?}");
         // a step much too fast is penalised beyond zero (q down to -1)
         let fast = Steps { contact: None, previous_distance: 5.0, steps: vec![(0.5, 5.0)] };
         let o = gait_result(&gait([1.0, 1.0]), &fast, (0.5, 5.0), 0.5, false);

@@ -158,7 +158,7 @@ fn optimized_scenario(d: &std::path::Path, entries: &[crate::io::par::ParEntry])
 /// `golden::the_behaviour_mark_is_the_digest_of_the_recorded_runs` then fails until this is
 /// updated; that retires every evaluation cached by an earlier build, which would
 /// otherwise be reused for the same best.par and scenario.
-pub const BEHAVIOUR: &str = "20d13ef830001de9";
+pub const BEHAVIOUR: &str = "45758a1a72e1c266";
 
 /// Digest of a parameter file, the scenario it is evaluated in and the build's `BEHAVIOUR`.
 fn evaluation_digest(par: &std::path::Path, sc: &Scenario) -> std::io::Result<String> {

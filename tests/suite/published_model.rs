@@ -382,13 +382,13 @@ fn bad_accuracies_name_their_file_and_line() {
 }
 
 /// Case (a) scored by SCONE's own measures (`objective.measures`, read from the .scone)
-/// against what sconecmd 2.4.4 prints for the same files: J 9917.8, the sum of Gait 9731.8,
-/// Effort 43.7, AnkleLimits 0, KneeLimits 34.0, HipLimits 106.7, HeadStabilityY 0.36 and
-/// HeadStabilityX 1.19, with 5 steps counted by its GaitMeasure (docs/scone.md, "SCONE's
-/// objective"). J, the gait and the effort measures agree within 1e-3 relative (beyond the
-/// printed digits); the limit and head measures are averages dominated by the last tens of
-/// milliseconds of the fall, where the two trajectories are 2 ms apart, so they agree
-/// within 10 % here.
+/// against what sconecmd 2.4.4 prints for the same files (`sconecmd -e`, 6 digits): J 9917.8,
+/// the sum of Gait 9731.78, Effort 43.7037, AnkleLimits 2.94e-9, KneeLimits 34.0251,
+/// HipLimits 106.732, HeadStabilityY 0.363736 and HeadStabilityX 1.1947, with 5 steps counted
+/// by its GaitMeasure (docs/scone.md, "SCONE's objective"). J and the gait measure agree within
+/// 1e-3 relative, the effort within 2e-3 (SCONE falls 2 ms later: more effort, and more
+/// distance); the limit and head measures are averages dominated by the last tens of
+/// milliseconds of the fall, where the two trajectories part, so they agree within 10 % here.
 #[test]
 fn published_solution_scores_what_sconecmd_prints() {
     let r = published_fall(None, None);
@@ -398,13 +398,44 @@ fn published_solution_scores_what_sconecmd_prints() {
     let part = |n: &str| r.terms.parts[names.iter().position(|x| *x == n).unwrap()];
     let sum: f64 = r.terms.parts.iter().sum();
     assert!((sum - r.terms.total).abs() < 1e-9 * sum, "J {} is the parts' sum {sum}", r.terms.total);
-    // (value, printed digits' half unit, tolerance relative to the value)
-    for (n, scone, half_unit, rel) in [("Gait", 9731.8, 0.05, 1e-3), ("Effort", 43.7, 0.05, 1e-3), ("KneeLimits", 34.0, 0.05, 0.1),
-        ("HipLimits", 106.7, 0.05, 0.1), ("HeadStabilityY", 0.36, 0.005, 0.1), ("HeadStabilityX", 1.19, 0.005, 0.1)] {
+    for (n, scone, rel) in [("Gait", 9731.78, 1e-3), ("Effort", 43.7037, 2e-3), ("KneeLimits", 34.0251, 0.1),
+        ("HipLimits", 106.732, 0.1), ("HeadStabilityY", 0.363736, 0.1), ("HeadStabilityX", 1.1947, 0.1)] {
         let got = part(n);
-        assert!((got - scone).abs() <= half_unit + rel * scone, "{n}: {got} against SCONE's {scone}");
+        assert!((got - scone).abs() <= rel * scone, "{n}: {got} against SCONE's {scone}");
     }
-    assert!((r.terms.total - 9917.8).abs() <= 0.05 + 1e-3 * 9917.8, "J {} against SCONE's 9917.8", r.terms.total);
+    assert!((r.terms.total - 9917.8).abs() <= 1e-3 * 9917.8, "J {} against SCONE's 9917.8", r.terms.total);
     assert!(part("AnkleLimits") < 1e-6, "the ankles stay within their limits: {}", part("AnkleLimits"));
     assert_eq!(r.terms.gait.map(|g| g.step_count), Some(5), "{:?}", r.terms.gait);
+}
+
+/// Case (a) through tools/scone_side_by_side.py against SCONE itself, when
+/// `GAITSIM_SCONECMD` names a sconecmd built by tools/scone/build.sh (CI builds none: the
+/// test then says it did not run). At the published settings the two fall within our
+/// accuracy floor of each other (6 ms, `published_solution_falls_when_scone_falls`), keep every
+/// coordinate within 5e-3 rad (5 mm) for 0.1 s, count the same steps, and score J and the
+/// GaitMeasure within 1e-3.
+#[test]
+fn case_a_agrees_with_sconecmd_when_it_is_built() {
+    let Ok(sconecmd) = std::env::var("GAITSIM_SCONECMD") else {
+        eprintln!("case_a_agrees_with_sconecmd_when_it_is_built: NOT RUN, GAITSIM_SCONECMD names no sconecmd (tools/scone/build.sh)");
+        return;
+    };
+    let out = crate::common::Scratch::new("side-by-side");
+    let o = std::process::Command::new("python3").current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["tools/scone_side_by_side.py", SCONE, PAR, "--json", "--sconecmd", &sconecmd, "--out"]).arg(out.path())
+        .env("GAITSIM_BIN", env!("CARGO_BIN_EXE_gaitsim")).output().expect("python3 runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("report.json")).unwrap()).unwrap();
+    let (s, g) = (&r["scone"], &r["gaitsim"]);
+    let num = |v: &serde_json::Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    assert!((num(&s["time"]) - num(&g["duration_s"])).abs() <= 0.006, "falls at {} s in SCONE, {} s here", s["time"], g["duration_s"]);
+    assert_eq!(s["steps"], g["steps"]);
+    for (a, b) in [(num(&s["J"]), num(&g["J"])), (num(&s["parts"]["Gait"]), num(&g["parts"]["Gait"]))] {
+        assert!((a - b).abs() <= 1e-3 * a.abs(), "SCONE {a} against {b}");
+    }
+    for (c, w) in r["largest"].as_object().unwrap() {
+        if !c.ends_with("_u") && !c.contains('.') {
+            assert!(num(&w[0]) < 5e-3, "{c} differs by {} within 0.1 s", w[0]);
+        }
+    }
 }

@@ -34,4 +34,4 @@ objective:
     HeadStabilityX: 1.3017553188715008
   gait_measure:
     step_count: 5
-    step_velocity_m_s: 0.7007573942827128
+    step_velocity_m_s: 0.01978282763171156
