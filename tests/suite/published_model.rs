@@ -413,7 +413,8 @@ fn published_solution_scores_what_sconecmd_prints() {
 /// test then says it did not run). At the published settings the two fall within our
 /// accuracy floor of each other (6 ms, `published_solution_falls_when_scone_falls`), keep every
 /// coordinate within 5e-3 rad (5 mm) for 0.1 s, count the same steps, and score J and the
-/// GaitMeasure within 1e-3.
+/// GaitMeasure within 1e-3; both at accuracy 1e-5, no coordinate parts by 1e-3 rad before the
+/// fall and every part of SCONE's objective agrees within 1e-3.
 #[test]
 fn case_a_agrees_with_sconecmd_when_it_is_built() {
     let Ok(sconecmd) = std::env::var("GAITSIM_SCONECMD") else {
@@ -437,5 +438,19 @@ fn case_a_agrees_with_sconecmd_when_it_is_built() {
         if !c.ends_with("_u") && !c.contains('.') {
             assert!(num(&w[0]) < 5e-3, "{c} differs by {} within 0.1 s", w[0]);
         }
+    }
+    // converged (both at accuracy 1e-5): the same fall, and SCONE's objective on the same
+    // trajectory, every part within 1e-3 (item 6 of issue 31)
+    let out5 = crate::common::Scratch::new("side-by-side-1e-5");
+    let o = std::process::Command::new("python3").current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["tools/scone_side_by_side.py", SCONE, PAR, "--json", "--accuracy", "1e-5", "--sconecmd", &sconecmd, "--out"]).arg(out5.path())
+        .env("GAITSIM_BIN", env!("CARGO_BIN_EXE_gaitsim")).output().expect("python3 runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(out5.join("report.json")).unwrap()).unwrap();
+    let (s, g) = (&r["scone"], &r["gaitsim"]);
+    assert!(r["first"].is_null(), "no coordinate beyond 1e-3 rad or 1 mm: {}", r["first"]);
+    for (k, v) in s["parts"].as_object().unwrap() {
+        let (a, b) = (num(v), num(&g["parts"][k]));
+        assert!((a - b).abs() <= 1e-3 * a.abs() + 1e-9, "{k}: SCONE {a} against {b}");
     }
 }
