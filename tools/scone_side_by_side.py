@@ -186,12 +186,14 @@ def report(args, scone, srep, ours, grep_, out):
     largest, first, end = compare(scone, ours)
     lines = [f"{args.scenario} with {args.par}" + (f", accuracy {args.accuracy}" if args.accuracy is not None else "")
              + (f", gaitsim step {args.step}" if args.step is not None else ""), ""]
-    dist = lambda c: c["pelvis_tx"][-1] - c["pelvis_tx"][0]
+    # distances at the last row both have (SCONE's .sto has a row every 10 ms)
+    t_end = min(scone["time"][-1], ours["time"][-1])
+    dist = lambda c: at(c["time"], c["pelvis_tx"], t_end) - c["pelvis_tx"][0]
     s_time, g_time = srep.get("time", scone["time"][-1]), grep_.get("duration_s", ours["time"][-1])
     lines.append(f"{'':24}{'SCONE':>14}{'gaitsim':>14}")
     lines.append(f"{'walked time (s)':24}{s_time:14.4f}{g_time:14.4f}")
-    lines.append(f"{'pelvis distance (m)':24}{dist(scone):14.4f}{dist(ours):14.4f}")
-    lines.append(f"{'speed (m/s)':24}{dist(scone) / s_time:14.4f}{dist(ours) / g_time:14.4f}")
+    lines.append(f"{'pelvis distance (m)':24}{dist(scone):14.4f}{dist(ours):14.4f}   (to {t_end:.3f} s)")
+    lines.append(f"{'speed (m/s)':24}{dist(scone) / t_end:14.4f}{dist(ours) / t_end:14.4f}")
     lines.append(f"{'steps (GaitMeasure)':24}{srep.get('steps', -1):14d}{grep_.get('steps', -1):14d}")
     lines.append(f"{'J':24}{srep.get('J', math.nan):14.6g}{grep_.get('J', math.nan):14.6g}")
     for k in srep["parts"]:
