@@ -454,3 +454,26 @@ fn case_a_agrees_with_sconecmd_when_it_is_built() {
         assert!((a - b).abs() <= 1e-3 * a.abs() + 1e-9, "{k}: SCONE {a} against {b}");
     }
 }
+
+/// SCONE's objective on SCONE's own trajectory (issue 31 item 6): at accuracy 1e-5 gaitsim's
+/// rollout of case (a) is SCONE's to the fall (docs/scone.md, cases (a) and (d)), so every
+/// measure must equal what `sconecmd -e` prints for it at that accuracy (6 digits, property
+/// override `CmaOptimizer.SimulationObjective.OpenSimModel.integration_accuracy=1e-5`):
+/// J 9981.81 = Gait 9795.15 + Effort 43.6256 + AnkleLimits 7.52577e-9 + KneeLimits 32.3064 +
+/// HipLimits 109.039 + HeadStabilityY 0.364553 + HeadStabilityX 1.33114, 4 steps, fall at
+/// 1.304 s. Each within 1e-3 relative.
+#[test]
+fn converged_case_a_scores_sconecmds_objective_part_by_part() {
+    let r = published_fall(None, Some(1e-5));
+    let sc = gaitsim::scenario::load(&root(SCONE)).unwrap();
+    let names: Vec<&str> = sc.objective.measures.iter().map(|m| m.name.as_str()).collect();
+    let part = |n: &str| r.terms.parts[names.iter().position(|x| *x == n).unwrap()];
+    for (n, scone) in [("Gait", 9795.15), ("Effort", 43.6256), ("AnkleLimits", 7.52577e-9), ("KneeLimits", 32.3064),
+        ("HipLimits", 109.039), ("HeadStabilityY", 0.364553), ("HeadStabilityX", 1.33114)] {
+        let got = part(n);
+        assert!((got - scone).abs() <= 1e-3 * scone, "{n}: {got} against SCONE's {scone}");
+    }
+    assert!((r.terms.total - 9981.81).abs() <= 1e-3 * 9981.81, "J {}", r.terms.total);
+    assert_eq!(r.terms.gait.map(|g| g.step_count), Some(4));
+    assert!((r.fall_time.unwrap() - 1.304).abs() < 1.5e-3, "falls at {:?}", r.fall_time);
+}
