@@ -272,7 +272,7 @@ impl<'a> Rollout<'a> {
         // SCONE samples its measures after every control step, the one that ends the
         // rollout by a fall included (ModelOpenSim3::AdvanceSimulationTo)
         if !sc.objective.measures.is_empty() && k > 0 && k % sim.control_every == 0 && !st.diverged && com.y.is_finite() {
-            self.measures.scone.sample(model, &sc.objective, st);
+            self.measures.scone.sample(model, &sc.objective, st, com);
         }
         if st.diverged || !com.y.is_finite() || com.y < self.fall_y {
             self.out.fell = true;

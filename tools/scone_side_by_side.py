@@ -79,20 +79,27 @@ def scone_library_path(sconecmd):
     return ":".join([l for l in libs if os.path.isdir(l)] + [os.environ.get("LD_LIBRARY_PATH", "")])
 
 
-def run_scone(args, out):
-    """sconecmd -e on a copy of the scenario's folder; returns (.sto columns, printed report)."""
-    src = os.path.dirname(os.path.abspath(args.scenario))
+def scone_command(sconecmd, scenario, par, accuracy, out):
+    """The scenario's folder copied to OUT/scone with PAR beside the .scone under its name
+    (sconecmd evaluates a .par with the .scone of its name); returns (sconecmd -e command
+    without -r, its folder, its environment)."""
     dst = os.path.join(out, "scone")
     if os.path.exists(dst):
         shutil.rmtree(dst)
-    shutil.copytree(src, dst)
-    stem = os.path.splitext(os.path.basename(args.scenario))[0]
-    par = os.path.join(dst, stem + ".par")
-    shutil.copyfile(args.par, par)
-    cmd = [args.sconecmd, "-e", par, "-r", os.path.join(dst, "result"), "-q"]
-    if args.accuracy is not None:
-        cmd.append(f"CmaOptimizer.SimulationObjective.OpenSimModel.integration_accuracy={args.accuracy}")
-    env = dict(os.environ, LD_LIBRARY_PATH=scone_library_path(args.sconecmd), XDG_CONFIG_HOME=os.path.join(out, "scone-config"))
+    shutil.copytree(os.path.dirname(os.path.abspath(scenario)), dst)
+    stem = os.path.splitext(os.path.basename(scenario))[0]
+    shutil.copyfile(par, os.path.join(dst, stem + ".par"))
+    cmd = [sconecmd, "-e", os.path.join(dst, stem + ".par"), "-q"]
+    if accuracy is not None:
+        cmd.append(f"CmaOptimizer.SimulationObjective.OpenSimModel.integration_accuracy={accuracy}")
+    env = dict(os.environ, LD_LIBRARY_PATH=scone_library_path(sconecmd), XDG_CONFIG_HOME=os.path.join(out, "scone-config"))
+    return cmd, dst, env
+
+
+def run_scone(args, out):
+    """sconecmd -e on a copy of the scenario's folder; returns (.sto columns, printed report)."""
+    cmd, dst, env = scone_command(args.sconecmd, args.scenario, args.par, args.accuracy, out)
+    cmd += ["-r", os.path.join(dst, "result")]
     p = subprocess.run(cmd, cwd=dst, env=env, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"sconecmd failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")

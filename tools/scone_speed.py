@@ -15,13 +15,12 @@ best.par in the published file (walks its 20 s), at the published accuracy 1e-3 
 import argparse
 import os
 import re
-import shutil
 import statistics
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scone_side_by_side import scone_library_path  # noqa: E402
+from scone_side_by_side import scone_command  # noqa: E402
 
 PUB = "scenarios/ong2019/published/Unimpaired_model.scone"
 CASES = [("a", PUB, "scenarios/ong2019/published/import/initializations/SpecifiedSpeed-125.par", [None, 1e-5]),
@@ -29,16 +28,7 @@ CASES = [("a", PUB, "scenarios/ong2019/published/import/initializations/Specifie
 
 
 def scone_rtf(args, scenario, par, accuracy, out):
-    dst = os.path.join(out, "scone")
-    if os.path.exists(dst):
-        shutil.rmtree(dst)
-    shutil.copytree(os.path.dirname(os.path.abspath(scenario)), dst)
-    stem = os.path.splitext(os.path.basename(scenario))[0]
-    shutil.copyfile(par, os.path.join(dst, stem + ".par"))
-    cmd = [args.sconecmd, "-e", os.path.join(dst, stem + ".par"), "-q"]
-    if accuracy is not None:
-        cmd.append(f"CmaOptimizer.SimulationObjective.OpenSimModel.integration_accuracy={accuracy}")
-    env = dict(os.environ, LD_LIBRARY_PATH=scone_library_path(args.sconecmd), XDG_CONFIG_HOME=os.path.join(out, "scone-config"))
+    cmd, dst, env = scone_command(args.sconecmd, scenario, par, accuracy, out)
     rtfs, sim = [], None
     for _ in range(args.repeats):
         p = subprocess.run(cmd, cwd=dst, env=env, capture_output=True, text=True)

@@ -210,12 +210,6 @@ fn side_suffix(side: usize) -> &'static str {
 /// child of the first child of the upper leg body, e.g. the talus under femur -> tibia.
 pub const GRANDCHILD_FOOT: &str = "upper_body_grandchild";
 
-/// The first child (in model order) of the first child of `b`.
-fn grandchild(model: &Model, b: usize) -> Option<usize> {
-    let first_child = |p: usize| model.bodies.iter().position(|x| x.parent == Some(p));
-    first_child(b).and_then(first_child)
-}
-
 /// Leg length after SCONE's Leg::MeasureLength, at the default pose.
 fn scone_leg_length(model: &Model, foot: usize, upper: usize) -> f64 {
     let mut st = State::new(model);
@@ -783,7 +777,7 @@ fn compile_legs(ctx: &mut Ctx, spec: &GaitStateSpec, symmetric: bool) -> Result<
         let sfx = side_suffix(side);
         let upper_body = body(&format!("{}{sfx}", upper.0), "upper_body", upper.1)?;
         let foot_body = if foot.0 == GRANDCHILD_FOOT {
-            grandchild(model, upper_body).ok_or_else(|| InputError::new(file, foot.1, "foot_body",
+            model.first_grandchild(upper_body).ok_or_else(|| InputError::new(file, foot.1, "foot_body",
                 format!("`{}{sfx}` has no child with a child", upper.0)))?
         } else {
             body(&format!("{}{sfx}", foot.0), "foot_body", foot.1)?

@@ -390,6 +390,13 @@ impl Model {
     pub fn muscle_index(&self, name: &str) -> Option<usize> {
         self.muscles.iter().position(|m| m.name == name)
     }
+    /// The first child (in model order) of the first child of body `b`: SCONE's foot of an
+    /// OpenSim 3 leg below the upper-leg body (Model_Simbody::CreateLegs).
+    pub fn first_grandchild(&self, b: usize) -> Option<usize> {
+        let first_child = |p: usize| self.bodies.iter().position(|x| x.parent == Some(p));
+        first_child(b).and_then(first_child)
+    }
+
     pub fn body_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.name == name)
     }

@@ -175,8 +175,7 @@ fn gait(model: &Model, g: &GaitSpec) -> Result<Gait, (&'static str, String)> {
     // femur and the foot the first child of its first child.
     let foot = |side: &str| {
         let femur = model.body_index(&format!("femur{side}")).ok_or(("gait", format!("model {} has no body femur{side}", model.name)))?;
-        let first_child = |p: usize| model.bodies.iter().position(|x| x.parent == Some(p));
-        first_child(femur).and_then(first_child).ok_or(("gait", format!("femur{side} has no child with a child")))
+        model.first_grandchild(femur).ok_or(("gait", format!("femur{side} has no child with a child")))
     };
     let v = [g.min_velocity.unwrap_or(0.0), g.max_velocity.unwrap_or(299792458.0)];
     if !(v[0] <= v[1]) || !v[0].is_finite() {
@@ -316,11 +315,10 @@ impl Samples {
         Samples { stats: vec![Statistic::default(); items.len()], steps, com0, last: (0.0, 0.0, com0) }
     }
 
-    /// One sample at the evaluated state `st` (after a control step); does not allocate
-    /// while a step list has room (sized for a step every 83 ms).
-    pub fn sample(&mut self, model: &Model, obj: &Objective, st: &State) {
+    /// One sample at the evaluated state `st` (after a control step), whose centre of mass
+    /// is `com`; does not allocate while a step list has room (sized for a step every 83 ms).
+    pub fn sample(&mut self, model: &Model, obj: &Objective, st: &State, com: Vector2<f64>) {
         let t = st.time;
-        let com = center_of_mass(model, st);
         let (mut item, mut gait) = (0, 0);
         for m in &obj.measures {
             for (_, kind) in &m.items {

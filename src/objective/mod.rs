@@ -100,8 +100,7 @@ impl Objective {
         let mut o = Objective::compile_terms(model, file, &ObjectiveSpec::default())?;
         if let Some(m) = metabolics {
             o.slow_twitch = m.slow_twitch;
-            o.metabolic_constants = model.muscles.iter().map(|x| cost_of_transport::MetabolicConstants::new(
-                x.max_isometric_force / m.specific_tension * MUSCLE_DENSITY * x.optimal_fiber_length, x.params.max_contraction_velocity)).collect();
+            o.metabolic_constants = metabolic_constants(model, m.specific_tension);
         }
         // J is the measures' sum; the gait measures' weight is what a fall at once costs
         o.w_speed = measures.iter().filter(|m| m.items.iter().any(|i| matches!(i.1, measures::Kind::Gait(_)))).map(|m| m.weight).sum();
@@ -135,8 +134,7 @@ impl Objective {
                 if !(tension > 0.0 && tension.is_finite()) {
                     return Err(bad("cost_of_transport.specific_tension", "must be positive"));
                 }
-                model.muscles.iter().map(|m| cost_of_transport::MetabolicConstants::new(m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length,
-                    m.params.max_contraction_velocity)).collect()
+                metabolic_constants(model, tension)
             },
             slow_twitch,
             bhargava_recruitment: cot.as_ref().and_then(|c| c.bhargava_recruitment).unwrap_or(true),
@@ -154,6 +152,12 @@ impl Objective {
         }
         Ok(o)
     }
+}
+
+/// Each muscle's metabolic constants, its mass from F_max / `tension` x density x l_opt.
+fn metabolic_constants(model: &Model, tension: f64) -> Vec<cost_of_transport::MetabolicConstants> {
+    model.muscles.iter().map(|m| cost_of_transport::MetabolicConstants::new(m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length,
+        m.params.max_contraction_velocity)).collect()
 }
 
 // ---------------------------------------------------------------- measurement
