@@ -200,6 +200,30 @@ fn deficits_name_their_side_and_are_recorded() {
         ("soleus_l".to_string(), "max_isometric_force", 0.5, 5)]);
 }
 
+/// A weakness of the right soleus and gastrocnemius, on the initial pose with its fibers in
+/// equilibrium, changes those two muscles' forces and no other: every left muscle, and every
+/// other right one, gives the same force bit for bit (muscles are independent actuators).
+#[test]
+fn a_unilateral_weakness_on_a_static_pose_changes_only_that_sides_muscles() {
+    let weak = GOOD.replace("initial_state:", "deficits:\n  - {muscle: soleus, side: right, max_isometric_force: 0.5}\n  - {muscle: gastroc, side: right, max_isometric_force: 0.5}\ninitial_state:");
+    let forces = |name: &str, text: &str| {
+        let sc = load_text(name, text).unwrap();
+        let mut st = initial_state(&sc, &sc.params.means());
+        gaitsim::engine::forward(&sc.model, &mut st);
+        let names: Vec<String> = sc.model.muscles.iter().map(|m| m.name.clone()).collect();
+        (names, st.fiber.iter().map(|f| f.tendon_force).collect::<Vec<f64>>())
+    };
+    let (names, healthy) = forces("static-healthy", GOOD);
+    let (_, weakened) = forces("static-weak", &weak);
+    for (i, n) in names.iter().enumerate() {
+        if n == "soleus_r" || n == "gastroc_r" {
+            assert!(weakened[i] < healthy[i] && weakened[i] > 0.0, "{n}: {} N weakened against {} N healthy", weakened[i], healthy[i]);
+        } else {
+            assert_eq!(weakened[i].to_bits(), healthy[i].to_bits(), "{n} changed from {} N to {} N", healthy[i], weakened[i]);
+        }
+    }
+}
+
 #[test]
 fn initial_state_carries_the_requested_ground_load() {
     for load in [0.5, 1.0] {
