@@ -3,6 +3,7 @@
 //! numbers, Ong et al. 2019's discrete measures, and comparison with Schwartz et al. 2008.
 //! Conventions and definitions are in docs/analysis.md.
 
+pub mod asymmetry;
 pub mod convergence_plot;
 pub mod frames;
 pub mod induced;
@@ -263,6 +264,8 @@ pub struct Analysis {
     /// The run-to-run spread of the optimization the gait came from (its summary.yaml's
     /// `spread:` block), when the caller has one; shown in the report beside this gait.
     pub spread: Option<spread::Spread>,
+    /// Each side on its own and their symmetry (asymmetry::SIDE_MEASURES order).
+    pub sides: Vec<asymmetry::SideMeasure>,
 }
 
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
@@ -285,7 +288,7 @@ const MIN_CONTACT_S: f64 = 0.05;
 const POINTS_101: usize = 101;
 const POINTS_51: usize = 51;
 /// Samples per cycle when measuring double support.
-const DOUBLE_SUPPORT_SAMPLES: usize = 400;
+pub(crate) const DOUBLE_SUPPORT_SAMPLES: usize = 400;
 
 /// Analyse a trajectory of `model`. `cot` is the gross cost of transport (J/(kg m)) if known.
 pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>) -> Result<Analysis, InputError> {
@@ -307,6 +310,8 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
         spatiotemporal.push(("cost_of_transport".to_string(), c, "J/(kg m)"));
     }
     let discrete = discrete_measures(&curves, gait.speed, gait.stance);
+    let inputs = asymmetry::SideInputs { t, signals: &signals, grf_y: gy, threshold_n: opts.grf_threshold * bw, heel_x: heel_x(tr, model)? };
+    let sides = asymmetry::side_measures(&inputs, &ev);
     let leg = standing_hip_height(model);
     let vn = (model.gravity.norm() * leg).sqrt();
     let dimless = gait.speed / vn;
@@ -335,7 +340,30 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
         discrete_z,
         induced: None,
         spread: None,
+        sides,
     })
+}
+
+/// Each heel's forward position (m) at every sample: the calcaneus origin, from the
+/// trajectory's coordinates through the model's kinematics.
+fn heel_x(tr: &Trajectory, model: &Model) -> Result<[Vec<f64>; 2], InputError> {
+    let cols: Vec<&[f64]> = model.coordinates.iter().map(|c| tr.col(&c.name)).collect::<Result<_, _>>()?;
+    let heels = ["calcn_r", "calcn_l"].map(|b| model.body_index(b));
+    let [Some(hr), Some(hl)] = heels else {
+        return Err(InputError::new(&tr.file, None, "model", format!("model {} has no calcn_r and calcn_l bodies to take step lengths from", model.name)));
+    };
+    let mut st = crate::engine::State::new(model);
+    let mut out = [Vec::new(), Vec::new()];
+    for i in 0..tr.col("time")?.len() {
+        for (k, c) in cols.iter().enumerate() {
+            st.q[k] = c[i];
+        }
+        crate::engine::kinematics(model, &mut st);
+        for (side, body) in [hr, hl].into_iter().enumerate() {
+            out[side].push(crate::engine::body_point(model, &st, body, nalgebra::Vector2::zeros()).x);
+        }
+    }
+    Ok(out)
 }
 
 /// The lab's signals per leg (r, l), in CURVE_NAMES order: angles in degrees with the lab's
@@ -551,6 +579,7 @@ impl Analysis {
         if let Some((main, other)) = &self.induced {
             v["induced"] = induced_output::to_json(main, Some(other));
         }
+        v["sides"] = serde_json::to_value(&self.sides).unwrap_or(Value::Null);
         if let Some(sp) = &self.spread {
             v["run_spread"] = serde_json::to_value(sp).unwrap_or(Value::Null);
         }

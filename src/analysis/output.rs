@@ -51,21 +51,28 @@ pub fn figures(dir: &Path, list: &[(&str, &Analysis)]) -> Result<Vec<String>, St
             title: pretty(n),
             unit: curve_unit(n),
             band: first.reference.as_ref().and_then(|g| g.curves.get(*n)).map(|(m, s)| (m.as_slice(), s.as_slice())),
-            series: list.iter().map(|(label, a)| Series {
-                label: label.to_string(),
-                mean: &a.curves[*n][2].0,
-                sd: if list.len() == 1 { Some(&a.curves[*n][2].1[..]) } else { None },
-            }).collect(),
+            series: series_of(list, n),
             foot_off: first.spatiotemporal.iter().find(|s| s.0 == "stance").map(|s| s.1),
         }).collect();
+        let who = if list.len() == 1 { "right and left legs (mean over cycles)" } else { "simulations (both legs' mean)" };
         let t = match &first.reference {
-            Some(g) => format!("{title}: simulation (mean, ±1 SD) and Schwartz 2008 {} (mean ± 2 SD)", g.name),
+            Some(g) => format!("{title}: {who} and Schwartz 2008 {} (mean ± 2 SD)", g.name),
             None => title.to_string(),
         };
         figure(dir, stem, &t, &panels)?;
         written.push(stem.to_string());
     }
     Ok(written)
+}
+
+/// The lines of one panel: one analysis shows its right and left legs, several show each
+/// one's mean over both legs.
+fn series_of<'a>(list: &[(&str, &'a Analysis)], curve: &str) -> Vec<Series<'a>> {
+    match list {
+        [(_, a)] => ["right", "left"].iter().enumerate().map(|(side, label)| Series { label: label.to_string(), mean: &a.curves[curve][side].0,
+            sd: None }).collect(),
+        _ => list.iter().map(|(label, a)| Series { label: label.to_string(), mean: &a.curves[curve][2].0, sd: None }).collect(),
+    }
 }
 
 pub(crate) fn esc(s: &str) -> String {
@@ -122,6 +129,9 @@ pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animatio
     if let (1, Some(sp)) = (list.len(), &list[0].1.spread) {
         h.push_str(&super::spread::spread_html(sp));
     }
+    if let [(_, a)] = list {
+        h.push_str(&super::asymmetry::sides_html(&a.sides));
+    }
     table1_section(&mut h, list);
     for (stem, title, _) in GROUPS {
         let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).map_err(|e| e.to_string())?;
@@ -158,7 +168,7 @@ fn table1_section(h: &mut String, list: &[(&str, &Analysis)]) {
             None => h.push_str("<td>-</td><td>-</td><td>not in Table 1</td></tr>\n"),
         }
     }
-    let _ = writeln!(h, "</table>\n<p>Criterion (the paper's abstract): RMSE below {} SD, and NCC above {} for every curve but the knee moment. The paper's columns are their self-selected gait (data/reference/ong2019/table1.csv); its GRF rows cover stance only, ours the whole cycle (docs/analysis.md).</p>",
+    let _ = writeln!(h, "</table>\n<p>Criterion (the paper's abstract): RMSE below {} SD, and NCC above {} for every curve but the knee moment. The paper's columns are their self-selected gait (data/reference/ong2019/table1.csv); the ground reaction rows cover stance only, in the paper and here (docs/analysis.md).</p>",
         super::paper::RMSE_BOUND, super::paper::NCC_BOUND);
 }
 

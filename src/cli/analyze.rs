@@ -60,6 +60,12 @@ pub fn run(a: Args) -> CmdResult {
         for (k, r, c) in &a.comparison {
             outln!("{k:<28} {r:>8.2} {c:>6.2}");
         }
+        outln!("{:<34} {:>9} {:>9} {:>9} {:>8}", "side measure", "right", "left", "R - L", "SI (%)");
+        for m in &a.sides {
+            let v = |x: Option<f64>| x.map(|x| format!("{x:.3}")).unwrap_or("-".into());
+            outln!("{:<34} {:>9} {:>9} {:>9} {:>8}", format!("{} ({})", m.measure, m.unit), v(m.right.as_ref().map(|s| s.mean)),
+                v(m.left.as_ref().map(|s| s.mean)), v(m.difference), m.symmetry_index.map(|x| format!("{x:.1}")).unwrap_or("-".into()));
+        }
         outln!("wrote {} files to {}", files.len(), out.display());
     } else {
         let out = out.unwrap_or_else(|| PathBuf::from("compare"));

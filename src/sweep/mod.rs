@@ -412,12 +412,14 @@ pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std:
                     header.push(format!("{k}_z"));
                 }
                 header.push("cost_of_transport [J/(kg m)]".into());
+                header.extend(crate::analysis::asymmetry::column_names());
             }
             for (k, v, _) in &a.discrete {
                 row.push(format!("{v}"));
                 row.push(a.discrete_z.get(k).map(|z| format!("{}", z.2)).unwrap_or_default());
             }
             row.push(cot.map(|c| c.to_string()).unwrap_or_default());
+            row.extend(crate::analysis::asymmetry::cells(&a.sides));
             zs.push((c.name.clone(), a.discrete.iter().map(|(k, _, _)| (k.clone(), a.discrete_z.get(k).map(|z| z.2).unwrap_or(f64::NAN))).collect()));
         }
         rows.push(row);

@@ -77,17 +77,19 @@ fn rmse_in_sd_units_and_ncc() {
     assert!((rmse_sd(&half, &mean[..100], &sd[..100]) - 2f64.sqrt()).abs() < 1e-12);
 }
 
-/// A trajectory of the model standing still in a chosen pose, with chosen joint moments and
-/// two strides of ground contact, to check units and signs end to end.
-#[test]
-fn unit_and_sign_conventions() {
-    let model = common::model("ong2019");
+/// A trajectory of the model standing still in a chosen pose, with chosen joint moments, and
+/// 1 s strides with foot strikes at 0.05 s (right) and 0.55 s (left) and stance `stance`
+/// (right, left) seconds long.
+fn standing_trajectory(model: &gaitsim::model::Model, stance: [f64; 2]) -> Trajectory {
     let dt = 0.002;
     let n = 3000;
     let t: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
     let mut cols: HashMap<String, Vec<f64>> = HashMap::new();
     cols.insert("time".into(), t.clone());
     let konst = |v: f64| vec![v; n];
+    for c in &model.coordinates {
+        cols.insert(c.name.clone(), konst(0.0));
+    }
     // 20 deg hip flexion, 30 deg knee flexion (knee_angle negative), 10 deg dorsiflexion,
     // pelvis tilted 5 deg forward (pelvis_tilt negative)
     for s in ["r", "l"] {
@@ -104,10 +106,17 @@ fn unit_and_sign_conventions() {
     cols.insert("pelvis_tilt".into(), konst(-5f64.to_radians()));
     cols.insert("com.x".into(), t.iter().map(|x| 1.2 * x).collect());
     let bw = model.total_mass * model.gravity.norm();
-    let gait = |phase: f64| -> Vec<f64> { t.iter().map(|x| if ((x - phase) / 1.0).rem_euclid(1.0) < 0.6 { bw } else { 0.0 }).collect() };
-    cols.insert("grf_r.y".into(), gait(0.05));
-    cols.insert("grf_l.y".into(), gait(0.55));
-    let tr = Trajectory { file: "synthetic".into(), columns: cols };
+    let gait = |phase: f64, stance: f64| -> Vec<f64> { t.iter().map(|x| if ((x - phase) / 1.0).rem_euclid(1.0) < stance { bw } else { 0.0 }).collect() };
+    cols.insert("grf_r.y".into(), gait(0.05, stance[0]));
+    cols.insert("grf_l.y".into(), gait(0.55, stance[1]));
+    Trajectory { file: "synthetic".into(), columns: cols }
+}
+
+/// Units and signs end to end, on the standing trajectory with 60 % stance on both sides.
+#[test]
+fn unit_and_sign_conventions() {
+    let model = common::model("ong2019");
+    let tr = standing_trajectory(&model, [0.6, 0.6]);
     let a = analysis::analyse(&tr, &model, &Options { skip_steps: 1, ..Default::default() }, None).unwrap();
     let at = |name: &str, i: usize| a.curves[name][2].0[i];
     assert!((at("hip_flexion", 50) - 20.0).abs() < 1e-9);
@@ -129,4 +138,54 @@ fn unit_and_sign_conventions() {
     assert!((b.curves["hip_flexion"][2].0[50] - 31.6).abs() < 1e-9);
     // the nearest normative group for 1.2 m/s on this leg is the free-speed group
     assert_eq!(a.reference.as_ref().unwrap().name, "Free");
+}
+
+/// Each side on its own: with 0.6 s of stance on the right and 0.5 s on the left, the
+/// right's stance, the left's swing and the right's single support (the left's swing) come
+/// out per side, and Robinson et al.'s symmetry index is 100 (R - L) / (0.5 (R + L)); the
+/// plantarflexion moment, equal on both sides, has index 0, and the heels, side by side,
+/// make no step.
+#[test]
+fn each_side_is_measured_on_its_own() {
+    let model = common::model("ong2019");
+    let tr = standing_trajectory(&model, [0.6, 0.5]);
+    let a = analysis::analyse(&tr, &model, &Options { skip_steps: 1, ..Default::default() }, None).unwrap();
+    let side = |k: &str| a.sides.iter().find(|m| m.measure == k).unwrap_or_else(|| panic!("no {k}"));
+    let means = |k: &str| (side(k).right.as_ref().unwrap().mean, side(k).left.as_ref().unwrap().mean);
+    let close = |(r, l): (f64, f64), (er, el): (f64, f64), tol: f64, k: &str| {
+        assert!((r - er).abs() < tol && (l - el).abs() < tol, "{k}: right {r}, left {l}; expected {er}, {el}");
+    };
+    close(means("stance_time"), (0.6, 0.5), 0.005, "stance");
+    close(means("swing_time"), (0.4, 0.5), 0.005, "swing");
+    close(means("single_support_time"), (0.5, 0.4), 0.005, "single support");
+    // 0.1 BW forward over each stance
+    close(means("push_off_impulse"), (0.06, 0.05), 0.001, "push-off impulse");
+    close(means("step_length"), (0.0, 0.0), 1e-12, "step length");
+    let si = side("stance_time").symmetry_index.unwrap();
+    let (r, l) = means("stance_time");
+    assert!((si - 100.0 * (r - l) / (0.5 * (r + l))).abs() < 1e-12 && (si - 18.18).abs() < 1.0, "stance SI {si} %");
+    assert!(side("peak_ankle_plantarflexion_moment").symmetry_index.unwrap().abs() < 1e-9);
+    // angles are on an interval scale: a difference, no index
+    let knee = side("peak_knee_flexion_stance");
+    assert!(knee.symmetry_index.is_none() && knee.difference.unwrap().abs() < 1e-9);
+}
+
+/// The healthy self-selected result, a symmetric controller on a symmetric model, walks
+/// with every side difference within its cycle-to-cycle spread.
+#[test]
+fn a_symmetric_gait_has_no_asymmetry_beyond_its_cycle_spread() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = common::Scratch::new("symmetric-gait");
+    let result = root.join("results/ong2019/healthy_self_selected").display().to_string();
+    let (tr, sc, cot) = gaitsim::results::resolve_result(&result, &dir.join("evaluate"), &|_| {}).unwrap();
+    let a = analysis::analyse(&tr, &sc.model, &Options::default(), cot).unwrap();
+    assert_eq!(a.sides.len(), gaitsim::analysis::asymmetry::SIDE_MEASURES.len());
+    for m in &a.sides {
+        let (d, spread) = (m.difference.unwrap(), m.difference_spread.unwrap());
+        assert!(m.right.as_ref().unwrap().n >= 10 && m.left.as_ref().unwrap().n >= 10, "{}: too few cycles", m.measure);
+        assert!(d.abs() <= spread, "{}: right - left = {d} {}, beyond the cycle spread {spread}", m.measure, m.unit);
+        if let Some(si) = m.symmetry_index {
+            assert!(si.abs() < 5.0, "{}: symmetry index {si} %", m.measure);
+        }
+    }
 }
