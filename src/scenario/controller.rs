@@ -14,9 +14,11 @@ pub(super) fn resolve(ctrl_s: Sourced<GaitStateSpec>, fs: &dyn Files, sources: &
     let path = &ctrl_s.file.display().to_string();
     let line = Some(inc.referenced.line());
     let c = &ctrl_s.value;
-    if c.symmetric.is_some() || !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.0.is_empty() {
-        return Err(InputError::new(path, line, "controller.include", "an included controller takes no other keys here"));
+    // `symmetric` may stand beside the include: the same controller, per leg (issue 33)
+    if !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.0.is_empty() {
+        return Err(InputError::new(path, line, "controller.include", "an included controller takes no other keys here but `symmetric`"));
     }
+    let symmetric = c.symmetric;
     let ip = rel(&ctrl_s.file, &inc.value);
     let it = fs.read(&ip).map_err(|e| InputError::new(path, line, "controller.include", e.describe(&ip)))?;
     let ips = ip.display().to_string();
@@ -26,5 +28,9 @@ pub(super) fn resolve(ctrl_s: Sourced<GaitStateSpec>, fs: &dyn Files, sources: &
         return Err(InputError::new(&ips, spec.include.as_ref().map(|s| s.referenced.line()), "include", "nested includes are not supported"));
     }
     sources.push(ip.clone());
+    let mut spec = spec;
+    if symmetric.is_some() {
+        spec.symmetric = symmetric;
+    }
     Ok((spec, ip))
 }

@@ -353,3 +353,17 @@ fn scenario_files_named_with_percent_load_under_a_plain_name() {
         assert_eq!((e.line, e.field.as_str()), (Some(2), "name"), "{bad}: {e}");
     }
 }
+
+/// `symmetric: false` beside an `include:` makes the included controller per leg (the
+/// unilateral study's scenarios); another key beside it is still refused, naming the line.
+#[test]
+fn an_included_controller_can_be_made_per_leg() {
+    let sc = scenario::load(&scenario_path("scenarios/ong2019/unilateral/pf_weak_mild_right.yaml")).unwrap();
+    let healthy = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
+    assert!(!sc.controller.symmetric && healthy.controller.symmetric);
+    assert_eq!((healthy.params.len(), sc.params.len()), (16 + 74, 16 + 2 * 74));
+    let text = format!("base: {}\ncontroller: {{include: {}, stance_load_threshold: 0.2}}\n",
+        scenario_path("scenarios/ong2019/healthy_self_selected.yaml"), scenario_path("scenarios/ong2019/controller.yaml"));
+    let e = load_text("include-extra", &text).unwrap_err().to_string();
+    assert!(e.contains(":2") && e.contains("controller.include") && e.contains("but `symmetric`"), "{e}");
+}
