@@ -113,6 +113,11 @@ pub struct State {
 }
 
 impl State {
+    /// The generalized accelerations u' of the last evaluation (`forward`, a step).
+    pub fn accelerations(&self) -> &VecN {
+        &self.udot
+    }
+
     /// Default coordinates, zero speeds, minimum activations and equilibrium fibers.
     pub fn new(model: &Model) -> State {
         let nm = model.muscles.len();

@@ -23,6 +23,7 @@ mod model_files;
 mod muscle;
 mod objective;
 mod optimize;
+mod properties;
 mod published_model;
 mod results_files;
 mod scenario;
