@@ -222,6 +222,9 @@ pub struct Rollout<'a> {
     /// (time, centre-of-mass x) at the last state reached.
     end: (f64, f64),
     out: RolloutSummary,
+    /// Excitations that replace the controller's at every control update (`set_excitation`);
+    /// empty: the controller's own.
+    excitation: Vec<f64>,
 }
 
 impl<'a> Rollout<'a> {
@@ -238,7 +241,30 @@ impl<'a> Rollout<'a> {
         let mut measures = Measures::for_rollout(model, &sc.objective, &st, sim.duration, (sim.duration * 4.0) as usize + 8);
         measures.strikes.push((0.0, com0.x));
         Rollout { sc, cp, st, cs, measures, k: 0, nsteps: (sim.duration / sim.step).round() as u64, com0, fall_y: sim.fall_height * com0.y,
-            strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() } }
+            strikes_seen: 0, end: (0.0, com0.x), out: RolloutSummary { initial_com_height: com0.y, ..Default::default() },
+            excitation: Vec::new() }
+    }
+
+    /// From the next control update on, the excitations are `u` (one per muscle, each held
+    /// to the controller's range [minimum_excitation, 1]; NaN reads as the minimum, as the
+    /// controller's own output) instead of the controller's; the controller still samples
+    /// its sensors and runs the leg state machine, so foot strikes and J are counted as in
+    /// any rollout. Allocates on the first call only.
+    pub fn set_excitation(&mut self, u: &[f64]) {
+        let lo = self.sc.controller.minimum_excitation;
+        self.excitation.clear();
+        self.excitation.extend(u.iter().take(self.st.excitation.len()).map(|v| if v.is_nan() { lo } else { v.clamp(lo, 1.0) }));
+        self.excitation.resize(self.st.excitation.len(), lo);
+    }
+
+    /// Whether the rollout has ended by a fall (or a diverged state).
+    pub fn fell(&self) -> bool {
+        self.out.fell
+    }
+
+    /// The scenario this rollout runs.
+    pub fn scenario(&self) -> &'a Scenario {
+        self.sc
     }
 
     /// One integration step: evaluate, control, record, check for a fall, measure, advance.
@@ -260,6 +286,9 @@ impl<'a> Rollout<'a> {
         engine::prepare(model, st, sim.step);
         if k % sim.control_every == 0 {
             control::update(model, &sc.controller, &self.cp, cs, st);
+            if !self.excitation.is_empty() {
+                st.excitation.copy_from_slice(&self.excitation);
+            }
         }
         if let Some((t, every)) = table
             && (k % every == 0 || k == self.nsteps) {
@@ -305,9 +334,18 @@ impl<'a> Rollout<'a> {
     }
 
     /// Duration, distance, steps and the objective terms of the rollout so far.
-    pub fn summary(self) -> RolloutSummary {
+    pub fn summary(mut self) -> RolloutSummary {
+        let (out, measures) = (std::mem::take(&mut self.out), std::mem::take(&mut self.measures));
+        self.summarise(out, measures)
+    }
+
+    /// `summary` of the rollout so far, leaving it to go on (its accounts are copied).
+    pub fn summary_so_far(&self) -> RolloutSummary {
+        self.summarise(self.out.clone(), self.measures.clone())
+    }
+
+    fn summarise(&self, mut out: RolloutSummary, mut measures: Measures) -> RolloutSummary {
         let (model, obj) = (&*self.sc.model, &self.sc.objective);
-        let mut out = self.out;
         out.duration = self.st.time;
         out.substeps = self.st.se2.steps;
         out.rejected_substeps = self.st.se2.rejected;
@@ -317,7 +355,6 @@ impl<'a> Rollout<'a> {
         // multiple of the interval, so the samples reach the next multiple of it; what lies
         // beyond the walked steps is taken back (in steps, so that a rollout ending on a
         // sample's boundary is left exactly as it was summed).
-        let mut measures = self.measures;
         let (h, every) = (self.sc.simulation.step, self.sc.simulation.measure_every);
         let walked = (self.st.time / h).round() as u64;
         let sampled_to = walked.div_ceil(every) * every;

@@ -34,7 +34,7 @@ pub struct Cli {
 mod simulate;
 mod geometry;
 mod bench;
-mod optimize;
+pub mod optimize;
 mod analyze;
 mod sweep;
 mod check;
@@ -190,11 +190,11 @@ pub(crate) fn cores() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
-pub(crate) fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
+pub fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
     check_threads(threads.unwrap_or_else(cores))
 }
 
-pub(crate) fn check_threads(n: usize) -> Result<usize, InputError> {
+pub fn check_threads(n: usize) -> Result<usize, InputError> {
     let max = MAX_THREADS_PER_CORE * cores();
     if n == 0 || n > max {
         return Err(InputError::new("command line", None, "--threads", format!(

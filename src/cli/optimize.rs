@@ -49,6 +49,51 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CmdResult {
+    let quiet = a.quiet;
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else {
+        indicatif::ProgressBar::new(0).with_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()))
+    };
+    // SIGTERM, SIGUSR1 or a first Ctrl-C stop it after the generation in progress
+    let (sc, dir, outcome) = run_with(a, true, |sc, g| {
+        bar.set_length(g.length);
+        bar.set_position(g.position);
+        bar.set_message(g.line(&sc.objective));
+        if quiet && g.generation.is_multiple_of(10) {
+            eprintln!("{}", g.line(&sc.objective));
+        }
+    })?;
+    bar.finish();
+    if let Some(b) = &outcome.best {
+        outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&sc.objective, &b.terms));
+        outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
+    }
+    outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
+        outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), outcome.threads, outcome.progress.set, outcome.progress.evaluations);
+    outln!("wrote {}", dir.join("best.par").display());
+    if !outcome.progress.finished && crate::optim::stop::requested() {
+        let p = &outcome.progress;
+        return Err(Box::new(crate::optim::stop::Stopped { what: "the optimization".into(), set: p.set as u64, generation: p.generation(),
+            resume: format!("`gaitsim optimize --resume {}` continues it", dir.display()) }));
+    }
+    Ok(())
+}
+
+/// What an optimization run returns to its caller: the protocol's outcome and the thread count.
+pub struct RunOutcome {
+    pub progress: Progress,
+    pub best: Option<crate::rollout::RolloutSummary>,
+    pub wall: f64,
+    pub rollouts: u64,
+    pub threads: usize,
+}
+
+/// `run` without its output: the flags checked, the folder started (or resumed), the
+/// optimization run with `on_generation` after every generation. With `signals`, SIGTERM,
+/// SIGUSR1 and SIGINT request a stop (the command line; a library caller such as the Python
+/// package calls `optim::stop::request` itself). Returns the scenario, the folder and the outcome.
+pub fn run_with(a: Args, signals: bool, mut on_generation: impl FnMut(&Scenario, &crate::optim::protocol::GenerationReport))
+    -> Result<(Scenario, PathBuf, RunOutcome), Box<dyn std::error::Error>> {
     let Args { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } = a;
     let over = scenario::OptimizerSpec {
         runs: setting_arg(runs, "--runs")?,
@@ -92,34 +137,12 @@ pub fn run(a: Args) -> CmdResult {
     };
     eprintln!("optimizing {} ({} parameters): {} runs x lambda {} per generation, up to {} generations x {} sets, {} threads; results in {}",
         sc.name, sc.params.len(), st.runs, progress.runs[0].p.lambda, st.max_generations, st.max_sets, st.threads, dir.display());
-    let bar = if st.quiet { indicatif::ProgressBar::hidden() } else {
-        indicatif::ProgressBar::new(0).with_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()))
-    };
-    // SIGTERM, SIGUSR1 or a first Ctrl-C stop it after the generation in progress
-    crate::optim::stop::on_signals()?;
-    let outcome = optimize_into(&sc, &st, &dir, progress, |g| {
-        bar.set_length(g.length);
-        bar.set_position(g.position);
-        bar.set_message(g.line(&sc.objective));
-        if st.quiet && g.generation.is_multiple_of(10) {
-            eprintln!("{}", g.line(&sc.objective));
-        }
-    })?;
-    bar.finish();
-    if let Some(b) = &outcome.best {
-        outln!("best J {:.4}: {}", outcome.progress.best_f, crate::optim::protocol::terms_line(&sc.objective, &b.terms));
-        outln!("best rollout: {} {:.2} s, {:.3} m/s, {} steps", if b.fell { "fell after" } else { "walked" }, b.duration, b.speed, b.steps);
+    if signals {
+        crate::optim::stop::on_signals()?;
     }
-    outln!("{} rollouts in {:.1} s wall ({:.1} rollouts/s, {} threads); {} sets, {} evaluations in total",
-        outcome.rollouts, outcome.wall, outcome.rollouts as f64 / outcome.wall.max(1e-9), st.threads, outcome.progress.set, outcome.progress.evaluations);
-    outln!("wrote {}", dir.join("best.par").display());
-    if !outcome.progress.finished && crate::optim::stop::requested() {
-        let p = &outcome.progress;
-        return Err(Box::new(crate::optim::stop::Stopped { what: "the optimization".into(), set: p.set as u64, generation: p.generation(),
-            resume: format!("`gaitsim optimize --resume {}` continues it", dir.display()) }));
-    }
-    Ok(())
+    let outcome = optimize_into(&sc, &st, &dir, progress, |g| on_generation(&sc, g))?;
+    let outcome = RunOutcome { progress: outcome.progress, best: outcome.best, wall: outcome.wall, rollouts: outcome.rollouts, threads: st.threads };
+    Ok((sc, dir, outcome))
 }
 
 fn report_resume(d: &std::path::Path, p: &Progress) {

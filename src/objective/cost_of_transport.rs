@@ -48,7 +48,7 @@ pub(crate) fn slow_twitch_fractions(model: &Model, file: &str, cot: Option<&CotS
 }
 
 /// Whole-body metabolic power (W) at an evaluated state: the basal rate plus every muscle.
-pub(crate) fn metabolic_power(model: &Model, obj: &Objective, st: &State) -> f64 {
+pub fn metabolic_power(model: &Model, obj: &Objective, st: &State) -> f64 {
     let mut power = obj.basal_rate * model.total_mass;
     for (i, m) in model.muscles.iter().enumerate() {
         let f = &st.fiber[i];

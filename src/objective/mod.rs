@@ -11,7 +11,7 @@ mod ligament_injury;
 mod measures;
 mod speed;
 
-pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
+pub use cost_of_transport::{metabolic_power, recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
 pub use effort::EffortSpec;
 pub use head_acceleration::HeadSpec;
 pub use ligament_injury::InjurySpec;

@@ -18,6 +18,12 @@ pub fn request() {
     REQUESTED.store(true, Ordering::Relaxed);
 }
 
+/// Withdraw a stop request (a library caller, such as the Python package, that asked one
+/// optimization to stop and starts another in the same process).
+pub fn clear() {
+    REQUESTED.store(false, Ordering::Relaxed);
+}
+
 /// SIGTERM, SIGUSR1 and SIGINT request a stop instead of killing the process. A second
 /// SIGINT (Ctrl-C pressed twice) still ends it at once. A process that started with SIGINT
 /// ignored keeps ignoring it: a shell without job control starts `cmd &` so, to keep a

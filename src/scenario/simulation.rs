@@ -55,6 +55,10 @@ impl Simulation {
     pub fn measure_every(&self) -> u64 {
         self.measure_every
     }
+    /// The fall height: a fraction of the initial centre-of-mass height.
+    pub fn fall_height(&self) -> f64 {
+        self.fall_height
+    }
     /// Sample the objective every `n` integration steps (for studies of its quadrature).
     pub fn set_measure_every(&mut self, n: std::num::NonZeroU64) {
         self.measure_every = n.get();
