@@ -25,12 +25,14 @@ struct Episode {
     /// Parameter vector of the next reset.
     x: Vec<f64>,
     reward_scale: f64,
+    /// The rollout has ended (fell or reached its duration).
+    done: bool,
 }
 
 impl Episode {
     fn new(sc: Arc<Scenario>, reward_scale: f64) -> Episode {
         let x = sc.params.means();
-        Episode { r: None, sc, x, reward_scale }
+        Episode { r: None, sc, x, reward_scale, done: false }
     }
 
     fn reset(&mut self) {
@@ -40,11 +42,12 @@ impl Episode {
         // order); the reference never leaves this struct.
         let sc: &'static Scenario = unsafe { &*Arc::as_ptr(&self.sc) };
         self.r = Some(Rollout::new(sc, &self.x));
+        self.done = false;
     }
 
     /// One control step under excitations `u`: (reward, terminated, truncated).
     fn step(&mut self, u: &[f64]) -> Option<(f64, bool, bool)> {
-        let r = self.r.as_mut()?;
+        let r = self.r.as_mut().filter(|_| !self.done)?;
         let sc = r.scenario();
         let (model, obj, sim) = (&*sc.model, &sc.objective, &sc.simulation);
         r.set_excitation(u);
@@ -73,6 +76,7 @@ impl Episode {
         } else {
             0.0
         };
+        self.done = !alive;
         Some((if reward.is_finite() { reward } else { 0.0 }, fell, !alive && !fell))
     }
 
