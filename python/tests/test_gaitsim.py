@@ -133,6 +133,10 @@ def test_bad_arrays_and_properties_raise(smoke):
 def test_set_and_with_deficit_go_through_the_scenario_file(root):
     sc = gaitsim.load_scenario(root / SMOKE)
     full = sc.evaluate(trajectory=False)
+    # the derived file restates the simulation section: unchanged, the same rollout
+    same = gaitsim.load_scenario(root / SMOKE)
+    same.set("simulation.duration", 2)
+    assert same.derived and same.evaluate(trajectory=False).J == full.J
     sc.set("simulation.duration", 0.5)
     assert sc.duration == 0.5 and sc.derived
     short = sc.evaluate(trajectory=False)
