@@ -24,8 +24,8 @@ PROTOCOL = "optimize: {runs: 4, max_generations: 150, max_sets: 2, min_improveme
 DEFICIT_PROTOCOL = "optimize: {runs: 2, max_generations: 150, max_sets: 2, min_improvement: 0.05, lambda: 16, mu: 8, seed: 1}"
 
 # The unilateral study: 148 controller parameters (74 per leg) instead of 74, one set; what two cores give
-# in about an hour (results/ong2019/README.md, section 7)
-UNILATERAL_PROTOCOL = "optimize: {runs: 4, max_generations: 500, max_sets: 1, lambda: 16, mu: 8, seed: 1}"
+# in about half an hour (results/ong2019/README.md, section 7)
+UNILATERAL_PROTOCOL = "optimize: {runs: 3, max_generations: 300, max_sets: 1, lambda: 16, mu: 8, seed: 1}"
 
 
 def write(path, text):

@@ -5,7 +5,7 @@
 #   gaitsim sweep scenarios/ong2019/unilateral.yaml [--dry-run]
 name: ong2019_unilateral
 out: ../../results/ong2019/unilateral
-optimize: {runs: 4, max_generations: 500, max_sets: 1, lambda: 16, mu: 8, seed: 1}
+optimize: {runs: 3, max_generations: 300, max_sets: 1, lambda: 16, mu: 8, seed: 1}
 parallel: 2
 cases:
   - {name: pf_weak_mild_right, scenario: unilateral/pf_weak_mild_right.yaml, init: ../../results/ong2019/paper_budget/healthy_self_selected/best.par}
