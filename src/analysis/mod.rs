@@ -345,16 +345,19 @@ pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>)
 }
 
 /// Each heel's forward position (m) at every sample: the calcaneus origin, from the
-/// trajectory's coordinates through the model's kinematics.
+/// trajectory's coordinates through the model's kinematics. A model without calcn_r and
+/// calcn_l bodies has no heel: its step lengths are left out (no cycle values), the rest of
+/// the analysis stands.
 fn heel_x(tr: &Trajectory, model: &Model) -> Result<[Vec<f64>; 2], InputError> {
-    let cols: Vec<&[f64]> = model.coordinates.iter().map(|c| tr.col(&c.name)).collect::<Result<_, _>>()?;
+    let n = tr.col("time")?.len();
     let heels = ["calcn_r", "calcn_l"].map(|b| model.body_index(b));
     let [Some(hr), Some(hl)] = heels else {
-        return Err(InputError::new(&tr.file, None, "model", format!("model {} has no calcn_r and calcn_l bodies to take step lengths from", model.name)));
+        return Ok([vec![f64::NAN; n], vec![f64::NAN; n]]);
     };
+    let cols: Vec<&[f64]> = model.coordinates.iter().map(|c| tr.col(&c.name)).collect::<Result<_, _>>()?;
     let mut st = crate::engine::State::new(model);
     let mut out = [Vec::new(), Vec::new()];
-    for i in 0..tr.col("time")?.len() {
+    for i in 0..n {
         for (k, c) in cols.iter().enumerate() {
             st.q[k] = c[i];
         }

@@ -6,9 +6,9 @@ use super::*;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct CotSpec {
-    pub weight: Option<f64>,
+    pub weight: Option<Spanned<f64>>,
     /// Basal rate coefficient (W/kg of body mass); OpenSim default 1.2.
-    pub(crate) basal_rate: Option<f64>,
+    pub(crate) basal_rate: Option<Spanned<f64>>,
     /// Fraction of slow-twitch fibers by muscle name without side; default 0.5.
     #[serde(default)]
     pub(crate) slow_twitch: HashMap<Spanned<String>, f64>,
@@ -16,7 +16,7 @@ pub struct CotSpec {
     /// OpenSim's UchidaUmbergerMuscleMetabolics and SCONE's Uchida2016 measure); default true.
     pub(crate) bhargava_recruitment: Option<bool>,
     /// Pa, for muscle mass = F_max / tension * density * l_opt; default 0.25e6 (OpenSim).
-    pub(crate) specific_tension: Option<f64>,
+    pub(crate) specific_tension: Option<Spanned<f64>>,
 }
 
 /// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.

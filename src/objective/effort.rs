@@ -5,9 +5,9 @@ use super::*;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct EffortSpec {
-    pub weight: f64,
+    pub weight: Spanned<f64>,
     /// Mean over time of the sum over muscles of activation^exponent (SCONE's effort); default 3.
-    pub(crate) exponent: Option<f64>,
+    pub(crate) exponent: Option<Spanned<f64>>,
     /// `activation` (default: sum of activation^exponent) or `total_force` (SCONE's
     /// TotalForce: 1 + the sum of muscle forces, N).
     pub(crate) measure: Option<Spanned<String>>,

@@ -5,10 +5,10 @@ use super::*;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct HeadSpec {
-    pub weight: Option<f64>,
+    pub weight: Option<Spanned<f64>>,
     /// Allowed |a_x| and |a_y| in units of g (Ong 2019: 0.25 and 0.5).
-    pub(crate) limit_x: Option<f64>,
-    pub(crate) limit_y: Option<f64>,
+    pub(crate) limit_x: Option<Spanned<f64>>,
+    pub(crate) limit_y: Option<Spanned<f64>>,
     /// `g` (default) or `m/s2` (SCONE's BodyMeasure), for the limits and the penalty.
     pub unit: Option<Spanned<String>>,
     /// Time average instead of the integral (SCONE's RangePenalty mode average); default false.

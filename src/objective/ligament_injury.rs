@@ -5,7 +5,7 @@ use super::*;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct InjurySpec {
-    pub weight: f64,
+    pub weight: Spanned<f64>,
     /// Time average instead of the integral (SCONE's DofLimitMeasure); default false.
     pub(crate) average: Option<bool>,
     /// Only the ligaments of these coordinates; default all.

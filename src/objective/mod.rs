@@ -111,28 +111,36 @@ impl Objective {
     }
 
     fn compile_terms(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
-        let bad = |field: &str, msg: &str| InputError::new(file, None, format!("objective.{field}"), msg.to_string());
-        let nonneg = |v: f64, field: &str| if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(bad(field, "must be a non-negative number")) };
+        let bad = |field: &str, v: Option<&Spanned<f64>>, msg: &str| {
+            InputError::new(file, v.map(|v| v.referenced.line()), format!("objective.{field}"), msg.to_string())
+        };
+        // a number given in the file, or its default
+        let nonneg = |v: Option<&Spanned<f64>>, default: f64, field: &str| {
+            let x = v.map_or(default, |v| v.value);
+            if x >= 0.0 && x.is_finite() { Ok(x) } else { Err(bad(field, v, "must be a non-negative number")) }
+        };
+        let given = |v: Option<&Spanned<f64>>| v.map(|v| v.value);
         let cot = spec.cost_of_transport.clone();
         let speed = spec.speed.clone();
         let head = spec.head_acceleration.clone();
         let slow_twitch = cost_of_transport::slow_twitch_fractions(model, file, cot.as_ref())?;
         let o = Objective {
-            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight).unwrap_or(W_COT), "cost_of_transport.weight")?,
-            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight).unwrap_or(W_SPEED), "speed.weight")?,
-            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| w.weight).unwrap_or(W_INJURY), "ligament_injury.weight")?,
-            w_head: nonneg(head.as_ref().and_then(|h| h.weight).unwrap_or(W_HEAD), "head_acceleration.weight")?,
-            w_effort: nonneg(spec.effort.as_ref().map(|e| e.weight).unwrap_or(0.0), "effort.weight")?,
-            effort_exponent: spec.effort.as_ref().and_then(|e| e.exponent).unwrap_or(EFFORT_EXPONENT),
-            speed_min: speed.as_ref().and_then(|s| s.min).unwrap_or(f64::NEG_INFINITY),
-            speed_max: speed.as_ref().and_then(|s| s.max).unwrap_or(f64::INFINITY),
-            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x).unwrap_or(HEAD_LIMIT[0]), "head_acceleration.limit_x")?,
-                nonneg(head.as_ref().and_then(|h| h.limit_y).unwrap_or(HEAD_LIMIT[1]), "head_acceleration.limit_y")?],
-            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate).unwrap_or(BASAL_RATE), "cost_of_transport.basal_rate")?,
+            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight.as_ref()), W_COT, "cost_of_transport.weight")?,
+            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight.as_ref()), W_SPEED, "speed.weight")?,
+            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| &w.weight), W_INJURY, "ligament_injury.weight")?,
+            w_head: nonneg(head.as_ref().and_then(|h| h.weight.as_ref()), W_HEAD, "head_acceleration.weight")?,
+            w_effort: nonneg(spec.effort.as_ref().map(|e| &e.weight), 0.0, "effort.weight")?,
+            effort_exponent: given(spec.effort.as_ref().and_then(|e| e.exponent.as_ref())).unwrap_or(EFFORT_EXPONENT),
+            speed_min: given(speed.as_ref().and_then(|s| s.min.as_ref())).unwrap_or(f64::NEG_INFINITY),
+            speed_max: given(speed.as_ref().and_then(|s| s.max.as_ref())).unwrap_or(f64::INFINITY),
+            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x.as_ref()), HEAD_LIMIT[0], "head_acceleration.limit_x")?,
+                nonneg(head.as_ref().and_then(|h| h.limit_y.as_ref()), HEAD_LIMIT[1], "head_acceleration.limit_y")?],
+            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate.as_ref()), BASAL_RATE, "cost_of_transport.basal_rate")?,
             metabolic_constants: {
-                let tension = cot.as_ref().and_then(|c| c.specific_tension).unwrap_or(SPECIFIC_TENSION);
+                let given_tension = cot.as_ref().and_then(|c| c.specific_tension.as_ref());
+                let tension = given(given_tension).unwrap_or(SPECIFIC_TENSION);
                 if !(tension > 0.0 && tension.is_finite()) {
-                    return Err(bad("cost_of_transport.specific_tension", "must be positive"));
+                    return Err(bad("cost_of_transport.specific_tension", given_tension, "must be positive"));
                 }
                 metabolic_constants(model, tension)
             },
@@ -148,7 +156,7 @@ impl Objective {
             measures: Vec::new(),
         };
         if !(o.speed_min <= o.speed_max) {
-            return Err(bad("speed", "min must not exceed max"));
+            return Err(bad("speed.max", speed.as_ref().and_then(|s| s.max.as_ref()), "min must not exceed max"));
         }
         Ok(o)
     }

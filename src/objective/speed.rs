@@ -6,10 +6,10 @@ use super::*;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedSpec {
-    pub weight: Option<f64>,
+    pub weight: Option<Spanned<f64>>,
     /// m/s; absent = unbounded.
-    pub min: Option<f64>,
-    pub max: Option<f64>,
+    pub min: Option<Spanned<f64>>,
+    pub max: Option<Spanned<f64>>,
     /// SCONE's GaitMeasure penalty per step: clamp(1 - violation / v_n, -1, 1) with
     /// v_n = max(min(|min|, |max|), 0.1), instead of max(0, 1 - violation); default false.
     pub scone: Option<bool>,

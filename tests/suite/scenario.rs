@@ -367,3 +367,15 @@ fn an_included_controller_can_be_made_per_leg() {
     let e = load_text("include-extra", &text).unwrap_err().to_string();
     assert!(e.contains(":2") && e.contains("controller.include") && e.contains("but `symmetric`"), "{e}");
 }
+
+/// The objective's numbers are checked with their line, as every other section's.
+#[test]
+fn objective_errors_name_their_line() {
+    let base = scenario_path("scenarios/ong2019/healthy_self_selected.yaml");
+    for (block, field) in [("speed: {weight: -1}", "objective.speed.weight"), ("speed: {min: 2, max: 1}", "objective.speed.max"),
+        ("head_acceleration: {limit_y: .nan}", "objective.head_acceleration.limit_y"),
+        ("cost_of_transport: {specific_tension: 0}", "objective.cost_of_transport.specific_tension")] {
+        let e = load_text("objective-line", &format!("base: {base}\nname: o\nobjective:\n  {block}\n")).unwrap_err().to_string();
+        assert!(e.contains("s.yaml:4") && e.contains(field), "{block}: {e}");
+    }
+}
