@@ -3,6 +3,8 @@
 base: ../healthy_self_selected.yaml
 name: pf_weak_severe_right
 controller: {include: ../controller.yaml, symmetric: false}
+# the seed is converged for another problem (its std column 1e-5): start at the declared widths
+optimizer: {init_std: scenario}
 deficits:
   - {muscle: soleus, side: right, max_isometric_force: 0.0625}
   - {muscle: gastroc, side: right, max_isometric_force: 0.0625}
