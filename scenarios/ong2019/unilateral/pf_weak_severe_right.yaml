@@ -3,8 +3,9 @@
 base: ../healthy_self_selected.yaml
 name: pf_weak_severe_right
 controller: {include: ../controller.yaml, symmetric: false}
-# the seed is converged for another problem (its std column 1e-5): start at the declared widths
-optimizer: {init_std: scenario}
+# the seed is converged for another problem (its std column about 1.5e-5): widen it 30 times, to the widths
+# the small-budget healthy result gave the both-legs deficit chains (results/ong2019/README.md section 7)
+optimizer: {init_std_factor: 30}
 deficits:
   - {muscle: soleus, side: right, max_isometric_force: 0.0625}
   - {muscle: gastroc, side: right, max_isometric_force: 0.0625}
