@@ -9,7 +9,7 @@
 //! would change any ratio), the difference R - L in degrees.
 
 use super::spread::Stats;
-use super::{interp, Cycle, LegEvents};
+use super::{fraction_where, interp, Cycle, LegEvents};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
@@ -22,8 +22,11 @@ pub enum Scale {
     Interval,
 }
 
+/// How many per-side measures there are.
+const N: usize = 9;
+
 /// The per-side measures: key, unit, scale.
-pub const SIDE_MEASURES: [(&str, &str, Scale); 9] = [
+pub const SIDE_MEASURES: [(&str, &str, Scale); N] = [
     ("step_length", "m", Scale::Ratio),
     ("stance_time", "s", Scale::Ratio),
     ("swing_time", "s", Scale::Ratio),
@@ -64,7 +67,7 @@ pub(crate) struct SideInputs<'a> {
 
 /// Every measure of SIDE_MEASURES for both sides, in that order.
 pub(crate) fn side_measures(inp: &SideInputs, ev: &[LegEvents; 2]) -> Vec<SideMeasure> {
-    let per_cycle: [Vec<[f64; 9]>; 2] =
+    let per_cycle: [Vec<[f64; N]>; 2] =
         [0, 1].map(|s| ev[s].cycles.iter().map(|c| cycle_measures(inp, s, c)).collect());
     SIDE_MEASURES.iter().enumerate().map(|(k, (key, unit, scale))| {
         let [r, l] = [0, 1].map(|s| Stats::of(&per_cycle[s].iter().map(|m| m[k]).collect::<Vec<f64>>()));
@@ -90,7 +93,7 @@ fn window(t: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
 }
 
 /// SIDE_MEASURES of side `s` in one of its cycles.
-fn cycle_measures(inp: &SideInputs, s: usize, c: &Cycle) -> [f64; 9] {
+fn cycle_measures(inp: &SideInputs, s: usize, c: &Cycle) -> [f64; N] {
     let (t, o) = (inp.t, 1 - s);
     let sig = |name: &str| &inp.signals[name][s][..];
     let stance = window(t, c.strike, c.off);
@@ -98,9 +101,7 @@ fn cycle_measures(inp: &SideInputs, s: usize, c: &Cycle) -> [f64; 9] {
     // step length: this heel ahead of the other at this foot's strike
     let step_length = interp(t, &inp.heel_x[s], c.strike) - interp(t, &inp.heel_x[o], c.strike);
     // single support: this foot loaded, the other unloaded (sampled as double support is)
-    let n = super::DOUBLE_SUPPORT_SAMPLES;
-    let alone = (0..n).filter(|i| interp(t, inp.grf_y[o], c.strike + (c.off - c.strike) * (*i as f64 + 0.5) / n as f64) <= inp.threshold_n).count();
-    let single_support = (c.off - c.strike) * alone as f64 / n as f64;
+    let single_support = (c.off - c.strike) * fraction_where(c.strike, c.off, |x| interp(t, inp.grf_y[o], x) <= inp.threshold_n);
     // push-off impulse: the propulsive (forward) part of this foot's horizontal reaction over its stance
     let gx = sig("grf_horizontal");
     let push: f64 = stance.clone().zip(stance.clone().skip(1)).map(|(i, j)| 0.5 * (gx[i].max(0.0) + gx[j].max(0.0)) * (t[j] - t[i])).sum();

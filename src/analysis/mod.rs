@@ -287,8 +287,16 @@ const MIN_CONTACT_S: f64 = 0.05;
 /// Points per cycle: 1 % of the cycle (Ong et al. 2019 Table 1), and Schwartz 2008's 2 %.
 const POINTS_101: usize = 101;
 const POINTS_51: usize = 51;
-/// Samples per cycle when measuring double support.
-pub(crate) const DOUBLE_SUPPORT_SAMPLES: usize = 400;
+/// Samples per interval when measuring the part of it in which a condition holds (double
+/// support, single support).
+const SUPPORT_SAMPLES: usize = 400;
+
+/// The fraction of [a, b] in which `holds` is true, at SUPPORT_SAMPLES evenly spaced midpoints.
+pub(crate) fn fraction_where(a: f64, b: f64, holds: impl Fn(f64) -> bool) -> f64 {
+    let n = SUPPORT_SAMPLES;
+    let count = (0..n).filter(|i| holds(a + (b - a) * (*i as f64 + 0.5) / n as f64)).count();
+    count as f64 / n as f64
+}
 
 /// Analyse a trajectory of `model`. `cot` is the gross cost of transport (J/(kg m)) if known.
 pub fn analyse(tr: &Trajectory, model: &Model, opts: &Options, cot: Option<f64>) -> Result<Analysis, InputError> {
@@ -435,14 +443,7 @@ fn spatiotemporal(tr: &Trajectory, gy: [&[f64]; 2], ev: &[LegEvents; 2], thresho
     let stance = avg(&|_, c| (c.off - c.strike) / (c.next - c.strike) * 100.0);
     // double support: both feet loaded, as a fraction of each cycle
     let loaded = |s: usize, x: f64| interp(t, gy[s], x) > threshold_n;
-    let double_support = avg(&|s, c| {
-        let n = DOUBLE_SUPPORT_SAMPLES;
-        let both = (0..n).filter(|i| {
-            let x = c.strike + (c.next - c.strike) * (*i as f64 + 0.5) / n as f64;
-            loaded(s, x) && loaded(1 - s, x)
-        }).count();
-        both as f64 / n as f64 * 100.0
-    });
+    let double_support = avg(&|s, c| fraction_where(c.strike, c.next, |x| loaded(s, x) && loaded(1 - s, x)) * 100.0);
     // step length: centre-of-mass advance from a strike to the next strike of the other foot
     let step_lengths: Vec<f64> = cycles.iter().filter_map(|(s, c)| {
         ev[1 - *s].strikes.iter().find(|&&x| x > c.strike && x < c.next).map(|&x| interp(t, comx, x) - interp(t, comx, c.strike))
