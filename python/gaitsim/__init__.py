@@ -142,11 +142,13 @@ class Scenario:
         return repr(self._inner)
 
     # -- changes
-    def set(self, key: str, value: float | str) -> None:
+    def set(self, key: str, value: float | int | str | bool | list | None) -> None:
         """Set a property in place, as SconePy's ``Scenario.set``: ``simulation.duration``,
         ``simulation.integrator``, ``simulation.step``, ``simulation.accuracy``,
-        ``simulation.control_step``, ``simulation.measure_step``, ``simulation.fall_height``.
-        The scenario is loaded again through the library with the changed section, so
+        ``simulation.control_step``, ``simulation.measure_step``, ``simulation.fall_height``,
+        and any dotted key under ``objective.``, ``controller.`` or ``optimizer.``
+        (``objective.speed.min``, ``controller.symmetric``, ``optimizer.runs``; a list item
+        by its index). The scenario is loaded again through the library with the changed section, so
         every check and message is the scenario file's."""
         self._inner.set(key, value)
 

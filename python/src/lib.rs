@@ -6,6 +6,7 @@
 
 mod env;
 mod scenario;
+mod tree;
 
 use gaitsim::error::InputError;
 use gaitsim::rollout::RolloutSummary;

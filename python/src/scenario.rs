@@ -4,6 +4,7 @@
 //! loaded by the library's `scenario::load_from`: every check, message and compiled
 //! quantity (the deficit's effect on the metabolic model included) is the library's own.
 
+use crate::tree::{set_in_section, Node, TREE_SECTIONS};
 use crate::{input_err, PyErr};
 use gaitsim::error::InputError;
 use gaitsim::io::ReadError;
@@ -95,7 +96,31 @@ fn scalar(v: &Bound<'_, PyAny>) -> PyResult<String> {
     Ok(v.repr()?.to_string())
 }
 
-/// The properties `set` knows: the keys of the `simulation:` section.
+/// A Python value (number, string, bool, None, or a list of them) as a YAML tree node.
+fn node(v: &Bound<'_, PyAny>) -> PyResult<Node> {
+    if v.is_none() {
+        return Ok(Node::Null);
+    }
+    if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
+        return Ok(Node::Bool(b.is_true()));
+    }
+    if let Ok(i) = v.extract::<i64>() && v.cast::<pyo3::types::PyInt>().is_ok() {
+        return Ok(Node::Int(i));
+    }
+    if let Ok(f) = v.extract::<f64>() {
+        return Ok(Node::Float(f));
+    }
+    if let Ok(s) = v.extract::<String>() {
+        return Ok(Node::Text(s));
+    }
+    if let Ok(l) = v.cast::<pyo3::types::PyList>() {
+        return l.iter().map(|x| node(&x)).collect::<PyResult<Vec<_>>>().map(Node::Seq);
+    }
+    Err(PyErr::new::<pyo3::exceptions::PyValueError, _>(format!("value {} is not a number, string, bool, None or list", v.repr()?)))
+}
+
+/// The properties `set` knows besides any key under TREE_SECTIONS: the keys of the
+/// `simulation:` section.
 const SETTABLE: &[&str] = &["simulation.duration", "simulation.integrator", "simulation.step", "simulation.accuracy",
     "simulation.control_step", "simulation.measure_step", "simulation.fall_height"];
 
@@ -162,9 +187,19 @@ impl PyScenario {
 
     /// Set a scenario property (`simulation.duration`, ...), as SconePy's Scenario.set.
     fn set(&mut self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        if let Some((section, rest)) = key.split_once('.').filter(|(s, r)| TREE_SECTIONS.contains(s) && !r.is_empty()) {
+            let section = TREE_SECTIONS.iter().find(|s| **s == section).expect("one of them");
+            let text = set_in_section(&self.root, self.sections.get(section).map(String::as_str), section, rest, node(value)?)
+                .map_err(input_err)?;
+            let mut sections = self.sections.clone();
+            sections.insert(section, text);
+            *self = PyScenario::reload(self.root.clone(), sections, &self.sc.name.clone()).map_err(input_err)?;
+            return Ok(());
+        }
         let Some(field) = key.strip_prefix("simulation.").filter(|_| SETTABLE.contains(&key)) else {
             return Err(input_err(InputError::new(&self.root.display().to_string(), None, key,
-                format!("not a property that can be set; these can: {}", SETTABLE.join(", ")))));
+                format!("not a property that can be set; these can: {}, and any key under {}", SETTABLE.join(", "),
+                    TREE_SECTIONS.iter().map(|s| format!("{s}.")).collect::<Vec<_>>().join(", ")))));
         };
         let v = scalar(value)?;
         let mut lines = self.simulation_lines();

@@ -151,6 +151,30 @@ def test_set_and_with_deficit_go_through_the_scenario_file(root):
         gaitsim.optimize(weak, out="never")
 
 
+def test_set_reaches_objective_controller_and_optimizer_keys(root, cli, tmp_path):
+    sc = gaitsim.load_scenario(root / SMOKE)
+    before = sc.evaluate(trajectory=False)
+    sc.set("objective.speed.min", 1.4)
+    sc.set("objective.speed.weight", 20000)
+    changed = sc.evaluate(trajectory=False)
+    assert changed.J != before.J
+    # the derived file, written out, is the scenario the CLI evaluates: the same J bit for bit
+    text = sc.derived_text.replace('base: "smoke.yaml"', f'base: "{root / "scenarios" / "smoke.yaml"}"')
+    (tmp_path / "derived.yaml").write_text(text)
+    cli("evaluate", tmp_path / "derived.yaml", "--out", tmp_path / "e")
+    assert summary_J(tmp_path / "e" / "summary.yaml") == changed.J
+    # a controller key (beside its include) and an optimizer key
+    per_leg = gaitsim.load_scenario(root / SMOKE)
+    per_leg.set("controller.symmetric", False)
+    assert len(per_leg) > len(sc)
+    per_leg.set("optimizer.runs", 2)
+    assert '"runs": 2' in per_leg.derived_text
+    with pytest.raises(ValueError, match=re.escape("field `optimizer.runs`: must be within [1, 1000], not 0")):
+        per_leg.set("optimizer.runs", 0)
+    with pytest.raises(ValueError, match=r"field `objective.nope.weight`: `nope` is not in objective; it holds speed"):
+        per_leg.set("objective.nope.weight", 1)
+
+
 def test_optimize_writes_the_cli_files(root, cli, tmp_path):
     seen = []
     r = gaitsim.optimize(root / SMOKE, max_generations=2, runs=1, lambda_=4, mu=2, threads=2, out=tmp_path / "o",
