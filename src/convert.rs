@@ -16,9 +16,7 @@ fn read(p: &Path) -> R<String> {
 
 fn write(path: &Path, text: &str, force: bool, written: &mut Vec<PathBuf>) -> R<()> {
     let label = path.display().to_string();
-    if path.exists() && !force {
-        return Err(InputError::new(&label, None, "--out", "exists; pass --force to replace it"));
-    }
+    crate::io::guard_overwrite(path, crate::io::Replacing::File, force, "--out")?;
     write_atomic(path, text.as_bytes()).map_err(|e| InputError::new(&label, None, "--out", format!("cannot write: {e}")))?;
     written.push(path.to_path_buf());
     Ok(())

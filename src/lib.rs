@@ -10,6 +10,7 @@ pub mod control;
 pub mod engine;
 pub mod error;
 pub mod fastmath;
+pub mod fuzz;
 pub mod import;
 pub mod io;
 pub mod model;

@@ -20,7 +20,15 @@ pub enum Excitation {
 
 impl Excitation {
     pub fn from_csv(model: &Model, path: &str) -> Result<Excitation, InputError> {
-        let t = read_numeric_csv(path)?;
+        Excitation::from_table(model, path, read_numeric_csv(path)?)
+    }
+
+    /// `from_csv` of a file's text (`path` names it in errors).
+    pub fn from_csv_text(model: &Model, path: &str, text: &str) -> Result<Excitation, InputError> {
+        Excitation::from_table(model, path, crate::io::parse_numeric_csv(path, text)?)
+    }
+
+    fn from_table(model: &Model, path: &str, t: crate::io::Table) -> Result<Excitation, InputError> {
         let tcol = t.columns.iter().position(|c| c == "time")
             .ok_or_else(|| InputError::new(path, Some(1), "time", "the excitation CSV needs a `time` column"))?;
         let time: Vec<f64> = t.rows.iter().map(|r| r[tcol]).collect();

@@ -139,18 +139,9 @@ pub(crate) fn duration_arg(v: f64) -> Result<f64, InputError> {
     Ok(d)
 }
 
+/// An output file is replaced only with --force.
 pub(crate) fn check_overwrite(path: &std::path::Path, force: bool) -> Result<(), InputError> {
-    if path.is_dir() {
-        return Err(InputError::new("command line", None, "--out", format!("{} is a directory; name a file", path.display())));
-    }
-    if path.exists() && !force {
-        return Err(InputError::new("command line", None, "--out",
-            format!("{} exists; pass --force to replace it", path.display())));
-    }
-    if path.exists() {
-        eprintln!("replacing existing {}", path.display());
-    }
-    Ok(())
+    crate::io::guard_overwrite(path, crate::io::Replacing::File, force, "--out")
 }
 
 /// Parameter vector of a scenario: declared means, or a .par file's best values.
@@ -211,14 +202,10 @@ pub(crate) fn setting_arg(v: Option<usize>, flag: &str) -> Result<Option<usize>,
     scenario::check_count(&key, v).map(Some).map_err(|m| InputError::new("command line", None, flag, m))
 }
 
+/// An analysis folder's analysis is replaced only with --force.
 pub(crate) fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), InputError> {
-    if out.join("analysis.json").exists() || out.join("compare.json").exists() {
-        if !force {
-            return Err(InputError::new("command line", None, "--out", format!("{} already holds an analysis; pass --force to replace it", out.display())));
-        }
-        eprintln!("replacing the analysis in {}", out.display());
-    }
-    Ok(())
+    let replacing = crate::io::Replacing::AnyOf { files: &["analysis.json", "compare.json"], what: "an analysis" };
+    crate::io::guard_overwrite(out, replacing, force, "--out")
 }
 
 pub fn run(cli: Cli) -> CmdResult {

@@ -35,27 +35,11 @@ fn criteria(arg: &str) -> Result<Vec<Criterion>, InputError> {
     Ok(out)
 }
 
-/// An existing folder with anything in it is replaced only with --force.
-fn check_out_dir(out: &std::path::Path, force: bool) -> Result<(), InputError> {
-    let flag = |m: String| InputError::new("command line", None, "--out", m);
-    if out.exists() && !out.is_dir() {
-        return Err(flag(format!("{} exists and is not a folder", out.display())));
-    }
-    let used = std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(false);
-    if used && !force {
-        return Err(flag(format!("{} already exists; pass --force to replace its files", out.display())));
-    }
-    if used {
-        eprintln!("replacing the static-optimization files in {}", out.display());
-    }
-    Ok(())
-}
-
 pub fn run(a: Args) -> CmdResult {
     let Args { result, criterion, out, force } = a;
     let list = criteria(&criterion)?;
     let out = out.unwrap_or_else(|| PathBuf::from(&result).join("static_opt"));
-    check_out_dir(&out, force)?;
+    crate::io::guard_overwrite(&out, crate::io::Replacing::Contents { what: "files" }, force, "--out")?;
     let t0 = Instant::now();
     let (sc, x) = crate::results::load_result(&result)?;
     let model = &*sc.model;

@@ -105,6 +105,47 @@ pub fn remove_temporaries(dir: &Path) -> std::io::Result<usize> {
     Ok(n)
 }
 
+/// Append `contents` to the file at `path` in one write (an append-only log such as
+/// history.csv: its reader drops what lies past the last checkpoint).
+pub fn append(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let mut f = std::fs::OpenOptions::new().append(true).open(path).map_err(|e| with_path(e, path))?;
+    f.write_all(contents).map_err(|e| with_path(e, path))
+}
+
+/// What a command would replace at its output path.
+pub enum Replacing<'a> {
+    /// The file itself.
+    File,
+    /// Any of these files inside the folder; `what` names them in messages ("an analysis").
+    AnyOf { files: &'a [&'a str], what: &'a str },
+    /// Anything inside the folder; `what` names the command's files.
+    Contents { what: &'a str },
+}
+
+/// The one overwrite guard of every command (nothing is overwritten unasked): an error
+/// naming `flag` when `path` holds what the command would replace and `force` is not
+/// given; with `force`, a line on stderr says what is replaced.
+pub fn guard_overwrite(path: &Path, replacing: Replacing, force: bool, flag: &str) -> Result<(), InputError> {
+    let err = |m: String| InputError::new("command line", None, flag, m);
+    let shown = path.display();
+    let found = match replacing {
+        Replacing::File if path.is_dir() => return Err(err(format!("{shown} is a directory; name a file"))),
+        Replacing::File => path.exists().then(|| format!("{shown} exists")),
+        _ if path.exists() && !path.is_dir() => return Err(err(format!("{shown} exists and is not a folder"))),
+        Replacing::AnyOf { files, what } => files.iter().any(|f| path.join(f).exists()).then(|| format!("{shown} already holds {what}")),
+        Replacing::Contents { what } => std::fs::read_dir(path).is_ok_and(|mut d| d.next().is_some())
+            .then(|| format!("{shown} already holds {what}")),
+    };
+    match found {
+        Some(m) if !force => Err(err(format!("{m}; pass --force to replace it"))),
+        Some(m) => {
+            eprintln!("replacing: {m}");
+            Ok(())
+        }
+        None => Ok(()),
+    }
+}
+
 /// An OS error with the path it concerns (the bare error does not say which file).
 pub fn with_path(e: std::io::Error, path: &Path) -> std::io::Error {
     std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))

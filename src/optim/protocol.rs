@@ -452,7 +452,9 @@ impl GenerationReport<'_> {
 
 /// What one call of `optimize` keeps between generations.
 struct Call {
-    history: String,
+    /// history.csv rows of the generation being run, appended to the file once it ends
+    /// (the file is not held in memory: it grows with every generation).
+    rows: String,
     best_summary: Option<RolloutSummary>,
     rollouts: u64,
 }
@@ -471,11 +473,14 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         .map_err(|e| std::io::Error::other(e.to_string()))?;
     let t0 = Instant::now();
     progress.recover_run_bests(&history);
-    let mut call = Call { history, best_summary: None, rollouts: 0 };
+    // history.csv as of the checkpoint (a stop between writes may have left rows past it),
+    // then appended to generation by generation
+    write_atomic(&dir.join("history.csv"), history.as_bytes())?;
+    drop(history);
+    let mut call = Call { rows: String::new(), best_summary: None, rollouts: 0 };
     if progress.evaluations > 0 {
-        // resumed: the files may be behind or ahead of the checkpoint (a stop between
-        // writes); make them match it before going on
-        write_results(sc, dir, &progress, &call.history)?;
+        // resumed: best.par may be behind or ahead of the checkpoint too
+        write_results(sc, dir, &progress, &mut call.rows)?;
     }
     if !progress.best_f.is_finite() && !progress.finished {
         // The starting point itself competes: CMA-ES samples around the mean but never
@@ -500,7 +505,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
         if set_done {
             end_set(sc, st, &mut progress);
         }
-        write_results(sc, dir, &progress, &call.history)?;
+        write_results(sc, dir, &progress, &mut call.rows)?;
         on_generation(&GenerationReport { set: progress.set, generation, position: ((progress.set - 1) * st.max_generations + generation) as u64,
             length: (st.max_generations * st.max_sets) as u64, best_f: progress.best_f, best: call.best_summary.as_ref(), rollouts_per_s: rate });
         if set_done {
@@ -549,7 +554,7 @@ fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progre
         }
         let run = &mut progress.runs[r];
         let sigma = run.sigma;
-        call.history.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
+        call.rows.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
             s[kbest].summary.as_ref()));
         run.tell(a, &costs);
     }
@@ -574,9 +579,14 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
     progress.run_best = vec![RunBest::none(); st.runs];
 }
 
-/// history.csv and best.par as of `progress` (the checkpoint is written after them).
-fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, history: &str) -> std::io::Result<()> {
-    write_atomic(&dir.join("history.csv"), history.as_bytes())?;
+/// history.csv's new `rows` (appended, then cleared) and best.par as of `progress` (the
+/// checkpoint is written after them). A row cut short by a stop lies past the checkpoint,
+/// and `trim_history` drops it on resume.
+fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, rows: &mut String) -> std::io::Result<()> {
+    if !rows.is_empty() {
+        crate::io::append(&dir.join("history.csv"), rows.as_bytes())?;
+        rows.clear();
+    }
     let r = progress.best_cma();
     write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())
 }

@@ -14,7 +14,7 @@ mod optimizer;
 mod simulation;
 
 pub use base::{is_scone, scone_yaml};
-pub use deficits::{apply_deficits, DeficitSpec};
+pub use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};
 pub use files::{embedded_files, Disk, Embedded, Files, EMBEDDED_INIT_PAR, EMBEDDED_SCENARIO};
 pub use initial_state::{InitialState, InitialStateSpec, StateVar};
 pub use optimizer::{check_count, count_limit, OptimizerBlock, OptimizerSpec, MAX_LAMBDA, MAX_RUNS};

@@ -242,3 +242,33 @@ impl Drop for Reaped {
         }
     }
 }
+
+/// history.csv is appended to generation by generation (its rows are not held in memory);
+/// a stop in the middle of an append leaves a row cut short past the checkpoint. Resuming
+/// drops it with the other rows past the checkpoint: the result is the uninterrupted one.
+#[test]
+fn a_history_row_cut_short_is_dropped_on_resume() {
+    let scratch = crate::common::Scratch::new("torn-history");
+    let reference = scratch.join("reference");
+    let o = optimize(&reference, 0);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // killed at the first rename after which history.csv holds rows and a checkpoint is
+    // on disk: between the files of a generation, a few generations in
+    let (dir, text) = (1..200).find_map(|n| {
+        let dir = scratch.join(format!("torn{n}"));
+        let o = optimize(&dir, n);
+        assert!(!o.status.success(), "the run ended before a kill point with rows and a checkpoint");
+        let text = std::fs::read_to_string(dir.join("history.csv")).unwrap_or_default();
+        (text.lines().count() >= 3 && dir.join("checkpoint.txt").exists()).then_some((dir, text))
+    }).unwrap();
+    let history = dir.join("history.csv");
+    let last = text.lines().last().unwrap().to_string();
+    // a row of a later generation, cut short in its middle
+    let torn: String = last.replacen(&last.split(',').nth(2).unwrap().to_string(), "99", 1).chars().take(last.len() / 2).collect();
+    std::fs::write(&history, format!("{text}{torn}")).unwrap();
+    let r = resume(&dir);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    for f in COMPARED {
+        assert!(std::fs::read(dir.join(f)).unwrap() == std::fs::read(reference.join(f)).unwrap(), "{f} differs from the uninterrupted run");
+    }
+}

@@ -4,7 +4,7 @@
 
 const LAYERS: &[&str] = &[
     "error", "fastmath", "param", "spline", "io", "import", "model", "contact", "muscle", "engine", "simulate", "control",
-    "objective", "scenario", "rollout", "optim", "analysis", "results", "sweep", "convert", "cli",
+    "objective", "scenario", "rollout", "optim", "fuzz", "analysis", "results", "sweep", "convert", "cli",
 ];
 
 fn rust_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {

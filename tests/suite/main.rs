@@ -13,6 +13,7 @@ mod controller;
 mod convergence;
 mod engine;
 mod fastmath;
+mod fuzz_corpora;
 mod geometry;
 mod golden;
 mod hostile;

@@ -1,0 +1,302 @@
+//! One entry point per file reader for the fuzz targets in fuzz/ (cargo-fuzz, nightly) and
+//! for the test that replays their corpora on stable Rust (tests/suite/fuzz_corpora.rs).
+//!
+//! Each entry takes arbitrary bytes. It passes when the reader refuses them with an error,
+//! or accepts them and what it built then runs a few integration steps with every state
+//! variable finite (a step that diverges is the penalised fall, and allowed). Anything else
+//! is a panic here, which libFuzzer reports as a crash: a reader that panics, a state that
+//! turns NaN without the divergence check seeing it, or a checkpoint that does not read back
+//! the way it was written. Time and memory per input are bounded by libFuzzer's -timeout and
+//! -rss_limit_mb (fuzz/run.sh).
+
+use crate::engine::{self, State};
+use crate::error::InputError;
+use crate::io::ReadError;
+use crate::model::Model;
+use crate::optim::protocol::{Progress, Settings};
+use crate::rollout::Rollout;
+use crate::scenario::{Files, EMBEDDED_SCENARIO};
+use crate::scenario::{self, Scenario};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// Integration steps run on whatever a reader accepts: enough to pass the first control
+/// update, the first measure sample and the contact of a standing model.
+const STEPS: usize = 40;
+
+/// Where the fuzzed `.scone` sits: beside the published files it includes.
+const SCONE_PATH: &str = "scenarios/ong2019/published/Unimpaired_model.scone";
+
+/// The repository's scenarios/ and models/ read once into memory, with one file (the
+/// fuzzed input) laid over them: includes, bases and models resolve as on disk, but no
+/// input writes to or depends on the disk after the first call.
+struct Overlay<'a> {
+    files: &'a HashMap<PathBuf, String>,
+    path: &'a Path,
+    text: &'a str,
+}
+
+impl Files for Overlay<'_> {
+    fn read(&self, path: &Path) -> Result<String, ReadError> {
+        let p = crate::io::normalize_path(path);
+        if p == self.path {
+            return Ok(self.text.to_string());
+        }
+        self.files.get(&p).cloned().ok_or(ReadError::NotFound)
+    }
+}
+
+/// The repository's text files under scenarios/ and models/ (relative paths), falling back
+/// to the embedded copies when `root` has none (a binary run outside the repository).
+fn repository(root: &Path) -> &'static HashMap<PathBuf, String> {
+    static FILES: OnceLock<HashMap<PathBuf, String>> = OnceLock::new();
+    FILES.get_or_init(|| {
+        let mut map: HashMap<PathBuf, String> = crate::scenario::embedded_files().iter()
+            .map(|(k, v)| (PathBuf::from(k), v.to_string())).collect();
+        for dir in ["scenarios", "models"] {
+            collect(root, Path::new(dir), &mut map);
+        }
+        map
+    })
+}
+
+fn collect(root: &Path, rel: &Path, map: &mut HashMap<PathBuf, String>) {
+    let Ok(entries) = std::fs::read_dir(root.join(rel)) else { return };
+    for e in entries.flatten() {
+        let rel = rel.join(e.file_name());
+        if e.path().is_dir() {
+            collect(root, &rel, map);
+        } else if let Ok(text) = std::fs::read_to_string(e.path()) {
+            map.insert(rel, text);
+        }
+    }
+}
+
+/// The built-in default scenario, loaded once.
+fn default_scenario() -> &'static Scenario {
+    static SC: OnceLock<Scenario> = OnceLock::new();
+    SC.get_or_init(|| scenario::load_embedded().expect("the embedded scenario loads"))
+}
+
+/// What a reader made of one input.
+#[derive(Debug)]
+pub enum Outcome {
+    Refused(InputError),
+    /// Accepted and stepped; whether the steps diverged (a fall, allowed).
+    Accepted { diverged: bool },
+}
+
+fn text(data: &[u8]) -> Option<&str> {
+    std::str::from_utf8(data).ok()
+}
+
+/// Every state variable finite, unless the divergence check has already ended the run.
+fn assert_finite(st: &State, what: &str) {
+    if st.diverged {
+        return;
+    }
+    let finite = st.q.iter().chain(st.u.iter()).chain(&st.activation).chain(&st.fiber_length).all(|v| v.is_finite());
+    assert!(finite, "{what}: a non-finite state at t = {} that the divergence check did not catch", st.time);
+}
+
+/// A few open-loop steps of a model from `st` at the model's own step (minimum excitation).
+fn step_model(model: &Model, mut st: State, what: &str) -> Outcome {
+    assert_finite(&st, what);
+    let dt = if model.step.is_finite() && model.step > 0.0 { model.step.min(1e-3) } else { 1e-4 };
+    for _ in 0..STEPS {
+        engine::step(model, &mut st, dt);
+        assert_finite(&st, what);
+        if st.diverged {
+            break;
+        }
+    }
+    Outcome::Accepted { diverged: st.diverged }
+}
+
+/// A few closed-loop steps of a scenario at parameters `x`.
+fn step_scenario(sc: &Scenario, x: &[f64], what: &str) -> Outcome {
+    let mut r = Rollout::new(sc, x);
+    assert_finite(&r.st, what);
+    for _ in 0..STEPS {
+        let going = r.step(None);
+        assert_finite(&r.st, what);
+        if !going {
+            break;
+        }
+    }
+    let fell = r.fell();
+    let s = r.summary();
+    assert!(!s.diverged || fell, "{what}: a diverged rollout not counted as a fall");
+    Outcome::Accepted { diverged: s.diverged }
+}
+
+fn refused(e: InputError) -> Outcome {
+    // An error must say where: a file, and a line or a field.
+    let shown = e.to_string();
+    assert!(!shown.trim().is_empty(), "an empty error message");
+    Outcome::Refused(e)
+}
+
+/// A scenario from `text` at `path`, the repository's files around it, stepped at its means.
+fn scenario_at(root: &Path, path: &str, text: &str, what: &str) -> Outcome {
+    let fs = Overlay { files: repository(root), path: Path::new(path), text };
+    match scenario::load_from(path, &fs) {
+        Ok(sc) => step_scenario(&sc, &sc.params.means(), what),
+        Err(e) => refused(e),
+    }
+}
+
+/// A SCONE scenario, read as the published Unimpaired_model.scone with its includes.
+pub fn scone(root: &Path, data: &[u8]) -> Outcome {
+    match text(data) {
+        Some(t) => scenario_at(root, SCONE_PATH, t, "scone"),
+        None => Outcome::Refused(InputError::new(SCONE_PATH, None, "", "not UTF-8")),
+    }
+}
+
+/// A YAML scenario, read as the embedded default scenario (its controller include, model,
+/// state file and the other repository files around it).
+pub fn scenario_yaml(root: &Path, data: &[u8]) -> Outcome {
+    match text(data) {
+        Some(t) => scenario_at(root, EMBEDDED_SCENARIO, t, "scenario"),
+        None => Outcome::Refused(InputError::new(EMBEDDED_SCENARIO, None, "", "not UTF-8")),
+    }
+}
+
+/// A model file, OpenSim (`.osim`) or ours (YAML), placed on the ground and stepped.
+fn model_file(data: &[u8], file: &str) -> Outcome {
+    let Some(t) = text(data) else { return Outcome::Refused(InputError::new(file, None, "", "not UTF-8")) };
+    match crate::model::compile::compile_model_any(t, file) {
+        Ok(m) => step_model(&m, crate::simulate::grounded_state(&m), file),
+        Err(e) => refused(e),
+    }
+}
+
+pub fn osim(data: &[u8]) -> Outcome {
+    model_file(data, "fuzz.osim")
+}
+
+pub fn model_yaml(data: &[u8]) -> Outcome {
+    model_file(data, "fuzz.yaml")
+}
+
+/// An OpenSim states file as the default model's initial state.
+pub fn sto(data: &[u8]) -> Outcome {
+    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.sto", None, "", "not UTF-8")) };
+    let sc = default_scenario();
+    match crate::simulate::load_init_str(&sc.model, "fuzz.sto", t) {
+        Ok(st) => step_model(&sc.model, st, "sto"),
+        Err(e) => refused(e),
+    }
+}
+
+/// A `.par` file against the default scenario: read as parameter values and as a seed;
+/// the values are then rolled out.
+pub fn par(data: &[u8]) -> Outcome {
+    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.par", None, "", "not UTF-8")) };
+    let sc = default_scenario();
+    let entries = match crate::io::par::parse_par("fuzz.par", t) {
+        Ok(e) => e,
+        Err(e) => return refused(e),
+    };
+    let opts = crate::io::par::SeedOptions::default();
+    if let Ok((seed, _)) = crate::io::par::seed_from_par("fuzz.par", &entries, &sc.params, &opts) {
+        let fine = seed.mean.iter().chain(&seed.std).all(|v| v.is_finite()) && seed.std.iter().all(|s| *s >= 0.0);
+        assert!(fine, "par: a seed with a non-finite mean or a negative std {:?}", seed.std);
+    }
+    match crate::io::par::values_from_par("fuzz.par", &entries, &sc.params) {
+        Ok((x, _)) => step_scenario(sc, &x, "par"),
+        Err(e) => refused(e),
+    }
+}
+
+/// An excitation CSV driving the default model from its standing state.
+pub fn excitation(data: &[u8]) -> Outcome {
+    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.csv", None, "", "not UTF-8")) };
+    let sc = default_scenario();
+    let model = &sc.model;
+    let exc = match crate::simulate::Excitation::from_csv_text(model, "fuzz.csv", t) {
+        Ok(e) => e,
+        Err(e) => return refused(e),
+    };
+    let mut st = crate::simulate::grounded_state(model);
+    let opts = crate::simulate::SimOptions { duration: STEPS as f64 * model.step, step: model.step, output_interval: 1.0 };
+    let s = crate::simulate::run(model, &mut st, &exc, &opts, None);
+    assert_finite(&st, "excitation");
+    Outcome::Accepted { diverged: s.diverged }
+}
+
+/// A checkpoint against the default scenario, with and without its recorded settings; one
+/// that is accepted writes back to the same text, and its runs sample finite candidates.
+pub fn checkpoint(data: &[u8]) -> Outcome {
+    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("checkpoint.txt", None, "", "not UTF-8")) };
+    let sc = default_scenario();
+    let names = sc.params.names();
+    let settings = Settings::resolve(&Default::default(), &sc.optimizer, 1, true).expect("the default settings resolve");
+    if let Ok(p) = Progress::from_text("checkpoint.txt", t, &names, Some(&settings)) {
+        check_progress(&p, &names);
+    }
+    match Progress::from_text("checkpoint.txt", t, &names, None) {
+        Ok(p) => {
+            check_progress(&p, &names);
+            Outcome::Accepted { diverged: false }
+        }
+        Err(e) => refused(e),
+    }
+}
+
+fn check_progress(p: &Progress, names: &[String]) {
+    let written = p.to_text(names);
+    let again = Progress::from_text("checkpoint.txt", &written, names, None)
+        .unwrap_or_else(|e| panic!("checkpoint: an accepted checkpoint, written again, is refused: {e}"));
+    assert_eq!(again.to_text(names), written, "checkpoint: writing is not stable");
+    for c in &p.runs {
+        if c.sound() {
+            assert!(c.ask().iter().all(|k| k.x.iter().all(|v| v.is_finite())), "checkpoint: a sound run samples a non-finite candidate");
+        }
+    }
+}
+
+/// Structured input for the path from a parsed scenario to its first steps: the bytes pick
+/// the default scenario's parameters within their bounds (two bytes each), then one deficit
+/// (muscle, side, property, factor within its allowed range) and the integration step.
+pub fn first_step(root: &Path, data: &[u8]) -> Outcome {
+    let sc = default_scenario();
+    let mut bytes = data.iter().copied();
+    let mut unit = || f64::from(u16::from_le_bytes([bytes.next().unwrap_or(0), bytes.next().unwrap_or(0)])) / 65535.0;
+    let x: Vec<f64> = sc.params.params.iter().map(|p| p.min + (p.max - p.min) * unit()).collect();
+    let muscles = ["hamstrings", "bifemsh", "glut_max", "iliopsoas", "rect_fem", "vasti", "gastroc", "soleus", "tib_ant"];
+    let muscle = muscles[(unit() * 8.999) as usize];
+    let side = ["right", "left", "both"][(unit() * 2.999) as usize];
+    let (key, lo, hi) = crate::scenario::DEFICIT_FACTOR_RANGES[(unit() * 2.999) as usize];
+    let factor = if lo == 0.0 { hi * unit().max(1e-3) } else { lo + (hi - lo) * unit() };
+    let step = [1e-4, 2e-4, 5e-4, 1e-3][(unit() * 3.999) as usize];
+    let yaml = format!("base: healthy_self_selected.yaml\nsimulation: {{duration: 1, step: {step}, control_step: {step}, measure_step: 0.01}}\n\
+        deficits:\n  - {{muscle: {muscle}, side: {side}, {key}: {factor}}}\n");
+    let path = "scenarios/ong2019/fuzz_first_step.yaml";
+    let fs = Overlay { files: repository(root), path: Path::new(path), text: &yaml };
+    match scenario::load_from(path, &fs) {
+        Ok(s) => step_scenario(&s, &x, "first_step"),
+        Err(e) => refused(e),
+    }
+}
+
+/// The entry points by target name (fuzz/fuzz_targets/<name>.rs, fuzz/corpus/<name>/).
+pub const TARGETS: &[&str] = &["scone", "osim", "par", "sto", "scenario_yaml", "model_yaml", "checkpoint", "excitation", "first_step"];
+
+/// Run target `name` on `data`; None for an unknown name.
+pub fn run(name: &str, root: &Path, data: &[u8]) -> Option<Outcome> {
+    Some(match name {
+        "scone" => scone(root, data),
+        "osim" => osim(data),
+        "par" => par(data),
+        "sto" => sto(data),
+        "scenario_yaml" => scenario_yaml(root, data),
+        "model_yaml" => model_yaml(data),
+        "checkpoint" => checkpoint(data),
+        "excitation" => excitation(data),
+        "first_step" => first_step(root, data),
+        _ => return None,
+    })
+}
