@@ -18,7 +18,8 @@ mkdir -p "corpus/$t" "target/work/$t" "artifacts/$t"
 cp corpus/"$t"/* "target/work/$t/" 2>/dev/null || true
 # one process, 10 s and 2 GiB per input at most; the log's last `#N DONE cov: ... exec/s`
 # line is what docs/fuzzing.md reports. A crash stops the run (set -e) before the merge.
-limits="-timeout=10 -rss_limit_mb=2048 -max_len=1048576"
+case $t in osim|checkpoint) max_len=65536 ;; *) max_len=1048576 ;; esac
+limits="-timeout=10 -rss_limit_mb=2048 -max_len=$max_len"
 # shellcheck disable=SC2086
 "$bin" "target/work/$t" "target/seeds/$t" -max_total_time="$secs" $limits -print_final_stats=1 \
   -artifact_prefix="$here/artifacts/$t/"

@@ -13,6 +13,7 @@ use crate::engine::{self, State};
 use crate::error::InputError;
 use crate::io::ReadError;
 use crate::model::Model;
+use crate::optim::cmaes::Cmaes;
 use crate::optim::protocol::{Progress, Settings};
 use crate::rollout::Rollout;
 use crate::scenario::{Files, EMBEDDED_SCENARIO};
@@ -227,14 +228,41 @@ pub fn excitation(data: &[u8]) -> Outcome {
     Outcome::Accepted { diverged: s.diverged }
 }
 
-/// A checkpoint against the default scenario, with and without its recorded settings; one
-/// that is accepted writes back to the same text, and its runs sample finite candidates.
+/// The parameters of the checkpoint target: three, so that a whole checkpoint (each run's
+/// 3 x 3 covariance) stays small enough to mutate quickly; the reader does not depend on
+/// the scenario beyond its names and recorded settings.
+const CHECKPOINT_NAMES: [&str; 3] = ["hip.K", "knee.K", "ankle.K"];
+
+/// Settings of the checkpoint target's optimization: 2 runs of lambda 4, mu 2.
+fn checkpoint_settings() -> Settings {
+    let mut st = Settings::resolve(&Default::default(), &Default::default(), 1, true).expect("the defaults resolve");
+    (st.runs, st.lambda, st.mu) = (2, Some(4), Some(2));
+    st
+}
+
+/// A checkpoint the target accepts: both runs three generations into a quadratic bowl
+/// (tests/data/fuzz/checkpoint/ holds it as the target's seed).
+pub fn example_checkpoint() -> String {
+    let st = checkpoint_settings();
+    let runs = (0..st.runs).map(|r| {
+        let mut c = Cmaes::new(&[0.5; 3], &[0.1; 3], &[0.0; 3], &[1.0; 3], st.lambda, st.mu, r as u64 + 1);
+        for _ in 0..3 {
+            let asked = c.ask();
+            let costs: Vec<f64> = asked.iter().map(|k| k.x.iter().map(|v| (v - 0.3).powi(2)).sum()).collect();
+            c.tell(&asked, &costs);
+        }
+        c
+    }).collect();
+    let names: Vec<String> = CHECKPOINT_NAMES.iter().map(|s| s.to_string()).collect();
+    Progress::of_runs(runs).to_text(&names)
+}
+
+/// A checkpoint of `CHECKPOINT_NAMES`, with and without its recorded settings; one that is
+/// accepted writes back to the same text, and its sound runs sample finite candidates.
 pub fn checkpoint(data: &[u8]) -> Outcome {
     let Some(t) = text(data) else { return Outcome::Refused(InputError::new("checkpoint.txt", None, "", "not UTF-8")) };
-    let sc = default_scenario();
-    let names = sc.params.names();
-    let settings = Settings::resolve(&Default::default(), &sc.optimizer, 1, true).expect("the default settings resolve");
-    if let Ok(p) = Progress::from_text("checkpoint.txt", t, &names, Some(&settings)) {
+    let names: Vec<String> = CHECKPOINT_NAMES.iter().map(|s| s.to_string()).collect();
+    if let Ok(p) = Progress::from_text("checkpoint.txt", t, &names, Some(&checkpoint_settings())) {
         check_progress(&p, &names);
     }
     match Progress::from_text("checkpoint.txt", t, &names, None) {

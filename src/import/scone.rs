@@ -26,6 +26,10 @@ pub fn scone_to_yaml(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String
     y.line_in(&top, opt.line, format!("name: {}", quoted(&stem)));
     let mut s = Scenario::default();
     optimizer(opt, &mut s)?;
+    for (again, first) in &s.ignored {
+        y.line_in(&again.file.display().to_string(), again.line, format!("# `{}` given again here is not used: SCONE reads the first, at {}:{}",
+            again.key, first.file.display(), first.line));
+    }
     s.write(&mut y);
     Ok(y)
 }
@@ -39,6 +43,23 @@ struct Scenario {
     controller: Vec<(PNode, String)>,
     objective: Vec<(PNode, String)>,
     optimizer: Vec<(PNode, String)>,
+    /// Properties given again in the same block: SCONE reads the first (xo's
+    /// prop_node::try_get_child) and leaves the others unused; named in the converted file.
+    ignored: Vec<(PNode, PNode)>,
+}
+
+/// The children of a SCONE block whose key has not appeared before in it; the repeats go
+/// into `ignored` with the first of their key. SCONE reads a property by its key and gets
+/// the first child with that key, so a repeated setting changes nothing in SCONE either.
+fn first_of_each<'a>(block: &'a PNode, ignored: &mut Vec<(PNode, PNode)>) -> Vec<&'a PNode> {
+    let mut kept: Vec<&PNode> = Vec::new();
+    for c in &block.children {
+        match kept.iter().find(|k| k.key == c.key) {
+            Some(first) => ignored.push((c.clone(), (*first).clone())),
+            None => kept.push(c),
+        }
+    }
+    kept
 }
 
 impl Scenario {
@@ -124,7 +145,7 @@ fn optimizer(opt: &PNode, s: &mut Scenario) -> R<()> {
     let mut init: Option<&PNode> = None;
     let mut objective = None;
     let (mut use_std, mut factor) = (true, None);
-    for c in &opt.children {
+    for c in first_of_each(opt, &mut s.ignored) {
         let line = |t: String| (c.clone(), t);
         match c.key.as_str() {
             "lambda" => s.optimizer.push(line(format!("lambda: {}", number(c)? as u64))),
@@ -174,7 +195,7 @@ fn optimizer(opt: &PNode, s: &mut Scenario) -> R<()> {
 
 fn simulation_objective(so: &PNode, s: &mut Scenario) -> R<()> {
     let mut model = None;
-    for c in &so.children {
+    for c in first_of_each(so, &mut s.ignored) {
         match c.key.as_str() {
             "max_duration" => s.simulation.push((c.clone(), format!("duration: {}", num(number(c)?)))),
             "signature_prefix" | "signature_postfix" => {}
@@ -190,7 +211,7 @@ fn opensim_model(m: &PNode, s: &mut Scenario) -> R<()> {
     let (mut integration, mut accuracy, mut control_step) = (None, None, None);
     // a SCONE model is always initialised as SCONE's ModelOpenSim3 does (docs/scone.md)
     s.initial_state.push((m.clone(), "scone: true".to_string()));
-    for c in &m.children {
+    for c in first_of_each(m, &mut s.ignored) {
         let l = |t: String| (c.clone(), t);
         match c.key.as_str() {
             "model_file" => s.model.push(l(format!("model: {}", quoted(&c.value)))),

@@ -202,6 +202,15 @@ impl Progress {
         }
     }
 
+    /// A first set of the given runs, nothing evaluated yet, the first run's mean as the
+    /// best point (the fuzz target's example checkpoint, which has no scenario).
+    pub(crate) fn of_runs(runs: Vec<Cmaes>) -> Progress {
+        let best_x = runs.first().map(|r| r.mean.as_slice().to_vec()).unwrap_or_default();
+        let n = runs.len();
+        Progress { set: 1, runs, previous_set_best: f64::INFINITY, best_x, best_f: f64::INFINITY, best_run: 0, evaluations: 0,
+            finished: false, run_best: vec![RunBest::none(); n], run_best_recorded: true }
+    }
+
     /// The run that found the best solution (its mean and width go into best.par).
     pub fn best_cma(&self) -> &Cmaes {
         &self.runs[self.best_run.min(self.runs.len() - 1)]

@@ -81,3 +81,20 @@ fn entry_points_accept_the_repository_files() {
     let ok = gaitsim::fuzz::run("first_step", root, &[7u8; 300]).unwrap();
     assert!(matches!(ok, gaitsim::fuzz::Outcome::Accepted { .. }), "first_step: {ok:?}");
 }
+
+/// The checkpoint target's seed (tests/data/fuzz/checkpoint/example.txt) is what
+/// `gaitsim::fuzz::example_checkpoint` writes, and the target accepts it. After a change of
+/// the checkpoint format, write it again with GAITSIM_WRITE_FUZZ_SEED=1.
+#[test]
+fn the_checkpoint_seed_is_the_example_and_is_accepted() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let path = root.join("tests/data/fuzz/checkpoint/example.txt");
+    let text = gaitsim::fuzz::example_checkpoint();
+    if std::env::var_os("GAITSIM_WRITE_FUZZ_SEED").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &text).unwrap();
+    }
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "the seed differs from example_checkpoint()");
+    let out = gaitsim::fuzz::run("checkpoint", root, text.as_bytes()).unwrap();
+    assert!(matches!(out, gaitsim::fuzz::Outcome::Accepted { .. }), "{out:?}");
+}

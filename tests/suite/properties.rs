@@ -124,6 +124,38 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
+
+    /// `convert` of a `.scone` and loading the YAML it writes gives a bit-identical rollout,
+    /// for random variants of the published top file (duration, initial load, offsets, the
+    /// integrator's accuracy) and random parameters within their bounds.
+    #[test]
+    fn converted_scone_rolls_out_bit_identically(duration in 0.2..0.5f64, load in 0.2..1.0f64, offset_std in 0.0..0.05f64,
+        accuracy_exp in -4.0..-2.0f64, unit in prop::collection::vec(0.0..1.0f64, 90)) {
+        let dir = common::Scratch::new("convert-property");
+        let published = dir.join("published");
+        common::copy_tree(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/ong2019/published"), &published);
+        let top = std::fs::read_to_string(published.join("Unimpaired_model.scone")).unwrap()
+            .replace("max_duration = 20", &format!("max_duration = {duration}"))
+            .replace("<< import/ModelAndIntegrationSettings.scone >>", &format!("<< import/ModelAndIntegrationSettings.scone >>\n\
+                initial_load = {load}\ninitial_state_offset = 0~{offset_std}<-0.5,0.5>\nintegration_accuracy = {}", 10f64.powf(accuracy_exp)));
+        let scone = published.join("variant.scone");
+        std::fs::write(&scone, top).unwrap();
+        let out = dir.join("converted");
+        gaitsim::convert::convert(scone.to_str().unwrap(), &out, false).unwrap();
+        let a = gaitsim::scenario::load(scone.to_str().unwrap()).unwrap();
+        let b = gaitsim::scenario::load(out.join("variant.yaml").to_str().unwrap()).unwrap();
+        prop_assert_eq!(a.params.names(), b.params.names());
+        let x: Vec<f64> = a.params.params.iter().zip(&unit).map(|(p, u)| p.min + u * (p.max - p.min)).collect();
+        let (ra, rb) = (gaitsim::rollout::rollout(&a, &x, None), gaitsim::rollout::rollout(&b, &x, None));
+        prop_assert!(ra.duration > 0.0);
+        prop_assert_eq!(ra.duration.to_bits(), rb.duration.to_bits());
+        prop_assert_eq!(ra.terms.total.to_bits(), rb.terms.total.to_bits());
+        prop_assert_eq!(ra.distance.to_bits(), rb.distance.to_bits());
+    }
+}
+
 /// The healthy self-selected scenario (90 parameters).
 fn healthy() -> gaitsim::scenario::Scenario {
     gaitsim::scenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/ong2019/healthy_self_selected.yaml")).unwrap()

@@ -287,6 +287,28 @@ fn bad_scone_and_sto_files_name_their_line() {
     assert!(e.starts_with("s.sto:4:"), "{e}");
 }
 
+/// A property given twice in one block is read as SCONE reads it: the first counts (xo's
+/// prop_node::try_get_child), the repeat is named in the converted file. (Found by the
+/// property test of convert: our YAML had the key twice and was refused.)
+#[test]
+fn a_repeated_scone_property_is_read_as_scone_reads_it() {
+    let scratch = crate::common::Scratch::new("repeat");
+    let dir = scratch.join("published");
+    crate::common::copy_tree(std::path::Path::new(&root("scenarios/ong2019/published")), &dir);
+    let top = std::fs::read_to_string(dir.join("Unimpaired_model.scone")).unwrap();
+    let include = "<< import/ModelAndIntegrationSettings.scone >>";
+    for (text, want) in [(top.replace(include, &format!("{include}\ninitial_load = 0.9")), 0.5),
+        (top.replace(include, &format!("initial_load = 0.9\n{include}")), 0.9)] {
+        let path = dir.join("repeat.scone");
+        std::fs::write(&path, &text).unwrap();
+        let sc = gaitsim::scenario::load(path.to_str().unwrap()).unwrap();
+        assert_eq!(sc.initial.ground_load, Some(want));
+        let read = |p: &std::path::Path| std::fs::read_to_string(p);
+        let yaml = gaitsim::import::scone_to_yaml(&path, &read).unwrap();
+        assert!(yaml.text.contains("`initial_load` given again here is not used: SCONE reads the first"), "{}", yaml.text);
+    }
+}
+
 /// The OpenSim 4 reader (JointSet, offset frames, sockets) gives the same geometry and mass as
 /// our transcription of the same file, models/gait10dof18musc.yaml.
 #[test]
