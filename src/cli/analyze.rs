@@ -20,10 +20,10 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Vertical ground reaction threshold for contact, in body weights.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = 0.02, value_parser = super::values::body_weights)]
     pub(crate) grf_threshold: f64,
     /// Degrees added to hip flexion (Ong et al. 2019 used 11.6 for the pelvis definition).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, value_parser = super::values::hip_offset)]
     pub(crate) hip_offset: f64,
     /// Steps skipped at the start.
     #[arg(long, default_value_t = 2)]
@@ -35,13 +35,6 @@ pub struct Args {
 
 pub fn run(a: Args) -> CmdResult {
     let Args { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } = a;
-    if !(grf_threshold > 0.0 && grf_threshold < 1.0) {
-        return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());
-    }
-    // a pelvis-definition offset, a few degrees (Ong et al.'s 11.6); a quarter turn is already no pelvis
-    if !(hip_offset.abs() <= 90.0) {
-        return Err(InputError::new("command line", None, "--hip-offset", format!("must be within [-90, 90] degrees, got {hip_offset}")).into());
-    }
     let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
     if let Some(r) = result {
         let out = out.unwrap_or_else(|| PathBuf::from(&r).join("analysis"));

@@ -8,16 +8,16 @@ use super::*;
 pub struct Args {
     #[arg(long)]
     pub model: Option<String>,
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = super::values::duration)]
     pub duration: f64,
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::step)]
     pub step: Option<f64>,
     /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (with
     /// --scenario, as `evaluate --integrator`).
-    #[arg(long)]
-    pub integrator: Option<String>,
+    #[arg(long, value_parser = super::values::integrator)]
+    pub integrator: Option<crate::model::Integrator>,
     /// semi_explicit_euler2's accuracy.
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::accuracy)]
     pub accuracy: Option<f64>,
     /// Timed repetitions; the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
@@ -48,7 +48,7 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
         check_threads(t)?;
     }
     let mut sc = scenario::load(&path)?;
-    integration_overrides(&mut sc, &integrator, step, accuracy)?;
+    integration_overrides(&mut sc, integrator, step, accuracy)?;
     let x = scenario_values(&sc, &par)?;
     let one = rollout::rollout(&sc, &x, None);
     outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps{}",
@@ -79,16 +79,15 @@ fn open_loop(a: Args) -> CmdResult {
     let Args { model, duration, step, integrator, accuracy, repeats, .. } = a;
     let mut model = model_arg(&model)?;
     if let Some(i) = integrator {
-        model.integrator = parse_integrator(&i)?;
+        model.integrator = i;
     }
     if let Some(acc) = accuracy {
         if model.integrator != crate::model::Integrator::SemiExplicitEuler2 {
             return Err(InputError::new("command line", None, "--accuracy", "only semi_explicit_euler2 takes an accuracy").into());
         }
-        model.integration_accuracy = crate::model::check_accuracy(acc).map_err(|e| InputError::new("command line", None, "--accuracy", e))?;
+        model.integration_accuracy = acc;
     }
-    let duration = duration_arg(duration)?;
-    let step = step_arg(step.unwrap_or(model.step), "--step")?;
+    let step = match step { Some(h) => h, None => model_step(&model)? };
     if duration < step {
         return Err(InputError::new("command line", None, "--duration", format!("{duration} s is shorter than one step of {step} s")).into());
     }

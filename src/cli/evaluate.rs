@@ -14,7 +14,7 @@ pub struct Args {
     #[arg(long, default_value = "evaluate")]
     pub out: PathBuf,
     /// Trajectory row interval in seconds (rounded to whole integration steps).
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, value_parser = super::values::positive)]
     pub(crate) output_interval: f64,
     /// Replace existing output files.
     #[arg(long)]
@@ -22,22 +22,21 @@ pub struct Args {
     /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (a .scone file
     /// naming SemiExplicitEuler2 runs semi_explicit_euler2; `--integrator semi_implicit_euler`
     /// runs it at the fixed 1 ms of before).
-    #[arg(long)]
-    pub integrator: Option<String>,
+    #[arg(long, value_parser = super::values::integrator)]
+    pub integrator: Option<crate::model::Integrator>,
     /// Integration step override (s); semi_explicit_euler2's maximum step. Must divide the
     /// control interval.
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::step)]
     pub step: Option<f64>,
     /// semi_explicit_euler2's accuracy override (the .scone file's integration_accuracy).
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::accuracy)]
     pub accuracy: Option<f64>,
 }
 
 pub fn run(a: Args) -> CmdResult {
     let Args { scenario, par, out, output_interval, force, integrator, step, accuracy } = a;
     let mut sc = scenario::load(&scenario)?;
-    integration_overrides(&mut sc, &integrator, step, accuracy)?;
-    let output_interval = positive_arg(output_interval, "--output-interval")?;
+    integration_overrides(&mut sc, integrator, step, accuracy)?;
     let x = scenario_values(&sc, &par)?;
     let traj = out.join("trajectory.csv");
     let summ = out.join("summary.yaml");

@@ -15,16 +15,16 @@ pub struct Args {
     pub compare: Vec<String>,
     /// How a loaded foot is held: `rolling` (one rolling constraint at the centre of
     /// pressure) or `point` (every loaded contact sphere held in place).
-    #[arg(long, default_value = "rolling")]
-    pub constraint: String,
+    #[arg(long, default_value = "rolling", value_parser = constraint)]
+    pub constraint: Constraint,
     /// A foot (for `point`, a sphere) is constrained while its vertical force exceeds this (N).
-    #[arg(long, default_value_t = crate::analysis::induced::DEFAULT_THRESHOLD_N)]
+    #[arg(long, default_value_t = crate::analysis::induced::DEFAULT_THRESHOLD_N, value_parser = super::values::force)]
     pub threshold: f64,
     /// Output folder (default: RESULT/induced, or induced_compare/ for --compare).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Vertical ground reaction threshold for gait events, in body weights (as `analyze`).
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = 0.02, value_parser = super::values::body_weights)]
     pub grf_threshold: f64,
     /// Steps skipped at the start (as `analyze`).
     #[arg(long, default_value_t = 2)]
@@ -34,11 +34,11 @@ pub struct Args {
     pub force: bool,
 }
 
-fn constraint(s: &str) -> Result<Constraint, InputError> {
+fn constraint(s: &str) -> Result<Constraint, String> {
     match s {
         "rolling" => Ok(Constraint::Rolling),
         "point" => Ok(Constraint::Point),
-        _ => Err(InputError::new("command line", None, "--constraint", format!("`{s}`: expected rolling or point"))),
+        _ => Err(format!("`{s}`: expected rolling or point")),
     }
 }
 
@@ -53,13 +53,7 @@ fn analyse(dir: &str, c: Constraint, a: &Args) -> Result<(InducedCycles, Induced
 }
 
 pub fn run(a: Args) -> CmdResult {
-    let c = constraint(&a.constraint)?;
-    if !(a.threshold >= 0.0 && a.threshold.is_finite()) {
-        return Err(InputError::new("command line", None, "--threshold", "must be a force of at least 0 N").into());
-    }
-    if !(a.grf_threshold > 0.0 && a.grf_threshold < 1.0) {
-        return Err(InputError::new("command line", None, "--grf-threshold", "must be within (0, 1) body weights").into());
-    }
+    let c = a.constraint;
     if let Some(r) = &a.result {
         let out = a.out.clone().unwrap_or_else(|| PathBuf::from(r).join("induced"));
         prepare_out(&out, a.force)?;

@@ -42,6 +42,7 @@ mod convert;
 mod evaluate;
 mod static_opt;
 mod induced;
+mod values;
 
 /// What every command returns; main prints the error and exits non-zero.
 pub type CmdResult = Result<(), Box<dyn std::error::Error>>;
@@ -79,23 +80,10 @@ pub(crate) fn model_arg(m: &Option<String>) -> Result<Model, InputError> {
     }
 }
 
-pub(crate) fn parse_integrator(s: &str) -> Result<crate::model::Integrator, InputError> {
-    use crate::model::Integrator;
-    Integrator::from_name(s).ok_or_else(|| InputError::new("command line", None, "--integrator",
-        format!("unknown integrator `{s}` ({})", Integrator::NAMES)))
-}
-
 /// `--integrator`, `--step`, `--accuracy` on a loaded scenario (`Scenario::override_integration`).
-pub(crate) fn integration_overrides(sc: &mut Scenario, integrator: &Option<String>, step: Option<f64>, accuracy: Option<f64>)
-    -> Result<(), InputError> {
-    let integrator = integrator.as_deref().map(parse_integrator).transpose()?;
-    if let Some(h) = step {
-        step_arg(h, "--step")?;
-    }
-    if let Some(a) = accuracy
-        && !a.is_finite() {
-            return Err(InputError::new("command line", None, "--accuracy", format!("must be a finite number, got {a}")));
-        }
+/// The values are clap's, already within their ranges (`values`).
+pub(crate) fn integration_overrides(sc: &mut Scenario, integrator: Option<crate::model::Integrator>, step: Option<f64>,
+    accuracy: Option<f64>) -> Result<(), InputError> {
     if integrator.is_none() && step.is_none() && accuracy.is_none() {
         return Ok(());
     }
@@ -111,32 +99,11 @@ pub(crate) fn integration_label(m: &Model) -> String {
     }
 }
 
-pub(crate) fn positive_arg(v: f64, name: &str) -> Result<f64, InputError> {
-    if !(v.is_finite() && v > 0.0) {
-        return Err(InputError::new("command line", None, name, format!("must be a positive number, got {v}")));
-    }
-    Ok(v)
-}
-
-/// `--step` (or a step a flag implies): within the scenario's bounds
-/// [`scenario::MIN_STEP`, `scenario::MAX_STEP`], so a typo is refused rather than run for
-/// hours or allocated.
-pub(crate) fn step_arg(v: f64, name: &str) -> Result<f64, InputError> {
-    let h = positive_arg(v, name)?;
-    if !(scenario::MIN_STEP..=scenario::MAX_STEP).contains(&h) {
-        return Err(InputError::new("command line", None, name, format!("the integration step {h} s lies outside [{}, {}] s",
-            scenario::MIN_STEP, scenario::MAX_STEP)));
-    }
-    Ok(h)
-}
-
-/// `--duration`: positive and at most the scenario limit (`scenario::MAX_DURATION`).
-pub(crate) fn duration_arg(v: f64) -> Result<f64, InputError> {
-    let d = positive_arg(v, "--duration")?;
-    if d > scenario::MAX_DURATION {
-        return Err(InputError::new("command line", None, "--duration", format!("must be at most {} s, not {d}", scenario::MAX_DURATION)));
-    }
-    Ok(d)
+/// The model file's own step, for a command given no `--step`: within the same bounds as
+/// the flag (`values::step`), so a model that asks for 1e-9 s is refused, not run for hours.
+pub(crate) fn model_step(model: &Model) -> Result<f64, InputError> {
+    values::step(&model.step.to_string())
+        .map_err(|m| InputError::new("command line", None, "--step", format!("the model's integration.step: {m}; give --step")))
 }
 
 /// An output file is replaced only with --force.
@@ -192,14 +159,6 @@ pub fn check_threads(n: usize) -> Result<usize, InputError> {
             "must be within [1, {max}] ({MAX_THREADS_PER_CORE} per core on this machine), not {n}")));
     }
     Ok(n)
-}
-
-/// An optimizer count flag (`--runs`, `--lambda`, ...), within the limits the scenario's
-/// `optimizer:` block has.
-pub(crate) fn setting_arg(v: Option<usize>, flag: &str) -> Result<Option<usize>, InputError> {
-    let Some(v) = v else { return Ok(None) };
-    let key = flag.trim_start_matches("--").replace('-', "_");
-    scenario::check_count(&key, v).map(Some).map_err(|m| InputError::new("command line", None, flag, m))
 }
 
 /// An analysis folder's analysis is replaced only with --force.

@@ -20,20 +20,20 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub init_mean: Option<crate::io::par::InitMean>,
     /// Parallel optimizations per set.
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::runs)]
     pub runs: Option<usize>,
     /// Generations per set.
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::max_generations)]
     pub max_generations: Option<usize>,
     /// Maximum number of sets.
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::max_sets)]
     pub max_sets: Option<usize>,
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::lambda)]
     pub lambda: Option<usize>,
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::mu)]
     pub mu: Option<usize>,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::threads)]
     pub threads: Option<usize>,
     #[arg(long)]
     pub seed: Option<u64>,
@@ -96,11 +96,11 @@ pub fn run_with(a: Args, signals: bool, mut on_generation: impl FnMut(&Scenario,
     -> Result<(Scenario, PathBuf, RunOutcome), Box<dyn std::error::Error>> {
     let Args { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } = a;
     let over = scenario::OptimizerSpec {
-        runs: setting_arg(runs, "--runs")?,
-        max_generations: setting_arg(max_generations, "--max-generations")?,
-        max_sets: setting_arg(max_sets, "--max-sets")?,
-        lambda: setting_arg(lambda, "--lambda")?,
-        mu: setting_arg(mu, "--mu")?,
+        runs,
+        max_generations,
+        max_sets,
+        lambda,
+        mu,
         seed,
         init_std,
         init_mean,

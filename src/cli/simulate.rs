@@ -10,10 +10,10 @@ pub struct Args {
     #[arg(long)]
     pub model: Option<String>,
     /// Simulated time in seconds.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = super::values::duration)]
     pub duration: f64,
     /// Constant excitation for every muscle (default: a demo pattern).
-    #[arg(long, conflicts_with = "excitation_csv")]
+    #[arg(long, conflicts_with = "excitation_csv", value_parser = super::values::excitation)]
     pub excitation: Option<f64>,
     /// CSV with a `time` column and one column per muscle.
     #[arg(long)]
@@ -25,10 +25,10 @@ pub struct Args {
     #[arg(long, value_delimiter = ',')]
     pub lock: Vec<String>,
     /// Integration step (default: the model's).
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::step)]
     pub step: Option<f64>,
     /// Output row interval in seconds.
-    #[arg(long, default_value_t = 0.001)]
+    #[arg(long, default_value_t = 0.001, value_parser = super::values::positive)]
     pub(crate) output_interval: f64,
     /// Output CSV.
     #[arg(long, default_value = "run.csv")]
@@ -41,9 +41,7 @@ pub struct Args {
 pub fn run(a: Args) -> CmdResult {
     let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
     let model = model_arg(&model)?;
-    let duration = duration_arg(duration)?;
-    let step = step_arg(step.unwrap_or(model.step), "--step")?;
-    let output_interval = positive_arg(output_interval, "--output-interval")?;
+    let step = match step { Some(h) => h, None => model_step(&model)? };
     // Rows must fall on steps: use the largest step <= the requested one that divides
     // the output interval (a 2 ms model step with 1 ms output runs at 1 ms).
     let substeps = (output_interval / step - 1e-9).ceil().max(1.0);
@@ -58,12 +56,7 @@ pub fn run(a: Args) -> CmdResult {
     let step = effective;
     check_overwrite(&out, force)?;
     let exc = match (excitation, excitation_csv) {
-        (Some(v), _) => {
-            if !(0.0..=1.0).contains(&v) {
-                return Err(InputError::new("command line", None, "--excitation", "must be within [0, 1]").into());
-            }
-            Excitation::Constant(v)
-        }
+        (Some(v), _) => Excitation::Constant(v),
         (None, Some(p)) => Excitation::from_csv(&model, &p)?,
         (None, None) => Excitation::Demo,
     };

@@ -39,7 +39,7 @@ pub struct Args {
     /// the folders and Slurm's squeue and sacct.
     #[arg(long, conflicts_with_all = ["dry_run", "summarise_only", "case"])]
     pub(crate) status: bool,
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::threads)]
     pub threads: Option<usize>,
     #[arg(long)]
     pub quiet: bool,
