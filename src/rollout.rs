@@ -9,7 +9,7 @@ use crate::io::push_num;
 use crate::model::Model;
 use nalgebra::Vector2;
 use crate::scenario::{Scenario, StateVar};
-use crate::objective::{Measures, Terms};
+use crate::objective::{Ending, Measures, Terms};
 use crate::simulate;
 
 /// Vertical ground force of a static pose (penetration only, no velocity terms).
@@ -361,11 +361,8 @@ impl<'a> Rollout<'a> {
         if sampled_to > walked {
             measures.take_back((sampled_to - walked) as f64 * h);
         }
-        out.terms = obj.terms(model, &measures, self.end, out.duration, self.sc.simulation.duration, out.fell);
-        if out.diverged {
-            // a diverged state says nothing about effort: score it as a fall at once
-            out.terms.total = out.terms.total.max(obj.diverged_floor());
-        }
+        let ending = Ending { end: self.end, duration: out.duration, t_des: self.sc.simulation.duration, fell: out.fell, diverged: out.diverged };
+        out.terms = obj.terms(model, &measures, &ending);
         out
     }
 }
@@ -406,7 +403,8 @@ mod tests {
         while r.step_observed(None, Some(&mut see)) {}
         let got = r.summary();
         assert!(!got.fell && (got.duration - 0.104).abs() < 1e-12, "{got:?}");
-        let rel = (got.terms.metabolic_energy - expect.metabolic_energy).abs() / expect.metabolic_energy;
-        assert!(rel < 1e-12, "metabolic energy {} against {}", got.terms.metabolic_energy, expect.metabolic_energy);
+        let energy = expect.integral(crate::objective::CostOfTransport::KEY);
+        let rel = (got.terms.metabolic_energy - energy).abs() / energy;
+        assert!(rel < 1e-12, "metabolic energy {} against {energy}", got.terms.metabolic_energy);
     }
 }

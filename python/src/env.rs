@@ -7,7 +7,7 @@ use crate::{check_x, guarded, input_err, summary_json, PyScenario};
 use gaitsim::control::ControllerState;
 use gaitsim::engine::{center_of_mass, State};
 use gaitsim::error::InputError;
-use gaitsim::objective::{metabolic_power, out_of_range, MIN_COT_SPEED, TERMS};
+use gaitsim::objective::{out_of_range, MIN_COT_SPEED};
 use gaitsim::rollout::Rollout;
 use gaitsim::scenario::Scenario;
 use numpy::prelude::*;
@@ -57,7 +57,7 @@ impl Episode {
         for _ in 0..sim.control_every() {
             let mut see = |st: &State, _: &ControllerState| {
                 if power.is_none() {
-                    power = Some(metabolic_power(model, obj, st));
+                    power = Some(obj.cost_of_transport().metabolic_power(model, st));
                 }
             };
             alive = r.step_observed(None, Some(&mut see));
@@ -69,10 +69,10 @@ impl Episode {
         let dt = r.st.time - t0;
         let reward = if dt > 0.0 && !fell {
             let v = (center_of_mass(model, &r.st).x - x0) / dt;
-            let (w_cot, w_speed) = ((TERMS[0].weight)(obj), (TERMS[1].weight)(obj));
+            let (w_cot, speed) = (obj.cost_of_transport().weight, obj.speed());
             let cot = power.unwrap_or(0.0) / (model.total_mass * v.max(MIN_COT_SPEED));
-            let band = (1.0 - out_of_range(v, obj.speed_min, obj.speed_max)).max(0.0);
-            self.reward_scale * dt / sim.duration * (w_speed * band - w_cot * cot)
+            let band = (1.0 - out_of_range(v, speed.min, speed.max)).max(0.0);
+            self.reward_scale * dt / sim.duration * (speed.weight * band - w_cot * cot)
         } else {
             0.0
         };

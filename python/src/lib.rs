@@ -146,8 +146,8 @@ fn evaluate_batch<'py>(py: Python<'py>, scenario: &PyScenario, xs: PyReadonlyArr
     dict.set_item("speed", col(&|s| s.speed))?;
     dict.set_item("steps", PyArray1::from_vec(py, out.iter().map(|s| s.steps as i64).collect::<Vec<i64>>()))?;
     let terms = PyDict::new(py);
-    for t in sc.objective.reported() {
-        terms.set_item(t.key, col(&|s| (t.value)(&s.terms)))?;
+    for (i, t) in sc.objective.reported() {
+        terms.set_item(t.key(), col(&|s| s.terms.values[i]))?;
     }
     dict.set_item("terms", terms)?;
     Ok(dict)

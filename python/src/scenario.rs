@@ -170,7 +170,7 @@ impl PyScenario {
     }
     #[getter]
     fn terms(&self) -> Vec<&'static str> {
-        self.sc.objective.reported().map(|t| t.key).collect()
+        self.sc.objective.reported().map(|(_, t)| t.key()).collect()
     }
 
     /// names (list), mean, std, min, max (arrays), in the scenario's parameter order.

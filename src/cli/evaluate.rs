@@ -60,7 +60,7 @@ pub fn run(a: Args) -> CmdResult {
         wall, s.duration / wall.max(1e-9));
     let t = &s.terms;
     let sum: Vec<String> = if sc.objective.measures.is_empty() {
-        sc.objective.reported().map(|x| format!("{} x {} {:.4}", (x.weight)(&sc.objective), x.label, (x.value)(t))).collect()
+        sc.objective.reported().map(|(i, x)| format!("{} x {} {:.4}", x.weight(), x.label(), t.values[i])).collect()
     } else {
         // SCONE's measures by name, as sconecmd prints them
         sc.objective.measures.iter().zip(&t.parts).map(|(m, p)| format!("{} {p:.4}", m.name)).collect()

@@ -1,7 +1,13 @@
 //! `cost_of_transport`: gross metabolic energy per body mass and distance (Ong 2019 eq. 7-8),
 //! muscle by muscle after Umberger et al. 2003 with Uchida et al. 2016's modifications.
 
-use super::*;
+use super::{non_negative, field_error, Declaration, Walk};
+use crate::engine::State;
+use crate::error::InputError;
+use crate::model::Model;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::HashMap;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
@@ -22,6 +28,90 @@ pub struct CotSpec {
 /// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.
 pub const SPECIFIC_TENSION: f64 = 0.25e6;
 pub const MUSCLE_DENSITY: f64 = 1059.7;
+/// Ong et al. 2019's weight (eq. 6).
+const WEIGHT: f64 = 1.0;
+/// Basal metabolic rate (W/kg) added to the muscles' heat and work (OpenSim default, Umberger 2003).
+const BASAL_RATE: f64 = 1.2;
+/// Slowest average speed (m/s) the cost of transport divides by, so standing still or
+/// walking backwards cannot make it small or negative.
+pub const MIN_COT_SPEED: f64 = 0.1;
+
+/// J_cot: gross metabolic energy over body mass and distance, J/(kg m).
+#[derive(Debug, Clone)]
+pub struct CostOfTransport {
+    pub weight: f64,
+    basal_rate: f64,
+    /// Per muscle: mass (kg) and the metabolic model's constants, and slow-twitch fraction.
+    metabolic_constants: Vec<MetabolicConstants>,
+    slow_twitch: Vec<f64>,
+    bhargava_recruitment: bool,
+}
+
+impl Declaration for CostOfTransport {
+    type Spec = CotSpec;
+    const LABEL: &'static str = "cot";
+    const DIGITS: usize = 3;
+
+    fn compile(model: &Model, file: &str, cot: Option<&CotSpec>) -> Result<CostOfTransport, InputError> {
+        let slow_twitch = slow_twitch_fractions(model, file, cot)?;
+        let weight = non_negative(file, cot.and_then(|c| c.weight.as_ref()), WEIGHT, "cost_of_transport.weight")?;
+        let basal_rate = non_negative(file, cot.and_then(|c| c.basal_rate.as_ref()), BASAL_RATE, "cost_of_transport.basal_rate")?;
+        let given_tension = cot.and_then(|c| c.specific_tension.as_ref());
+        let tension = given_tension.map_or(SPECIFIC_TENSION, |v| v.value);
+        if !(tension > 0.0 && tension.is_finite()) {
+            return Err(field_error(file, given_tension, "cost_of_transport.specific_tension", "must be positive"));
+        }
+        Ok(CostOfTransport { weight, basal_rate, metabolic_constants: metabolic_constants(model, tension), slow_twitch,
+            bhargava_recruitment: cot.and_then(|c| c.bhargava_recruitment).unwrap_or(true) })
+    }
+
+    fn unit(&self) -> &'static str {
+        "J/(kg m)"
+    }
+
+    fn rate(&self, model: &Model, st: &State) -> f64 {
+        self.metabolic_power(model, st)
+    }
+
+    fn value(&self, energy: f64, walk: &Walk) -> f64 {
+        // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
+        // backwards cannot make the cost of transport small or negative.
+        let d_eff = walk.distance.max(MIN_COT_SPEED * walk.duration).max(1e-3);
+        energy / (walk.total_mass * d_eff)
+    }
+}
+
+impl CostOfTransport {
+    /// The metabolic model of a SCONE uchida2016 effort measure: its specific tension and
+    /// slow-twitch fractions.
+    pub(crate) fn set_metabolics(&mut self, model: &Model, tension: f64, slow_twitch: Vec<f64>) {
+        self.slow_twitch = slow_twitch;
+        self.metabolic_constants = metabolic_constants(model, tension);
+    }
+
+    /// Whole-body metabolic power (W) at an evaluated state: the basal rate plus every muscle.
+    pub fn metabolic_power(&self, model: &Model, st: &State) -> f64 {
+        let mut power = self.basal_rate * model.total_mass;
+        for (i, m) in model.muscles.iter().enumerate() {
+            let f = &st.fiber[i];
+            let inv_lopt = m.inv_optimal_fiber_length;
+            let a = st.activation[i];
+            let f_active = m.max_isometric_force * a * f.active_fl * f.force_velocity;
+            let u = st.excitation[i];
+            let slow = if self.bhargava_recruitment { recruited_slow_fraction(self.slow_twitch[i], u) } else { self.slow_twitch[i] };
+            let c = &self.metabolic_constants[i];
+            power += heat_and_work(c, slow, u, a, st.fiber_length[i] * inv_lopt, f.fiber_velocity * inv_lopt, f.active_fl,
+                f_active, f.fiber_velocity);
+        }
+        power
+    }
+}
+
+/// Each muscle's metabolic constants, its mass from F_max / `tension` x density x l_opt.
+fn metabolic_constants(model: &Model, tension: f64) -> Vec<MetabolicConstants> {
+    model.muscles.iter().map(|m| MetabolicConstants::new(m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length,
+        m.params.max_contraction_velocity)).collect()
+}
 
 /// Slow-twitch fraction per muscle (default 0.5), from the scenario's per-muscle names
 /// without side.
@@ -47,26 +137,9 @@ pub(crate) fn slow_twitch_fractions(model: &Model, file: &str, cot: Option<&CotS
     Ok(slow_twitch)
 }
 
-/// Whole-body metabolic power (W) at an evaluated state: the basal rate plus every muscle.
-pub fn metabolic_power(model: &Model, obj: &Objective, st: &State) -> f64 {
-    let mut power = obj.basal_rate * model.total_mass;
-    for (i, m) in model.muscles.iter().enumerate() {
-        let f = &st.fiber[i];
-        let inv_lopt = m.inv_optimal_fiber_length;
-        let a = st.activation[i];
-        let f_active = m.max_isometric_force * a * f.active_fl * f.force_velocity;
-        let u = st.excitation[i];
-        let slow = if obj.bhargava_recruitment { recruited_slow_fraction(obj.slow_twitch[i], u) } else { obj.slow_twitch[i] };
-        let c = &obj.metabolic_constants[i];
-        power += heat_and_work(c, slow, u, a, st.fiber_length[i] * inv_lopt, f.fiber_velocity * inv_lopt, f.active_fl,
-            f_active, f.fiber_velocity);
-    }
-    power
-}
-
 /// Per-muscle constants of `umberger_power`, computed once per scenario.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct MetabolicConstants {
+struct MetabolicConstants {
     mass: f64,
     inv_mass: f64,
     /// Shortening heat coefficients of slow and fast fibers (W/kg per l_opt/s).
@@ -76,7 +149,7 @@ pub(crate) struct MetabolicConstants {
 
 impl MetabolicConstants {
     /// Umberger 2003: alpha_S,FT = 153 / v_max, alpha_S,ST = 100 / (v_max / 2.5).
-    pub(crate) fn new(mass: f64, vmax: f64) -> MetabolicConstants {
+    fn new(mass: f64, vmax: f64) -> MetabolicConstants {
         MetabolicConstants { mass, inv_mass: 1.0 / mass, alpha_slow: 100.0 / (vmax / 2.5), alpha_fast: 153.0 / vmax }
     }
 }

@@ -333,7 +333,7 @@ impl Samples {
                         let v = if *total_force {
                             1.0 + st.fiber.iter().map(|f| f.tendon_force).sum::<f64>()
                         } else {
-                            cost_of_transport::metabolic_power(model, obj, st)
+                            obj.cost_of_transport().metabolic_power(model, st)
                         };
                         self.stats[item].add(t, v);
                     }

@@ -1,171 +1,211 @@
 //! The objective of Ong et al. 2019 (eq. 6-12) and SCONE-style optional terms, measured
 //! during a rollout. J = w_cot J_cot + w_spd J_spd + w_inj J_inj + w_head J_head (+ effort).
-//! One file per term, named after its scenario keyword; `TERMS` names each once for every
-//! output (history.csv, summary.yaml, the progress and evaluate lines). Constants and
-//! choices are in docs/objective.md.
+//! One file per term, named after its scenario keyword, each declaring everything of its
+//! term once (`Declaration`); `terms!` below lists them in output order (history.csv,
+//! summary.yaml, the progress and evaluate lines), and `scoring.rs` turns their values
+//! into J. Constants and choices are in docs/objective.md.
 
 mod cost_of_transport;
 mod effort;
 mod head_acceleration;
 mod ligament_injury;
 mod measures;
+mod scoring;
 mod speed;
 
-pub use cost_of_transport::{metabolic_power, recruited_slow_fraction, umberger_power, CotSpec, MUSCLE_DENSITY, SPECIFIC_TENSION};
-pub use effort::EffortSpec;
-pub use head_acceleration::HeadSpec;
-pub use ligament_injury::InjurySpec;
+pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CostOfTransport, CotSpec, MIN_COT_SPEED, MUSCLE_DENSITY, SPECIFIC_TENSION};
+pub use effort::{Effort, EffortSpec};
+pub use head_acceleration::{HeadAcceleration, HeadSpec};
+pub use ligament_injury::{InjurySpec, LigamentInjury};
 pub use measures::{GaitOutcome, Measure, MeasureSpec, Samples};
-pub use speed::{out_of_range, scone_speed_term, speed_term, SpeedSpec};
+pub use speed::{out_of_range, scone_speed_term, speed_term, Speed, SpeedSpec};
 
 use crate::engine::{point_acceleration, State};
 use crate::error::InputError;
 use crate::model::Model;
-use effort::effort_measure;
-use head_acceleration::head_unit;
-use ligament_injury::injury_coordinates;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::collections::HashMap;
 
-// ---------------------------------------------------------------- scenario block
+// ---------------------------------------------------------------- the terms
 
-#[derive(Debug, Deserialize, Default, Clone)]
-#[serde(deny_unknown_fields)]
-pub struct ObjectiveSpec {
-    pub(crate) cost_of_transport: Option<CotSpec>,
-    pub speed: Option<SpeedSpec>,
-    pub(crate) ligament_injury: Option<InjurySpec>,
-    pub(crate) head_acceleration: Option<HeadSpec>,
-    pub(crate) effort: Option<EffortSpec>,
-    /// SCONE's measures (`.scone` files): J is their weighted sum, and no other term may
-    /// be given.
-    pub(crate) measures: Option<Vec<MeasureSpec>>,
+/// What each term of J declares, once, in its own file. Its scenario keyword is its file's
+/// name (`Term::key`), and its struct has a `pub weight: f64` (set by `compile`, the
+/// scenario's or the term's default).
+pub trait Declaration: Sized {
+    /// The term's scenario block, `objective.<key>`.
+    type Spec;
+    /// Its short name on the progress and evaluate lines, and the digits the progress line
+    /// shows.
+    const LABEL: &'static str;
+    const DIGITS: usize;
+    /// Only reported when weighted (effort is off in Ong's objective).
+    const OPTIONAL: bool = false;
+    /// The term from its block (absent: every default), checked against the model.
+    fn compile(model: &Model, file: &str, spec: Option<&Self::Spec>) -> Result<Self, InputError>;
+    fn unit(&self) -> &'static str;
+    /// Its rate per second at an evaluated state (excitations set), integrated over the
+    /// rollout; 0 for a term scored from the walk alone.
+    fn rate(&self, _model: &Model, _st: &State) -> f64 {
+        0.0
+    }
+    /// Its value at the end of the rollout, from the integral of its rate and the walk.
+    fn value(&self, integral: f64, walk: &Walk) -> f64;
+}
+
+/// Every term of J, in output order: `Variant(file::Type)`, the file named after the
+/// term's scenario keyword. Adding a term is its file and one line in the list below; this
+/// builds the `objective:` block, the `Term` enum (dispatched by `match`, so the step loop
+/// calls each term directly) and `KEYS`.
+macro_rules! terms {
+    ($($variant:ident($file:ident::$ty:ident),)*) => {
+        /// A scenario's `objective:` block: each term's block under its keyword, or SCONE's
+        /// measures alone.
+        #[derive(Debug, Deserialize, Default, Clone)]
+        #[serde(deny_unknown_fields)]
+        pub struct ObjectiveSpec {
+            $(pub(crate) $file: Option<<$file::$ty as Declaration>::Spec>,)*
+            /// SCONE's measures (`.scone` files): J is their weighted sum, and no other
+            /// term may be given.
+            pub(crate) measures: Option<Vec<MeasureSpec>>,
+        }
+
+        /// One compiled term of J.
+        #[derive(Debug, Clone)]
+        pub enum Term {
+            $($variant($file::$ty),)*
+        }
+
+        /// Every term's scenario keyword, in output order (history.csv's columns).
+        pub const KEYS: [&str; TERM_COUNT] = [$(stringify!($file),)*];
+        pub const TERM_COUNT: usize = [$(stringify!($file),)*].len();
+
+        $(impl $file::$ty {
+            /// The term's scenario keyword, its file's name.
+            pub const KEY: &'static str = stringify!($file);
+        })*
+
+        impl ObjectiveSpec {
+            /// Whether any term's block is given.
+            fn any_term(&self) -> bool {
+                false $(|| self.$file.is_some())*
+            }
+        }
+
+        impl Term {
+            /// Every term, from its block in `spec` or its defaults.
+            fn compile_all(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<[Term; TERM_COUNT], InputError> {
+                Ok([$(Term::$variant($file::$ty::compile(model, file, spec.$file.as_ref())?),)*])
+            }
+            pub fn key(&self) -> &'static str {
+                match self { $(Term::$variant(_) => stringify!($file),)* }
+            }
+            pub fn label(&self) -> &'static str {
+                match self { $(Term::$variant(_) => <$file::$ty as Declaration>::LABEL,)* }
+            }
+            pub fn digits(&self) -> usize {
+                match self { $(Term::$variant(_) => <$file::$ty as Declaration>::DIGITS,)* }
+            }
+            fn optional(&self) -> bool {
+                match self { $(Term::$variant(_) => <$file::$ty as Declaration>::OPTIONAL,)* }
+            }
+            pub fn weight(&self) -> f64 {
+                match self { $(Term::$variant(t) => t.weight,)* }
+            }
+            fn set_weight(&mut self, weight: f64) {
+                match self { $(Term::$variant(t) => t.weight = weight,)* }
+            }
+            fn unit(&self) -> &'static str {
+                match self { $(Term::$variant(t) => t.unit(),)* }
+            }
+            #[inline]
+            fn rate(&self, model: &Model, st: &State) -> f64 {
+                match self { $(Term::$variant(t) => t.rate(model, st),)* }
+            }
+            fn value(&self, integral: f64, walk: &Walk) -> f64 {
+                match self { $(Term::$variant(t) => t.value(integral, walk),)* }
+            }
+        }
+    };
+}
+
+terms! {
+    CostOfTransport(cost_of_transport::CostOfTransport),
+    Speed(speed::Speed),
+    LigamentInjury(ligament_injury::LigamentInjury),
+    HeadAcceleration(head_acceleration::HeadAcceleration),
+    Effort(effort::Effort),
+}
+
+/// Position of the term `key` in `KEYS` (and in `Objective::terms`, `Terms::values`).
+fn position(key: &str) -> usize {
+    KEYS.iter().position(|k| *k == key).expect("a key of `terms!`")
+}
+
+/// A weight (or other number) of the `objective:` block: the one given, or `default`.
+pub(crate) fn non_negative(file: &str, v: Option<&Spanned<f64>>, default: f64, field: &str) -> Result<f64, InputError> {
+    let x = v.map_or(default, |v| v.value);
+    if x >= 0.0 && x.is_finite() { Ok(x) } else { Err(field_error(file, v, field, "must be a non-negative number")) }
+}
+
+/// A refusal of `objective.<field>`, at the given value's line.
+pub(crate) fn field_error(file: &str, v: Option<&Spanned<f64>>, field: &str, msg: &str) -> InputError {
+    InputError::new(file, v.map(|v| v.referenced.line()), format!("objective.{field}"), msg.to_string())
 }
 
 // ---------------------------------------------------------------- compiled objective
 
 #[derive(Debug, Clone)]
 pub struct Objective {
-    pub(crate) w_cot: f64,
-    pub(crate) w_speed: f64,
-    pub(crate) w_injury: f64,
-    pub(crate) w_head: f64,
-    pub(crate) w_effort: f64,
-    pub(crate) effort_exponent: f64,
-    pub speed_min: f64,
-    pub speed_max: f64,
-    /// g-multiples.
-    pub(crate) head_limit: [f64; 2],
-    pub(crate) basal_rate: f64,
-    /// Per muscle: mass (kg) and the metabolic model's constants, and slow-twitch fraction.
-    pub(crate) metabolic_constants: Vec<cost_of_transport::MetabolicConstants>,
-    pub(crate) slow_twitch: Vec<f64>,
-    pub(crate) bhargava_recruitment: bool,
-    pub(crate) speed_scone: bool,
-    pub(crate) injury_average: bool,
-    /// Per coordinate: whether its ligament torque counts in the injury term.
-    pub(crate) injury_coordinates: Vec<bool>,
-    /// m/s^2 per unit of the head limits and penalty (g, or 1 for m/s^2).
-    pub(crate) head_unit: f64,
-    pub(crate) head_average: bool,
-    pub(crate) effort_total_force: bool,
-    pub(crate) effort_cot: bool,
+    /// Every term, in `KEYS` order.
+    pub terms: [Term; TERM_COUNT],
     /// SCONE's measures; when any, J is their sum (`measures`).
     pub measures: Vec<Measure>,
 }
 
 impl Objective {
-    /// J of a rollout that tells nothing about the gait (non-finite J, or a panic): ten
-    /// times a fall at the start, so it ranks below every rollout that ran.
-    pub fn worst(&self) -> f64 {
-        self.w_speed.max(1.0) * 10.0
-    }
-
-    /// The least J of a diverged rollout: a fall at once (the speed term at its maximum, 1).
-    pub fn diverged_floor(&self) -> f64 {
-        self.w_speed
-    }
-
     /// Ong 2019 defaults for every absent term; or SCONE's measures alone.
     pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
-        let Some(list) = &spec.measures else { return Objective::compile_terms(model, file, spec) };
-        let others = [spec.cost_of_transport.is_some(), spec.speed.is_some(), spec.ligament_injury.is_some(),
-            spec.head_acceleration.is_some(), spec.effort.is_some()];
-        if others.iter().any(|o| *o) {
+        let Some(list) = &spec.measures else { return Ok(Objective { terms: Term::compile_all(model, file, spec)?, measures: Vec::new() }) };
+        if spec.any_term() {
             return Err(InputError::new(file, list.first().map(|m| m.name.referenced.line()), "objective.measures",
                 "SCONE's measures are the whole objective: give no other term beside them"));
         }
         let (measures, metabolics) = measures::compile(model, file, list)?;
-        let mut o = Objective::compile_terms(model, file, &ObjectiveSpec::default())?;
-        if let Some(m) = metabolics {
-            o.slow_twitch = m.slow_twitch;
-            o.metabolic_constants = metabolic_constants(model, m.specific_tension);
-        }
-        // J is the measures' sum; the gait measures' weight is what a fall at once costs
-        o.w_speed = measures.iter().filter(|m| m.items.iter().any(|i| matches!(i.1, measures::Kind::Gait(_)))).map(|m| m.weight).sum();
-        // and the other terms carry the weighted sums of their kind (`Objective::terms`)
-        (o.w_cot, o.w_injury, o.w_head, o.w_effort) = (0.0, 1.0, 1.0, 1.0);
-        o.measures = measures;
-        Ok(o)
-    }
-
-    fn compile_terms(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
-        let bad = |field: &str, v: Option<&Spanned<f64>>, msg: &str| {
-            InputError::new(file, v.map(|v| v.referenced.line()), format!("objective.{field}"), msg.to_string())
-        };
-        // a number given in the file, or its default
-        let nonneg = |v: Option<&Spanned<f64>>, default: f64, field: &str| {
-            let x = v.map_or(default, |v| v.value);
-            if x >= 0.0 && x.is_finite() { Ok(x) } else { Err(bad(field, v, "must be a non-negative number")) }
-        };
-        let given = |v: Option<&Spanned<f64>>| v.map(|v| v.value);
-        let cot = spec.cost_of_transport.clone();
-        let speed = spec.speed.clone();
-        let head = spec.head_acceleration.clone();
-        let slow_twitch = cost_of_transport::slow_twitch_fractions(model, file, cot.as_ref())?;
-        let o = Objective {
-            w_cot: nonneg(cot.as_ref().and_then(|c| c.weight.as_ref()), W_COT, "cost_of_transport.weight")?,
-            w_speed: nonneg(speed.as_ref().and_then(|s| s.weight.as_ref()), W_SPEED, "speed.weight")?,
-            w_injury: nonneg(spec.ligament_injury.as_ref().map(|w| &w.weight), W_INJURY, "ligament_injury.weight")?,
-            w_head: nonneg(head.as_ref().and_then(|h| h.weight.as_ref()), W_HEAD, "head_acceleration.weight")?,
-            w_effort: nonneg(spec.effort.as_ref().map(|e| &e.weight), 0.0, "effort.weight")?,
-            effort_exponent: given(spec.effort.as_ref().and_then(|e| e.exponent.as_ref())).unwrap_or(EFFORT_EXPONENT),
-            speed_min: given(speed.as_ref().and_then(|s| s.min.as_ref())).unwrap_or(f64::NEG_INFINITY),
-            speed_max: given(speed.as_ref().and_then(|s| s.max.as_ref())).unwrap_or(f64::INFINITY),
-            head_limit: [nonneg(head.as_ref().and_then(|h| h.limit_x.as_ref()), HEAD_LIMIT[0], "head_acceleration.limit_x")?,
-                nonneg(head.as_ref().and_then(|h| h.limit_y.as_ref()), HEAD_LIMIT[1], "head_acceleration.limit_y")?],
-            basal_rate: nonneg(cot.as_ref().and_then(|c| c.basal_rate.as_ref()), BASAL_RATE, "cost_of_transport.basal_rate")?,
-            metabolic_constants: {
-                let given_tension = cot.as_ref().and_then(|c| c.specific_tension.as_ref());
-                let tension = given(given_tension).unwrap_or(SPECIFIC_TENSION);
-                if !(tension > 0.0 && tension.is_finite()) {
-                    return Err(bad("cost_of_transport.specific_tension", given_tension, "must be positive"));
-                }
-                metabolic_constants(model, tension)
-            },
-            slow_twitch,
-            bhargava_recruitment: cot.as_ref().and_then(|c| c.bhargava_recruitment).unwrap_or(true),
-            speed_scone: speed.as_ref().and_then(|s| s.scone).unwrap_or(false),
-            injury_average: spec.ligament_injury.as_ref().and_then(|l| l.average).unwrap_or(false),
-            injury_coordinates: injury_coordinates(model, file, spec.ligament_injury.as_ref())?,
-            head_unit: head_unit(model, file, head.as_ref())?,
-            head_average: head.as_ref().and_then(|h| h.average).unwrap_or(false),
-            effort_total_force: effort_measure(file, spec.effort.as_ref())?,
-            effort_cot: spec.effort.as_ref().and_then(|e| e.cost_of_transport).unwrap_or(false),
-            measures: Vec::new(),
-        };
-        if !(o.speed_min <= o.speed_max) {
-            return Err(bad("speed.max", speed.as_ref().and_then(|s| s.max.as_ref()), "min must not exceed max"));
+        let mut o = Objective { terms: Term::compile_all(model, file, &ObjectiveSpec::default())?, measures };
+        // J is the measures' sum; the gait measures' weight is what a fall at once costs,
+        // and the other terms that carry measures have weight 1 (`scone_terms`)
+        let gait_weight: f64 = o.measures.iter().filter(|m| m.items.iter().any(|i| matches!(i.1, measures::Kind::Gait(_)))).map(|m| m.weight).sum();
+        for t in &mut o.terms {
+            if let (Term::CostOfTransport(c), Some(m)) = (&mut *t, &metabolics) {
+                c.set_metabolics(model, m.specific_tension, m.slow_twitch.clone());
+            }
+            let w = if t.key() == Speed::KEY { gait_weight } else if SCONE_CARRIERS.contains(&t.key()) { 1.0 } else { 0.0 };
+            t.set_weight(w);
         }
         Ok(o)
     }
-}
 
-/// Each muscle's metabolic constants, its mass from F_max / `tension` x density x l_opt.
-fn metabolic_constants(model: &Model, tension: f64) -> Vec<cost_of_transport::MetabolicConstants> {
-    model.muscles.iter().map(|m| cost_of_transport::MetabolicConstants::new(m.max_isometric_force / tension * MUSCLE_DENSITY * m.optimal_fiber_length,
-        m.params.max_contraction_velocity)).collect()
+    /// The speed term (its band and weight).
+    pub fn speed(&self) -> &Speed {
+        self.terms.iter().find_map(|t| if let Term::Speed(s) = t { Some(s) } else { None }).expect("every objective has every term")
+    }
+
+    /// The cost of transport term (its metabolic model and weight).
+    pub fn cost_of_transport(&self) -> &CostOfTransport {
+        self.terms.iter().find_map(|t| if let Term::CostOfTransport(c) = t { Some(c) } else { None }).expect("every objective has every term")
+    }
+
+    /// The terms this objective reports, with their position in `Terms::values`: all but
+    /// unweighted optional ones.
+    pub fn reported(&self) -> impl Iterator<Item = (usize, &Term)> + '_ {
+        self.terms.iter().enumerate().filter(|(_, t)| !t.optional() || t.weight() > 0.0)
+    }
+
+    /// A term's unit as reported; "1" for those that carry SCONE's measures.
+    pub fn unit(&self, term: &Term) -> &'static str {
+        if !self.measures.is_empty() && SCONE_CARRIERS.contains(&term.key()) { "1" } else { term.unit() }
+    }
 }
 
 // ---------------------------------------------------------------- measurement
@@ -173,15 +213,13 @@ fn metabolic_constants(model: &Model, tension: f64) -> Vec<cost_of_transport::Me
 /// Accumulators over a rollout.
 #[derive(Debug, Clone, Default)]
 pub struct Measures {
-    pub(crate) metabolic_energy: f64,
-    pub(crate) ligament_integral: f64,
-    pub(crate) head_integral: f64,
-    pub(crate) effort_integral: f64,
+    /// Each term's integral of its rate (`Objective::terms` order).
+    integrals: [f64; TERM_COUNT],
     /// (time, centre-of-mass x) at the start and at every foot strike.
     pub strikes: Vec<(f64, f64)>,
-    /// The last sample's rates (metabolic power, effort, squared ligament torque, head
-    /// penalty), to take back the part of its interval that outlasts the rollout.
-    last: [f64; 4],
+    /// The last sample's rates, to take back the part of its interval that outlasts the
+    /// rollout.
+    last: [f64; TERM_COUNT],
     /// SCONE's measures' samples (empty without them).
     pub scone: Samples,
 }
@@ -203,33 +241,66 @@ impl Measures {
     /// Add one sample standing for an interval `dt` from the evaluated state `st`
     /// (excitations set).
     pub fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
-        let rates = [cost_of_transport::metabolic_power(model, obj, st), effort::rate(model, obj, st),
-            ligament_injury::squared_torque(model, obj, st), head_acceleration::penalty_rate(model, obj, st).unwrap_or(0.0)];
-        self.metabolic_energy += rates[0] * dt;
-        self.effort_integral += rates[1] * dt;
-        self.ligament_integral += rates[2] * dt;
-        self.head_integral += rates[3] * dt;
-        self.last = rates;
+        for ((term, integral), last) in obj.terms.iter().zip(&mut self.integrals).zip(&mut self.last) {
+            let rate = term.rate(model, st);
+            *integral += rate * dt;
+            *last = rate;
+        }
     }
 
     /// Take back `dt` (s) of the last sample's interval: the part after a fall, or after
     /// the end of a duration that is not a whole number of measure intervals.
     pub(crate) fn take_back(&mut self, dt: f64) {
-        self.metabolic_energy -= self.last[0] * dt;
-        self.effort_integral -= self.last[1] * dt;
-        self.ligament_integral -= self.last[2] * dt;
-        self.head_integral -= self.last[3] * dt;
+        for (integral, last) in self.integrals.iter_mut().zip(&self.last) {
+            *integral -= last * dt;
+        }
+    }
+
+    /// The integral of the term `key`'s rate so far.
+    pub(crate) fn integral(&self, key: &str) -> f64 {
+        self.integrals[position(key)]
+    }
+}
+
+/// How a rollout ended, as its objective scores it.
+#[derive(Debug, Clone, Copy)]
+pub struct Ending {
+    /// (time, centre-of-mass x) at the last state reached.
+    pub end: (f64, f64),
+    /// The time walked (fall or end) and the scenario duration (s).
+    pub duration: f64,
+    pub t_des: f64,
+    pub fell: bool,
+    /// The state became non-finite or unbounded.
+    pub diverged: bool,
+}
+
+/// What every term's final value may read of the walk.
+pub struct Walk<'a> {
+    pub total_mass: f64,
+    /// The time walked (fall or end) and the scenario duration (s).
+    pub duration: f64,
+    pub t_des: f64,
+    /// Forward displacement of the centre of mass (m).
+    pub distance: f64,
+    /// (time, centre-of-mass x) at the start and at every foot strike, and at the last
+    /// state reached.
+    pub strikes: &'a [(f64, f64)],
+    pub end: (f64, f64),
+}
+
+impl Walk<'_> {
+    /// The time average of an integral (0 for a rollout that did not walk).
+    pub fn average(&self, integral: f64) -> f64 {
+        if self.duration > 0.0 { integral / self.duration } else { 0.0 }
     }
 }
 
 /// Terms of J for one rollout.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Terms {
-    pub(crate) cost_of_transport: f64,
-    pub speed: f64,
-    pub(crate) ligament_injury: f64,
-    pub(crate) head_acceleration: f64,
-    pub(crate) effort: f64,
+    /// Each term's value, in `Objective::terms` order.
+    pub values: [f64; TERM_COUNT],
     pub total: f64,
     /// Gross metabolic energy (J).
     pub(crate) metabolic_energy: f64,
@@ -242,42 +313,43 @@ pub struct Terms {
 }
 
 impl Objective {
-    /// Combine the accumulated measures into J. `duration` is the time walked (fall or end),
-    /// `t_des` the scenario duration, `distance` the forward displacement of the centre of mass.
-    pub fn terms(&self, model: &Model, m: &Measures, end: (f64, f64), duration: f64, t_des: f64, fell: bool) -> Terms {
+    /// Combine the accumulated measures into the terms and J (`scoring.rs`).
+    pub fn terms(&self, model: &Model, m: &Measures, ending: &Ending) -> Terms {
+        let end = ending.end;
         let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
-        // An average speed below 0.1 m/s is scored as 0.1 m/s, so standing still or walking
-        // backwards cannot make the cost of transport small or negative.
-        let d_eff = distance.max(MIN_COT_SPEED * duration).max(1e-3);
-        let cot = m.metabolic_energy / (model.total_mass * d_eff);
-        let (spd, speeds) = if self.speed_scone {
-            scone_speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max)
-        } else {
-            speed_term(&m.strikes, end, t_des, self.speed_min, self.speed_max)
-        };
-        let avg = |x: f64| if duration > 0.0 { x / duration } else { 0.0 };
-        let effort = if self.effort_cot { m.effort_integral / (model.total_mass * distance.abs().max(1.0)) } else { avg(m.effort_integral) };
+        let walk = Walk { total_mass: model.total_mass, duration: ending.duration, t_des: ending.t_des, distance, strikes: &m.strikes, end };
+        let mut values = [0.0; TERM_COUNT];
+        for ((value, term), integral) in values.iter_mut().zip(&self.terms).zip(&m.integrals) {
+            *value = term.value(*integral, &walk);
+        }
         let mut t = Terms {
-            cost_of_transport: cot,
-            speed: spd,
-            ligament_injury: if self.injury_average { avg(m.ligament_integral) } else { m.ligament_integral },
-            head_acceleration: if self.head_average { avg(m.head_integral) } else { m.head_integral },
-            effort,
+            values,
             total: 0.0,
-            metabolic_energy: m.metabolic_energy,
-            step_speeds: speeds,
+            metabolic_energy: m.integral(CostOfTransport::KEY),
+            step_speeds: speed::step_speeds(&m.strikes, end).iter().map(|s| s.1).collect(),
             parts: Vec::new(),
             gait: None,
         };
         if !self.measures.is_empty() {
-            self.scone_terms(model, m, duration, t_des, fell, &mut t);
+            self.scone_terms(model, m, ending, &mut t);
         }
-        t.total = self.w_cot * t.cost_of_transport + self.w_speed * t.speed + self.w_injury * t.ligament_injury
-            + self.w_head * t.head_acceleration + self.w_effort * t.effort;
-        if !t.total.is_finite() {
-            t.total = self.worst();
-        }
+        t.total = self.total(&t.values, ending.diverged);
         t
+    }
+}
+
+// ---------------------------------------------------------------- SCONE's measures
+
+/// The terms that carry SCONE's measures, by kind (`scone_carrier`).
+const SCONE_CARRIERS: [&str; 4] = [Speed::KEY, LigamentInjury::KEY, HeadAcceleration::KEY, Effort::KEY];
+
+/// The term that carries a SCONE measure, by the kind of its first item.
+fn scone_carrier(kind: Option<&measures::Kind>) -> &'static str {
+    match kind {
+        Some(measures::Kind::Gait(_)) => Speed::KEY,
+        Some(measures::Kind::DofLimit { .. }) => LigamentInjury::KEY,
+        Some(measures::Kind::Body { .. }) => HeadAcceleration::KEY,
+        _ => Effort::KEY,
     }
 }
 
@@ -285,69 +357,19 @@ impl Objective {
     /// SCONE's measures into `t`: each measure's weighted result in `parts`, and by kind
     /// the speed term (the gait measures' sum over their weight), the ligament, head and
     /// effort terms (their kind's weighted sums, weight 1), so that J = the parts' sum.
-    fn scone_terms(&self, model: &Model, m: &Measures, duration: f64, t_des: f64, fell: bool, t: &mut Terms) {
-        let (parts, gait) = measures::results(model, &self.measures, &m.scone, t_des.max(duration), fell);
-        let (mut speed, mut injury, mut head, mut effort) = (0.0, 0.0, 0.0, 0.0);
+    fn scone_terms(&self, model: &Model, m: &Measures, ending: &Ending, t: &mut Terms) {
+        let (parts, gait) = measures::results(model, &self.measures, &m.scone, ending.t_des.max(ending.duration), ending.fell);
+        let mut sums = [0.0; TERM_COUNT];
         for (part, measure) in parts.iter().zip(&self.measures) {
-            match measure.items.first().map(|i| &i.1) {
-                Some(measures::Kind::Gait(_)) => speed += part,
-                Some(measures::Kind::DofLimit { .. }) => injury += part,
-                Some(measures::Kind::Body { .. }) => head += part,
-                _ => effort += part,
-            }
+            sums[position(scone_carrier(measure.items.first().map(|i| &i.1)))] += part;
         }
-        t.speed = if self.w_speed > 0.0 { speed / self.w_speed } else { 0.0 };
-        (t.ligament_injury, t.head_acceleration, t.effort) = (injury, head, effort + if self.w_speed > 0.0 { 0.0 } else { speed });
+        let (speed, effort, w_speed) = (position(Speed::KEY), position(Effort::KEY), self.speed().weight);
+        for key in SCONE_CARRIERS {
+            t.values[position(key)] = sums[position(key)];
+        }
+        t.values[speed] = if w_speed > 0.0 { sums[speed] / w_speed } else { 0.0 };
+        t.values[effort] = sums[effort] + if w_speed > 0.0 { 0.0 } else { sums[speed] };
         t.parts = parts;
         t.gait = gait;
-    }
-}
-
-/// One term of J as every output names it: its scenario keyword, a short label, its unit,
-/// its value and weight, and the digits shown on the progress line.
-pub struct TermInfo {
-    pub key: &'static str,
-    pub(crate) label: &'static str,
-    pub unit: fn(&Objective) -> &'static str,
-    pub value: fn(&Terms) -> f64,
-    pub weight: fn(&Objective) -> f64,
-    pub digits: usize,
-    /// Only reported when weighted (effort is off in Ong's objective).
-    pub(crate) optional: bool,
-}
-
-/// The terms of J in output order (history.csv columns, summary.yaml, progress line).
-/// Ong et al. 2019's weights (eq. 6): J = J_cot + 10000 J_speed + 0.1 J_inj + 0.25 J_head.
-pub const W_COT: f64 = 1.0;
-pub const W_SPEED: f64 = 10000.0;
-pub const W_INJURY: f64 = 0.1;
-pub const W_HEAD: f64 = 0.25;
-/// Head acceleration limits (g), fore-aft and vertical (Ong et al. 2019, eq. 12).
-pub const HEAD_LIMIT: [f64; 2] = [0.25, 0.5];
-/// Basal metabolic rate (W/kg) added to the muscles' heat and work (OpenSim default, Umberger 2003).
-pub const BASAL_RATE: f64 = 1.2;
-/// Exponent of the optional effort term: SCONE's EffortMeasure default (activation cubed).
-pub const EFFORT_EXPONENT: f64 = 3.0;
-/// Slowest average speed (m/s) the cost of transport divides by, so standing still or
-/// walking backwards cannot make it small or negative.
-pub const MIN_COT_SPEED: f64 = 0.1;
-
-pub const TERMS: [TermInfo; 5] = [
-    TermInfo { key: "cost_of_transport", label: "cot", unit: |_| "J/(kg m)", value: |t| t.cost_of_transport, weight: |o| o.w_cot, digits: 3, optional: false },
-    TermInfo { key: "speed", label: "spd", unit: |_| "1", value: |t| t.speed, weight: |o| o.w_speed, digits: 4, optional: false },
-    TermInfo { key: "ligament_injury", label: "inj", unit: |o| if !o.measures.is_empty() { "1" } else if o.injury_average { "N^2 m^2" } else { "N^2 m^2 s" },
-        value: |t| t.ligament_injury, weight: |o| o.w_injury, digits: 1, optional: false },
-    TermInfo { key: "head_acceleration", label: "head", unit: |o| match (o.head_unit == 1.0, o.head_average) {
-            _ if !o.measures.is_empty() => "1",
-            (false, false) => "g^2 s", (false, true) => "g^2", (true, false) => "(m/s^2)^2 s", (true, true) => "(m/s^2)^2" },
-        value: |t| t.head_acceleration, weight: |o| o.w_head, digits: 2, optional: false },
-    TermInfo { key: "effort", label: "effort", unit: |o| if o.effort_total_force && o.measures.is_empty() { "N" } else { "1" }, value: |t| t.effort, weight: |o| o.w_effort,
-        digits: 3, optional: true },
-];
-
-impl Objective {
-    /// The terms this objective reports: all but unweighted optional ones.
-    pub fn reported(&self) -> impl Iterator<Item = &'static TermInfo> + '_ {
-        TERMS.iter().filter(move |t| !t.optional || (t.weight)(self) > 0.0)
     }
 }

@@ -1,7 +1,11 @@
 //! `speed`: the penalty for steps outside the speed band, or a fall (Ong 2019 eq. 9-10), and
 //! SCONE's GaitMeasure form.
 
-use super::*;
+use super::{field_error, non_negative, Declaration, Walk};
+use crate::error::InputError;
+use crate::model::Model;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
@@ -13,6 +17,48 @@ pub struct SpeedSpec {
     /// SCONE's GaitMeasure penalty per step: clamp(1 - violation / v_n, -1, 1) with
     /// v_n = max(min(|min|, |max|), 0.1), instead of max(0, 1 - violation); default false.
     pub scone: Option<bool>,
+}
+
+/// Ong et al. 2019's weight (eq. 6).
+const WEIGHT: f64 = 10000.0;
+
+/// J_spd: 1 for a fall at once, 0 for a walk within the band throughout.
+#[derive(Debug, Clone)]
+pub struct Speed {
+    pub weight: f64,
+    /// The band (m/s); unbounded by default.
+    pub min: f64,
+    pub max: f64,
+    /// SCONE's GaitMeasure penalty (`scone_speed_term`).
+    scone: bool,
+}
+
+impl Declaration for Speed {
+    type Spec = SpeedSpec;
+    const LABEL: &'static str = "spd";
+    const DIGITS: usize = 4;
+
+    fn compile(_model: &Model, file: &str, speed: Option<&SpeedSpec>) -> Result<Speed, InputError> {
+        let s = Speed {
+            weight: non_negative(file, speed.and_then(|s| s.weight.as_ref()), WEIGHT, "speed.weight")?,
+            min: speed.and_then(|s| s.min.as_ref()).map_or(f64::NEG_INFINITY, |v| v.value),
+            max: speed.and_then(|s| s.max.as_ref()).map_or(f64::INFINITY, |v| v.value),
+            scone: speed.and_then(|s| s.scone).unwrap_or(false),
+        };
+        if !(s.min <= s.max) {
+            return Err(field_error(file, speed.and_then(|s| s.max.as_ref()), "speed.max", "min must not exceed max"));
+        }
+        Ok(s)
+    }
+
+    fn unit(&self) -> &'static str {
+        "1"
+    }
+
+    fn value(&self, _: f64, walk: &Walk) -> f64 {
+        let term = if self.scone { scone_speed_term } else { speed_term };
+        term(walk.strikes, walk.end, walk.t_des, self.min, self.max).0
+    }
 }
 
 /// Ong 2019 eq. 10: distance of x outside [lo, hi] (0 inside).
@@ -33,7 +79,7 @@ pub fn speed_term(marks: &[(f64, f64)], end: (f64, f64), t_des: f64, vmin: f64, 
 
 /// (duration, mean speed) of every step between successive marks, the stretch to `end`
 /// included.
-fn step_speeds(marks: &[(f64, f64)], end: (f64, f64)) -> Vec<(f64, f64)> {
+pub(crate) fn step_speeds(marks: &[(f64, f64)], end: (f64, f64)) -> Vec<(f64, f64)> {
     let mut pts: Vec<(f64, f64)> = marks.to_vec();
     if pts.last().map(|p| end.0 - p.0 > 1e-9).unwrap_or(true) {
         pts.push(end);

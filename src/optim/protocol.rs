@@ -9,7 +9,7 @@
 use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
 use crate::error::InputError;
 use crate::io::write_atomic;
-use crate::objective::{Objective, Terms, TERMS};
+use crate::objective::{Objective, Terms, KEYS};
 use crate::optim::checkpoint::Fields;
 use crate::optim::cmaes::Cmaes;
 use crate::rollout::{rollout, RolloutSummary};
@@ -356,10 +356,9 @@ fn check_run(f: &Fields, c: &Cmaes, st: &Settings, first_generation: Option<u64>
     Ok(())
 }
 
-/// history.csv's header: the protocol's columns, then every term of J (`objective::TERMS`).
+/// history.csv's header: the protocol's columns, then every term of J (`objective::KEYS`).
 pub fn history_header() -> String {
-    let terms: Vec<&str> = TERMS.iter().map(|t| t.key).collect();
-    format!("set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,{}", terms.join(","))
+    format!("set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,{}", KEYS.join(","))
 }
 
 /// Where a history row belongs: set, run, generation, evaluations so far.
@@ -368,11 +367,11 @@ struct RowKey(usize, usize, u64, u64);
 /// One history.csv row: the generation's best and median J, the run's sigma, and the
 /// generation's best rollout.
 fn history_row(RowKey(set, run, generation, evals): RowKey, [best, median, sigma]: [f64; 3], s: Option<&RolloutSummary>) -> String {
-    let t = s.map(|s| s.terms.clone()).unwrap_or_default();
+    let values = s.map(|s| s.terms.values).unwrap_or_default();
     let (d, v) = s.map(|s| (s.duration, s.speed)).unwrap_or((0.0, 0.0));
     let mut row = format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v}");
-    for term in &TERMS {
-        row.push_str(&format!(",{}", (term.value)(&t)));
+    for value in values {
+        row.push_str(&format!(",{value}"));
     }
     row.push('\n');
     row
@@ -441,7 +440,7 @@ impl GenerationReport<'_> {
     pub fn line(&self, obj: &Objective) -> String {
         match self.best {
             Some(b) => {
-                let terms: Vec<String> = obj.reported().map(|t| format!("{} {:.*}", t.label, t.digits, (t.value)(&b.terms))).collect();
+                let terms: Vec<String> = obj.reported().map(|(i, t)| format!("{} {:.*}", t.label(), t.digits(), b.terms.values[i])).collect();
                 format!("set {} generation {}: best J {:.3} ({}; walks {:.1} s at {:.2} m/s) {:.1} rollouts/s",
                     self.set, self.generation, self.best_f, terms.join(", "), b.duration, b.speed, self.rollouts_per_s)
             }
@@ -605,6 +604,6 @@ pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
 }
 
 pub fn terms_line(obj: &Objective, t: &Terms) -> String {
-    let terms: Vec<String> = obj.reported().map(|x| format!("{} {:.5}", x.key, (x.value)(t))).collect();
+    let terms: Vec<String> = obj.reported().map(|(i, x)| format!("{} {:.5}", x.key(), t.values[i])).collect();
     format!("J {:.4} from {} (unweighted terms)", t.total, terms.join(", "))
 }

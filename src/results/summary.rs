@@ -35,7 +35,7 @@ fn text_or_number<'de, D: serde::Deserializer<'de>>(d: D) -> Result<String, D::E
 pub struct ObjectiveSummary {
     #[serde(rename = "J")]
     pub total: f64,
-    /// Every reported term (objective::TERMS), in order.
+    /// Every reported term (`Objective::reported`), in order.
     #[serde(flatten)]
     pub terms: OrderedMap<String, TermSummary>,
     #[serde(rename = "metabolic_energy_J")]
@@ -116,8 +116,8 @@ impl Summary {
     pub fn new(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Summary {
         let (t, o) = (&s.terms, &sc.objective);
         let se2 = sc.model.integrator == crate::model::Integrator::SemiExplicitEuler2;
-        let terms = o.reported().map(|term| (term.key.to_string(),
-            TermSummary { value: (term.value)(t), weight: (term.weight)(o), unit: (term.unit)(o).to_string() })).collect();
+        let terms = o.reported().map(|(i, term)| (term.key().to_string(),
+            TermSummary { value: t.values[i], weight: term.weight(), unit: o.unit(term).to_string() })).collect();
         Summary {
             gaitsim: crate::VERSION.to_string(),
             scenario: sc.name.clone(),

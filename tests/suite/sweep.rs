@@ -14,7 +14,7 @@ fn derived_scenarios_change_one_thing() {
     let base = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/speed_1.25.yaml")).unwrap();
     let slow = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/speed_0.50.yaml")).unwrap();
     assert_eq!(slow.name, "speed_0.50");
-    assert!((slow.objective.speed_min - 0.45).abs() < 1e-12 && (slow.objective.speed_max - 0.55).abs() < 1e-12);
+    assert!((slow.objective.speed().min - 0.45).abs() < 1e-12 && (slow.objective.speed().max - 0.55).abs() < 1e-12);
     assert_eq!(slow.params.len(), base.params.len());
     assert_eq!(slow.simulation.duration, base.simulation.duration);
     let weak = gaitsim::scenario::load(&format!("{root}/scenarios/ong2019/deficits/pf_weak_severe.yaml")).unwrap();
@@ -24,7 +24,7 @@ fn derived_scenarios_change_one_thing() {
         assert_eq!(weak.model.muscles[i].max_isometric_force, 0.0625 * healthy.model.muscles[i].max_isometric_force);
     }
     assert_eq!(weak.simulation.duration, 30.0);
-    assert_eq!(weak.objective.speed_min, 0.75);
+    assert_eq!(weak.objective.speed().min, 0.75);
     // 7 speeds and 18 deficits
     for v in ["0.50", "0.75", "1.00", "1.25", "1.50", "1.75", "2.00"] {
         assert!(std::path::Path::new(&format!("{root}/scenarios/ong2019/speed_{v}.yaml")).exists());
