@@ -1,7 +1,7 @@
 //! `head_acceleration`: the squared head acceleration beyond its limits (Ong 2019 eq. 12).
 
-use super::{non_negative, out_of_range, point_acceleration, Declaration, Walk};
-use crate::engine::State;
+use super::{non_negative, out_of_range, Declaration, Walk};
+use crate::engine::{point_acceleration, State};
 use crate::error::InputError;
 use crate::model::Model;
 use serde::Deserialize;

@@ -7,9 +7,15 @@
 //! sconeopensim3/ModelOpenSim3.cpp AdvanceSimulationTo (after every control step, from the
 //! first step on, the step that ends the rollout included).
 
-use super::*;
-use crate::engine::{body_point, center_of_mass};
+use super::cost_of_transport::{slow_twitch_fractions, CotSpec, SPECIFIC_TENSION};
+use super::{out_of_range, Objective};
+use crate::engine::{body_point, center_of_mass, point_acceleration, State};
+use crate::error::InputError;
+use crate::model::Model;
 use nalgebra::Vector2;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::HashMap;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
@@ -211,7 +217,7 @@ fn effort(model: &Model, file: &str, e: &EffortMeasureSpec, field: &str, metabol
             return Err(InputError::new(file, line, format!("{field}.specific_tension"), "must be positive"));
         }
         let cot = CotSpec { weight: None, basal_rate: None, slow_twitch: e.slow_twitch.clone(), bhargava_recruitment: None, specific_tension: None };
-        *metabolics = Some(Metabolics { specific_tension: tension, slow_twitch: cost_of_transport::slow_twitch_fractions(model, file, Some(&cot))? });
+        *metabolics = Some(Metabolics { specific_tension: tension, slow_twitch: slow_twitch_fractions(model, file, Some(&cot))? });
     }
     let min_distance = e.min_distance.unwrap_or(1.0);
     if !(min_distance > 0.0 && min_distance.is_finite()) {

@@ -20,12 +20,11 @@ pub use ligament_injury::{InjurySpec, LigamentInjury};
 pub use measures::{GaitOutcome, Measure, MeasureSpec, Samples};
 pub use speed::{out_of_range, scone_speed_term, speed_term, Speed, SpeedSpec};
 
-use crate::engine::{point_acceleration, State};
+use crate::engine::State;
 use crate::error::InputError;
 use crate::model::Model;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
-use std::collections::HashMap;
 
 // ---------------------------------------------------------------- the terms
 
@@ -158,7 +157,7 @@ pub(crate) fn field_error(file: &str, v: Option<&Spanned<f64>>, field: &str, msg
 #[derive(Debug, Clone)]
 pub struct Objective {
     /// Every term, in `KEYS` order.
-    pub terms: [Term; TERM_COUNT],
+    pub(crate) terms: [Term; TERM_COUNT],
     /// SCONE's measures; when any, J is their sum (`measures`).
     pub measures: Vec<Measure>,
 }
