@@ -25,6 +25,8 @@ limits="-timeout=10 -rss_limit_mb=2048 -max_len=$max_len"
   -artifact_prefix="$here/artifacts/$t/"
 rm -rf "corpus/$t.new"; mkdir -p "corpus/$t.new"
 # shellcheck disable=SC2086
-"$bin" -merge=1 "corpus/$t.new" "target/work/$t" "target/seeds/$t" $limits > "target/work/$t.merge.log" 2>&1
+# minimised by edges alone (-use_counters=0: hit counts would keep several times more inputs
+# for the same code reached; the corpus is committed)
+"$bin" -merge=1 -use_counters=0 "corpus/$t.new" "target/work/$t" "target/seeds/$t" $limits > "target/work/$t.merge.log" 2>&1
 if [ -n "$(ls "corpus/$t.new")" ]; then rm -rf "corpus/$t"; mv "corpus/$t.new" "corpus/$t"; fi
 echo "corpus/$t: $(ls "corpus/$t" | wc -l) inputs, $(du -sk "corpus/$t" | cut -f1) KiB"
