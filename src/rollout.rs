@@ -207,6 +207,7 @@ pub type Observer<'o> = dyn FnMut(&State, &ControllerState) + 'o;
 
 /// One closed-loop rollout in progress: everything it needs is allocated in `new`, so
 /// `step` (the loop body every command and test runs) does not allocate.
+#[derive(Clone)]
 pub struct Rollout<'a> {
     sc: &'a Scenario,
     cp: control::ControllerParams,

@@ -19,8 +19,12 @@ use std::sync::Arc;
 
 /// One episode: a rollout borrowing the scenario that `sc` keeps alive.
 struct Episode {
-    // Declared before `sc`, so it is dropped first.
+    // `r` and `fresh` are declared before `sc`, so they are dropped first.
     r: Option<Rollout<'static>>,
+    /// The rollout as `Rollout::new` made it for the vector the last time: a reset with the
+    /// same vector (no init noise) clones it instead of finding the initial state again
+    /// (SCONE's ground-load search and fiber equilibrium, about 0.5 ms, a hundred steps).
+    fresh: Option<(Vec<f64>, Rollout<'static>)>,
     sc: Arc<Scenario>,
     /// Parameter vector of the next reset.
     x: Vec<f64>,
@@ -32,16 +36,20 @@ struct Episode {
 impl Episode {
     fn new(sc: Arc<Scenario>, reward_scale: f64) -> Episode {
         let x = sc.params.means();
-        Episode { r: None, sc, x, reward_scale, done: false }
+        Episode { r: None, sc, x, fresh: None, reward_scale, done: false }
     }
 
     fn reset(&mut self) {
         self.r = None;
-        // SAFETY: the scenario lives on the heap behind `self.sc`, which is never replaced
-        // while a rollout exists (only here, after dropping it) and outlives `self.r` (field
-        // order); the reference never leaves this struct.
-        let sc: &'static Scenario = unsafe { &*Arc::as_ptr(&self.sc) };
-        self.r = Some(Rollout::new(sc, &self.x));
+        let same = |(x, _): &(Vec<f64>, Rollout<'static>)| x.len() == self.x.len() && x.iter().zip(&self.x).all(|(a, b)| a.to_bits() == b.to_bits());
+        if !self.fresh.as_ref().is_some_and(same) {
+            // SAFETY: the scenario lives on the heap behind `self.sc`, which is never
+            // replaced while a rollout exists and outlives `self.r` and `self.fresh` (field
+            // order); the reference never leaves this struct.
+            let sc: &'static Scenario = unsafe { &*Arc::as_ptr(&self.sc) };
+            self.fresh = Some((self.x.clone(), Rollout::new(sc, &self.x)));
+        }
+        self.r = self.fresh.as_ref().map(|(_, r)| r.clone());
         self.done = false;
     }
 
@@ -304,7 +312,9 @@ impl VecEnvCore {
                 self.act.extend_from_slice(u);
                 self.obs.resize(n * d, 0.0);
                 let (eps, pending, act, buf, res) = (&mut self.eps, &mut self.pending, &self.act, &mut self.obs, &mut self.res);
-                let chunk = n.div_ceil(pool.current_num_threads() * 4).max(1);
+                // one environment per task: an autoreset costs far more than a step, and
+                // work stealing then spreads the others around it
+                let chunk = 1;
                 py.detach(|| guarded(|| pool.install(|| {
                     eps.par_chunks_mut(chunk).zip(pending.par_chunks_mut(chunk)).zip(act.par_chunks(chunk * nm)).zip(buf.par_chunks_mut(chunk * d))
                         .zip(res.par_chunks_mut(chunk)).for_each(|((((e, p), a), o), r)| Self::run(e, p, a, o, r, nm, d));

@@ -45,6 +45,19 @@ def test_same_seed_and_actions_give_the_same_episode(smoke):
     assert not np.array_equal(a[0][0], c[0][0]), "another seed, another start"
 
 
+def test_a_second_reset_to_the_same_start_repeats_the_episode(smoke):
+    # without init noise a reset clones the rollout the first reset built (its initial
+    # state search is skipped): the episode must be the one a new environment gives
+    rng = np.random.default_rng(1)
+    actions = rng.uniform(0.01, 0.5, (200, len(smoke.muscles)))
+    env = GaitEnv(smoke)
+    first = episode(env, 0, actions)
+    again = episode(env, 0, actions)
+    fresh = episode(GaitEnv(smoke), 0, actions)
+    for a, b in [(first, again), (first, fresh)]:
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
 def test_a_fall_ends_the_episode(smoke):
     env = GaitEnv(smoke)
     obs, rewards, info = episode(env, 0, np.zeros((int(smoke.duration / smoke.control_step) + 10, len(smoke.muscles))))
