@@ -333,7 +333,52 @@ impl Objective {
             self.scone_terms(model, m, ending, &mut t);
         }
         t.total = self.total(&t.values, ending.diverged);
+        if ending.diverged {
+            defined_after_divergence(&mut t);
+        }
         t
+    }
+}
+
+/// A diverged rollout's terms, each given a defined value (0 for what the non-finite state
+/// made NaN or infinite, and no step speeds that are not numbers) once J, the penalty, has
+/// been formed from them: summary.yaml, history.csv and the progress line then never show a
+/// NaN, and J is what it was.
+fn defined_after_divergence(t: &mut Terms) {
+    for v in t.values.iter_mut().chain(std::iter::once(&mut t.metabolic_energy)) {
+        if !v.is_finite() {
+            *v = 0.0;
+        }
+    }
+    t.step_speeds.retain(|s| s.is_finite());
+    for v in t.parts.iter_mut() {
+        if !v.is_finite() {
+            *v = 0.0;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Ending, Measures, Objective, ObjectiveSpec, KEYS};
+
+    /// A rollout that diverged with NaN in its integrals reports every term as a number and
+    /// keeps the penalty J (issue 35 item 5).
+    #[test]
+    fn a_diverged_rollout_reports_no_nan() {
+        let model = crate::model::compile::embedded_default_model();
+        let obj = Objective::compile(&model, "t.yaml", &ObjectiveSpec::default()).unwrap();
+        let mut m = Measures::new(8);
+        m.strikes.push((0.0, 0.0));
+        m.integrals.iter_mut().for_each(|v| *v = f64::NAN);
+        let ending = |diverged| Ending { end: (0.01, f64::NAN), duration: 0.01, t_des: 30.0, fell: true, diverged };
+        let t = obj.terms(&model, &m, &ending(true));
+        assert!(t.values.iter().all(|v| v.is_finite()) && t.metabolic_energy.is_finite(), "{:?} ({KEYS:?})", t.values);
+        assert!(t.step_speeds.iter().all(|v| v.is_finite()));
+        // J is the one the raw terms give: not finite, so the worst
+        assert_eq!(t.total, obj.worst());
+        // a rollout that did not diverge keeps what it measured (a NaN there is a defect to see)
+        assert!(obj.terms(&model, &m, &ending(false)).values.iter().any(|v| v.is_nan()));
     }
 }
 
