@@ -358,29 +358,6 @@ fn defined_after_divergence(t: &mut Terms) {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::{Ending, Measures, Objective, ObjectiveSpec, KEYS};
-
-    /// A rollout that diverged with NaN in its integrals reports every term as a number and
-    /// keeps the penalty J (issue 35 item 5).
-    #[test]
-    fn a_diverged_rollout_reports_no_nan() {
-        let model = crate::model::compile::embedded_default_model();
-        let obj = Objective::compile(&model, "t.yaml", &ObjectiveSpec::default()).unwrap();
-        let mut m = Measures::new(8);
-        m.strikes.push((0.0, 0.0));
-        m.integrals.iter_mut().for_each(|v| *v = f64::NAN);
-        let ending = |diverged| Ending { end: (0.01, f64::NAN), duration: 0.01, t_des: 30.0, fell: true, diverged };
-        let t = obj.terms(&model, &m, &ending(true));
-        assert!(t.values.iter().all(|v| v.is_finite()) && t.metabolic_energy.is_finite(), "{:?} ({KEYS:?})", t.values);
-        assert!(t.step_speeds.iter().all(|v| v.is_finite()));
-        // J is the one the raw terms give: not finite, so the worst
-        assert_eq!(t.total, obj.worst());
-        // a rollout that did not diverge keeps what it measured (a NaN there is a defect to see)
-        assert!(obj.terms(&model, &m, &ending(false)).values.iter().any(|v| v.is_nan()));
-    }
-}
 
 // ---------------------------------------------------------------- SCONE's measures
 
@@ -415,5 +392,29 @@ impl Objective {
         t.values[effort] = sums[effort] + if w_speed > 0.0 { 0.0 } else { sums[speed] };
         t.parts = parts;
         t.gait = gait;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Ending, Measures, Objective, ObjectiveSpec, KEYS};
+
+    /// A rollout that diverged with NaN in its integrals reports every term as a number and
+    /// keeps the penalty J (issue 35 item 5).
+    #[test]
+    fn a_diverged_rollout_reports_no_nan() {
+        let model = crate::model::compile::embedded_default_model();
+        let obj = Objective::compile(&model, "t.yaml", &ObjectiveSpec::default()).unwrap();
+        let mut m = Measures::new(8);
+        m.strikes.push((0.0, 0.0));
+        m.integrals.iter_mut().for_each(|v| *v = f64::NAN);
+        let ending = |diverged| Ending { end: (0.01, f64::NAN), duration: 0.01, t_des: 30.0, fell: true, diverged };
+        let t = obj.terms(&model, &m, &ending(true));
+        assert!(t.values.iter().all(|v| v.is_finite()) && t.metabolic_energy.is_finite(), "{:?} ({KEYS:?})", t.values);
+        assert!(t.step_speeds.iter().all(|v| v.is_finite()));
+        // J is the one the raw terms give: not finite, so the worst
+        assert_eq!(t.total, obj.worst());
+        // a rollout that did not diverge keeps what it measured (a NaN there is a defect to see)
+        assert!(obj.terms(&model, &m, &ending(false)).values.iter().any(|v| v.is_nan()));
     }
 }
