@@ -1,6 +1,10 @@
 //! `gaitsim analyze`: Gait analysis of a result against normative data (Schwartz et al. 2008).
 
-use super::*;
+use crate::io::write_atomic;
+use crate::results::resolve_result;
+use std::path::PathBuf;
+use super::CmdResult;
+use super::prepare_out;
 use crate::analysis::induced_cycles::{induced_cycles, InducedCycles};
 
 #[derive(clap::Args)]

@@ -1,6 +1,21 @@
 //! `gaitsim bench`: Single-threaded rollout speed of the full model.
 
-use super::*;
+use crate::engine;
+use crate::engine::State;
+use crate::error::InputError;
+use crate::rollout;
+use crate::scenario;
+use crate::simulate::Excitation;
+use crate::simulate::SimOptions;
+use std::time::Instant;
+use super::CmdResult;
+use super::check_threads;
+use super::integration_label;
+use super::integration_overrides;
+use super::model_arg;
+use super::model_step;
+use super::scenario_values;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

@@ -1,6 +1,9 @@
 //! `gaitsim check`: Validate a scenario and the model it names; list its free parameters.
 
-use super::*;
+use crate::scenario;
+use super::CmdResult;
+use super::integration_label;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

@@ -1,6 +1,8 @@
 //! `gaitsim convert`: Write a SCONE scenario (.scone) or OpenSim model (.osim) in our YAML formats.
 
-use super::*;
+use std::path::PathBuf;
+use super::CmdResult;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

@@ -1,6 +1,14 @@
 //! `gaitsim evaluate`: One closed-loop rollout of a scenario (parameter means, or a .par file's best values).
 
-use super::*;
+use crate::results::evaluate_into;
+use crate::scenario;
+use std::path::PathBuf;
+use super::CmdResult;
+use super::check_overwrite;
+use super::integration_label;
+use super::integration_overrides;
+use super::scenario_values;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

@@ -1,6 +1,16 @@
 //! `gaitsim geometry`: Muscle lengths and moment arms at given poses.
 
-use super::*;
+use crate::engine;
+use crate::engine::State;
+use crate::error::InputError;
+use crate::io::push_num;
+use crate::io::read_numeric_csv;
+use crate::io::write_atomic;
+use std::path::PathBuf;
+use super::CmdResult;
+use super::check_overwrite;
+use super::model_arg;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

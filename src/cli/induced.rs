@@ -1,6 +1,8 @@
 //! `gaitsim induced`: induced acceleration analysis of a result over its gait cycles.
 
-use super::*;
+use std::path::PathBuf;
+use super::CmdResult;
+use super::prepare_out;
 use crate::analysis::induced::Constraint;
 use crate::analysis::induced_cycles::{induced_cycles, InducedCycles};
 

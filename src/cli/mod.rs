@@ -1,17 +1,12 @@
 //! Command-line interface. Every command returns a Result; main prints the error and
 //! exits non-zero, so bad input never panics.
 
-use crate::engine::{self, State};
 use crate::error::InputError;
-use crate::io::{push_num, read_numeric_csv, write_atomic};
 use crate::model::compile::{embedded_default_model, load_model};
 use crate::model::Model;
 use crate::io::par::{read_par, values_from_par};
-use crate::rollout;
-use crate::simulate::{Excitation, SimOptions};
-use crate::optim::protocol::{Progress, Settings};
-use crate::results::{evaluate_into, optimize_into, resolve_result};
-use crate::scenario::{self, Scenario};
+use crate::optim::protocol::Settings;
+use crate::scenario::Scenario;
 use clap::{Parser, Subcommand};
 
 /// println! without the panic when stdout is closed early (`gaitsim ... | head -1`).
@@ -21,8 +16,6 @@ macro_rules! outln {
         let _ = writeln!(std::io::stdout(), $($t)*);
     }};
 }
-use std::path::PathBuf;
-use std::time::Instant;
 
 #[derive(Parser)]
 #[command(name = "gaitsim", version = crate::VERSION, about = "Predictive gait simulation: planar musculoskeletal model, reflex control, CMA-ES")]

@@ -1,6 +1,16 @@
 //! `gaitsim optimize`: Optimize a scenario's free parameters with CMA-ES (sets of parallel runs).
 
-use super::*;
+use crate::error::InputError;
+use crate::optim::protocol::Progress;
+use crate::optim::protocol::Settings;
+use crate::results::optimize_into;
+use crate::scenario;
+use crate::scenario::Scenario;
+use std::path::PathBuf;
+use super::CmdResult;
+use super::scenario_seed;
+use super::thread_count;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

@@ -1,6 +1,16 @@
 //! `gaitsim simulate`: Open-loop forward simulation of a model under given excitations.
 
-use super::*;
+use crate::error::InputError;
+use crate::scenario;
+use crate::simulate::Excitation;
+use crate::simulate::SimOptions;
+use std::path::PathBuf;
+use std::time::Instant;
+use super::CmdResult;
+use super::check_overwrite;
+use super::model_arg;
+use super::model_step;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name

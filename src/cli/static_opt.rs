@@ -1,7 +1,11 @@
 //! `gaitsim static-opt`: static optimization of a result's gait, scored against the
 //! simulation's own muscle forces and excitations (docs/static_optimization.md).
 
-use super::*;
+use crate::error::InputError;
+use crate::model::Model;
+use std::path::PathBuf;
+use std::time::Instant;
+use super::CmdResult;
 use crate::analysis::static_opt::{self as so, Criterion};
 
 #[derive(clap::Args)]

@@ -1,6 +1,8 @@
 //! `gaitsim sweep`: Run a sweep of optimizations (cases seeded from each other), then summarise them.
 
-use super::*;
+use super::CmdResult;
+use super::thread_count;
+
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name
