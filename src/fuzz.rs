@@ -16,7 +16,7 @@ use crate::model::Model;
 use crate::optim::cmaes::Cmaes;
 use crate::optim::protocol::{Progress, Settings};
 use crate::rollout::Rollout;
-use crate::scenario::{Files, EMBEDDED_SCENARIO};
+use crate::scenario::{Files, Overlay, EMBEDDED_SCENARIO};
 use crate::scenario::{self, Scenario};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -29,36 +29,27 @@ const STEPS: usize = 40;
 /// Where the fuzzed `.scone` sits: beside the published files it includes.
 const SCONE_PATH: &str = "scenarios/ong2019/published/Unimpaired_model.scone";
 
-/// The repository's scenarios/ and models/ read once into memory, with one file (the
-/// fuzzed input) laid over them: includes, bases and models resolve as on disk, but no
+/// Files read from memory (the repository's scenarios/ and models/, read once), so that no
 /// input writes to or depends on the disk after the first call.
-struct Overlay<'a> {
-    files: &'a HashMap<PathBuf, String>,
-    path: &'a Path,
-    text: &'a str,
-}
+struct Memory(HashMap<PathBuf, String>);
 
-impl Files for Overlay<'_> {
+impl Files for Memory {
     fn read(&self, path: &Path) -> Result<String, ReadError> {
-        let p = crate::io::normalize_path(path);
-        if p == self.path {
-            return Ok(self.text.to_string());
-        }
-        self.files.get(&p).cloned().ok_or(ReadError::NotFound)
+        self.0.get(&crate::io::normalize_path(path)).cloned().ok_or(ReadError::NotFound)
     }
 }
 
 /// The repository's text files under scenarios/ and models/ (relative paths), falling back
 /// to the embedded copies when `root` has none (a binary run outside the repository).
-fn repository(root: &Path) -> &'static HashMap<PathBuf, String> {
-    static FILES: OnceLock<HashMap<PathBuf, String>> = OnceLock::new();
+fn repository(root: &Path) -> &'static Memory {
+    static FILES: OnceLock<Memory> = OnceLock::new();
     FILES.get_or_init(|| {
         let mut map: HashMap<PathBuf, String> = crate::scenario::embedded_files().iter()
             .map(|(k, v)| (PathBuf::from(k), v.to_string())).collect();
         for dir in ["scenarios", "models"] {
             collect(root, Path::new(dir), &mut map);
         }
-        map
+        Memory(map)
     })
 }
 
@@ -88,8 +79,9 @@ pub enum Outcome {
     Accepted { diverged: bool },
 }
 
-fn text(data: &[u8]) -> Option<&str> {
-    std::str::from_utf8(data).ok()
+/// The input as text, or its refusal naming `file`.
+fn text<'a>(data: &'a [u8], file: &str) -> Result<&'a str, Outcome> {
+    std::str::from_utf8(data).map_err(|_| Outcome::Refused(InputError::new(file, None, "", "not UTF-8")))
 }
 
 /// Every state variable finite, unless the divergence check has already ended the run.
@@ -139,35 +131,39 @@ fn refused(e: InputError) -> Outcome {
     Outcome::Refused(e)
 }
 
-/// A scenario from `text` at `path`, the repository's files around it, stepped at its means.
-fn scenario_at(root: &Path, path: &str, text: &str, what: &str) -> Outcome {
-    let fs = Overlay { files: repository(root), path: Path::new(path), text };
+/// A scenario from `text` at `path`, the repository's files around it, stepped at `x`
+/// (None: its means).
+fn scenario_at(root: &Path, path: &str, text: &str, x: Option<&[f64]>, what: &str) -> Outcome {
+    let fs = Overlay { base: repository(root), path: Path::new(path), text };
     match scenario::load_from(path, &fs) {
-        Ok(sc) => step_scenario(&sc, &sc.params.means(), what),
+        Ok(sc) => step_scenario(&sc, x.map_or_else(|| sc.params.means(), <[f64]>::to_vec).as_slice(), what),
         Err(e) => refused(e),
     }
 }
 
 /// A SCONE scenario, read as the published Unimpaired_model.scone with its includes.
 pub fn scone(root: &Path, data: &[u8]) -> Outcome {
-    match text(data) {
-        Some(t) => scenario_at(root, SCONE_PATH, t, "scone"),
-        None => Outcome::Refused(InputError::new(SCONE_PATH, None, "", "not UTF-8")),
+    match text(data, SCONE_PATH) {
+        Ok(t) => scenario_at(root, SCONE_PATH, t, None, "scone"),
+        Err(refusal) => refusal,
     }
 }
 
 /// A YAML scenario, read as the embedded default scenario (its controller include, model,
 /// state file and the other repository files around it).
 pub fn scenario_yaml(root: &Path, data: &[u8]) -> Outcome {
-    match text(data) {
-        Some(t) => scenario_at(root, EMBEDDED_SCENARIO, t, "scenario"),
-        None => Outcome::Refused(InputError::new(EMBEDDED_SCENARIO, None, "", "not UTF-8")),
+    match text(data, EMBEDDED_SCENARIO) {
+        Ok(t) => scenario_at(root, EMBEDDED_SCENARIO, t, None, "scenario"),
+        Err(refusal) => refusal,
     }
 }
 
 /// A model file, OpenSim (`.osim`) or ours (YAML), placed on the ground and stepped.
 fn model_file(data: &[u8], file: &str) -> Outcome {
-    let Some(t) = text(data) else { return Outcome::Refused(InputError::new(file, None, "", "not UTF-8")) };
+    let t = match text(data, file) {
+        Ok(t) => t,
+        Err(refusal) => return refusal,
+    };
     match crate::model::compile::compile_model_any(t, file) {
         Ok(m) => step_model(&m, crate::simulate::grounded_state(&m), file),
         Err(e) => refused(e),
@@ -184,7 +180,10 @@ pub fn model_yaml(data: &[u8]) -> Outcome {
 
 /// An OpenSim states file as the default model's initial state.
 pub fn sto(data: &[u8]) -> Outcome {
-    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.sto", None, "", "not UTF-8")) };
+    let t = match text(data, "fuzz.sto") {
+        Ok(t) => t,
+        Err(refusal) => return refusal,
+    };
     let sc = default_scenario();
     match crate::simulate::load_init_str(&sc.model, "fuzz.sto", t) {
         Ok(st) => step_model(&sc.model, st, "sto"),
@@ -195,7 +194,10 @@ pub fn sto(data: &[u8]) -> Outcome {
 /// A `.par` file against the default scenario: read as parameter values and as a seed;
 /// the values are then rolled out.
 pub fn par(data: &[u8]) -> Outcome {
-    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.par", None, "", "not UTF-8")) };
+    let t = match text(data, "fuzz.par") {
+        Ok(t) => t,
+        Err(refusal) => return refusal,
+    };
     let sc = default_scenario();
     let entries = match crate::io::par::parse_par("fuzz.par", t) {
         Ok(e) => e,
@@ -214,7 +216,10 @@ pub fn par(data: &[u8]) -> Outcome {
 
 /// An excitation CSV driving the default model from its standing state.
 pub fn excitation(data: &[u8]) -> Outcome {
-    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("fuzz.csv", None, "", "not UTF-8")) };
+    let t = match text(data, "fuzz.csv") {
+        Ok(t) => t,
+        Err(refusal) => return refusal,
+    };
     let sc = default_scenario();
     let model = &sc.model;
     let exc = match crate::simulate::Excitation::from_csv_text(model, "fuzz.csv", t) {
@@ -232,6 +237,10 @@ pub fn excitation(data: &[u8]) -> Outcome {
 /// 3 x 3 covariance) stays small enough to mutate quickly; the reader does not depend on
 /// the scenario beyond its names and recorded settings.
 const CHECKPOINT_NAMES: [&str; 3] = ["hip.K", "knee.K", "ankle.K"];
+
+fn checkpoint_names() -> Vec<String> {
+    CHECKPOINT_NAMES.iter().map(|s| s.to_string()).collect()
+}
 
 /// Settings of the checkpoint target's optimization: 2 runs of lambda 4, mu 2.
 fn checkpoint_settings() -> Settings {
@@ -253,15 +262,17 @@ pub fn example_checkpoint() -> String {
         }
         c
     }).collect();
-    let names: Vec<String> = CHECKPOINT_NAMES.iter().map(|s| s.to_string()).collect();
-    Progress::of_runs(runs).to_text(&names)
+    Progress::of_runs(runs).to_text(&checkpoint_names())
 }
 
 /// A checkpoint of `CHECKPOINT_NAMES`, with and without its recorded settings; one that is
 /// accepted writes back to the same text, and its sound runs sample finite candidates.
 pub fn checkpoint(data: &[u8]) -> Outcome {
-    let Some(t) = text(data) else { return Outcome::Refused(InputError::new("checkpoint.txt", None, "", "not UTF-8")) };
-    let names: Vec<String> = CHECKPOINT_NAMES.iter().map(|s| s.to_string()).collect();
+    let t = match text(data, "checkpoint.txt") {
+        Ok(t) => t,
+        Err(refusal) => return refusal,
+    };
+    let names = checkpoint_names();
     if let Ok(p) = Progress::from_text("checkpoint.txt", t, &names, Some(&checkpoint_settings())) {
         check_progress(&p, &names);
     }
@@ -302,12 +313,7 @@ pub fn first_step(root: &Path, data: &[u8]) -> Outcome {
     let step = [1e-4, 2e-4, 5e-4, 1e-3][(unit() * 3.999) as usize];
     let yaml = format!("base: healthy_self_selected.yaml\nsimulation: {{duration: 1, step: {step}, control_step: {step}, measure_step: 0.01}}\n\
         deficits:\n  - {{muscle: {muscle}, side: {side}, {key}: {factor}}}\n");
-    let path = "scenarios/ong2019/fuzz_first_step.yaml";
-    let fs = Overlay { files: repository(root), path: Path::new(path), text: &yaml };
-    match scenario::load_from(path, &fs) {
-        Ok(s) => step_scenario(&s, &x, "first_step"),
-        Err(e) => refused(e),
-    }
+    scenario_at(root, "scenarios/ong2019/fuzz_first_step.yaml", &yaml, Some(&x), "first_step")
 }
 
 /// The entry points by target name (fuzz/fuzz_targets/<name>.rs, fuzz/corpus/<name>/).

@@ -7,26 +7,13 @@
 use crate::tree::{set_in_section, Node, TREE_SECTIONS};
 use crate::{input_err, PyErr};
 use gaitsim::error::InputError;
-use gaitsim::io::ReadError;
-use gaitsim::scenario::{self, Disk, Files, Scenario};
+use gaitsim::scenario::{self, Disk, Overlay, Scenario};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
-
-/// Disk, with one derived scenario file served from memory.
-struct Overlay<'a> {
-    path: &'a Path,
-    text: &'a str,
-}
-
-impl Files for Overlay<'_> {
-    fn read(&self, path: &Path) -> Result<String, ReadError> {
-        if path == self.path { Ok(self.text.to_string()) } else { Disk.read(path) }
-    }
-}
 
 #[pyclass(name = "Scenario", module = "gaitsim._gaitsim")]
 pub struct PyScenario {
@@ -59,7 +46,7 @@ impl PyScenario {
         if !next.sections.is_empty() {
             Arc::make_mut(&mut next.sc).name = name.to_string();
             let (path, text) = next.derived();
-            next.sc = Arc::new(scenario::load_from(&path.display().to_string(), &Overlay { path: &path, text: &text })?);
+            next.sc = Arc::new(scenario::load_from(&path.display().to_string(), &Overlay { base: &Disk, path: &path, text: &text })?);
         }
         Ok(next)
     }

@@ -45,3 +45,21 @@ impl Files for Embedded {
         Embedded::get(path).map(str::to_string).ok_or(ReadError::NotFound)
     }
 }
+
+/// `base`, with the one file at `path` served from memory instead: a scenario derived in
+/// memory (the Python package's `set`) or a fuzzed one, whose includes, bases and models
+/// still come from `base`.
+pub struct Overlay<'a> {
+    pub base: &'a dyn Files,
+    pub path: &'a Path,
+    pub text: &'a str,
+}
+
+impl Files for Overlay<'_> {
+    fn read(&self, path: &Path) -> Result<String, ReadError> {
+        if crate::io::normalize_path(path) == crate::io::normalize_path(self.path) {
+            return Ok(self.text.to_string());
+        }
+        self.base.read(path)
+    }
+}

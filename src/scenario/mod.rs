@@ -15,7 +15,7 @@ mod simulation;
 
 pub use base::{is_scone, scone_yaml};
 pub use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};
-pub use files::{embedded_files, Disk, Embedded, Files, EMBEDDED_INIT_PAR, EMBEDDED_SCENARIO};
+pub use files::{embedded_files, Disk, Embedded, Files, Overlay, EMBEDDED_INIT_PAR, EMBEDDED_SCENARIO};
 pub use initial_state::{InitialState, InitialStateSpec, StateVar};
 pub use optimizer::{check_count, count_limit, OptimizerBlock, OptimizerSpec, MAX_LAMBDA, MAX_RUNS};
 pub use simulation::{Simulation, SimulationSpec, MAX_DURATION, MAX_STEP, MIN_STEP};
