@@ -22,31 +22,13 @@ pub struct Args {
     /// built-in scenario, the built-in scenarios/ong2019/init/healthy.par).
     #[arg(long)]
     pub init: Option<String>,
-    /// Initial width of a seeded run: `file` (the .par's std column, as SCONE) or
-    /// `scenario` (the declared std). Default: the scenario's optimizer.init_std, else file.
-    #[arg(long, value_enum)]
-    pub init_std: Option<crate::io::par::InitStd>,
-    /// Initial mean of a seeded run: the .par's `mean` column (as SCONE) or `best`.
-    #[arg(long, value_enum)]
-    pub init_mean: Option<crate::io::par::InitMean>,
-    /// Parallel optimizations per set.
-    #[arg(long, value_parser = super::values::runs)]
-    pub runs: Option<usize>,
-    /// Generations per set.
-    #[arg(long, value_parser = super::values::max_generations)]
-    pub max_generations: Option<usize>,
-    /// Maximum number of sets.
-    #[arg(long, value_parser = super::values::max_sets)]
-    pub max_sets: Option<usize>,
-    #[arg(long, value_parser = super::values::lambda)]
-    pub lambda: Option<usize>,
-    #[arg(long, value_parser = super::values::mu)]
-    pub mu: Option<usize>,
+    /// CMA-ES and protocol settings (declared in scenario/optimizer.rs); each wins over the
+    /// scenario's `optimizer:` key of the same name.
+    #[command(flatten)]
+    pub settings: scenario::OptimizerFlags,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = super::values::threads)]
     pub threads: Option<usize>,
-    #[arg(long)]
-    pub seed: Option<u64>,
     /// Result folder (default: results/<scenario name>/<date-time>-s<seed>); must not exist.
     #[arg(long, conflicts_with = "resume")]
     pub out: Option<PathBuf>,
@@ -104,18 +86,8 @@ pub struct RunOutcome {
 /// package calls `optim::stop::request` itself). Returns the scenario, the folder and the outcome.
 pub fn run_with(a: Args, signals: bool, mut on_generation: impl FnMut(&Scenario, &crate::optim::protocol::GenerationReport))
     -> Result<(Scenario, PathBuf, RunOutcome), Box<dyn std::error::Error>> {
-    let Args { scenario, init, init_std, init_mean, runs, max_generations, max_sets, lambda, mu, threads, seed, out, resume, quiet } = a;
-    let over = scenario::OptimizerSpec {
-        runs,
-        max_generations,
-        max_sets,
-        lambda,
-        mu,
-        seed,
-        init_std,
-        init_mean,
-        ..Default::default()
-    };
+    let Args { scenario, init, settings, threads, out, resume, quiet } = a;
+    let over = settings.spec();
     let threads = thread_count(threads)?;
     // `_lock` keeps the folder to this process until the optimization ends
     let (sc, st, dir, progress, _lock) = match &resume {

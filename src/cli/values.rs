@@ -1,8 +1,9 @@
 //! clap value parsers for the command line's range checks: clap refuses the value before the
 //! command runs, naming the flag (`invalid value '-1' for '--duration <DURATION>': must be a
 //! positive number`), and a typed value reaches the command. One function per kind of
-//! value; the limits are the scenario's (`scenario::MIN_STEP`, `MAX_DURATION`, the counts of
-//! the `optimizer:` block), so a flag and a scenario key accept the same values.
+//! value; the limits are the scenario's (`scenario::MIN_STEP`, `MAX_DURATION`, the
+//! optimizer's settings carry their own parsers, scenario/optimizer.rs), so a flag and a
+//! scenario key accept the same values.
 
 use crate::model::Integrator;
 use crate::scenario;
@@ -70,26 +71,4 @@ pub fn integrator(s: &str) -> Result<Integrator, String> {
 pub fn threads(s: &str) -> Result<usize, String> {
     let n = s.trim().parse::<usize>().map_err(|_| format!("`{s}` is not a whole number"))?;
     super::check_threads(n).map_err(|e| e.message)
-}
-
-fn count(key: &str, s: &str) -> Result<usize, String> {
-    let n = s.trim().parse::<usize>().map_err(|_| format!("`{s}` is not a whole number"))?;
-    scenario::check_count(key, n)
-}
-
-/// The optimizer's counts, within the limits of the scenario's `optimizer:` block.
-pub fn runs(s: &str) -> Result<usize, String> {
-    count("runs", s)
-}
-pub fn max_generations(s: &str) -> Result<usize, String> {
-    count("max_generations", s)
-}
-pub fn max_sets(s: &str) -> Result<usize, String> {
-    count("max_sets", s)
-}
-pub fn lambda(s: &str) -> Result<usize, String> {
-    count("lambda", s)
-}
-pub fn mu(s: &str) -> Result<usize, String> {
-    count("mu", s)
 }

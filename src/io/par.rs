@@ -201,7 +201,7 @@ pub enum InitStd {
 
 /// Width of a set after the first, which restarts at the previous set's best
 /// (docs/optimization.md, "Seeding and restarting").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum RestartStd {
     Scenario,

@@ -6,7 +6,7 @@
 //! Everything needed to continue is checkpointed after every generation (atomically), so an
 //! interrupted optimization resumes with at most the running generation lost.
 
-use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
+use crate::io::par::{format_par, RestartStd, Seed};
 use crate::error::InputError;
 use crate::io::write_atomic;
 use crate::objective::{Objective, Terms, KEYS};
@@ -17,83 +17,7 @@ use crate::scenario::Scenario;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// Protocol settings. The serialised form (without threads, quiet and stop_after, which do
-/// not change results) is what a result folder records (results::run).
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Settings {
-    pub runs: usize,
-    pub max_generations: usize,
-    pub max_sets: usize,
-    pub min_improvement: f64,
-    pub lambda: Option<usize>,
-    pub mu: Option<usize>,
-    pub seed: u64,
-    #[serde(skip)]
-    pub threads: usize,
-    #[serde(skip)]
-    pub quiet: bool,
-    /// Return after this many generations in this call, as if the process were stopped
-    /// right after a checkpoint (tests of resuming use it).
-    #[serde(skip)]
-    pub stop_after: Option<u64>,
-    /// How a run seeded from a `.par` takes its mean and width.
-    pub seeding: SeedOptions,
-    /// Width of the second and later sets.
-    pub restart_std: RestartStd,
-    /// Active CMA-ES (docs/optimization.md).
-    pub active_cma: bool,
-}
-
-impl Settings {
-    /// `over` (command line, sweep file) wins over `base` (the scenario's `optimizer:`
-    /// block); then the defaults: 4 runs, 200 generations, 3 sets, 5 %, seed 1, Table 1
-    /// lambda and mu. Refuses mu > lambda.
-    /// A refusal names the key (`mu`, `init_std_factor`) and whether `over` set it, so the
-    /// caller can blame the flag or the file.
-    pub fn resolve(over: &crate::scenario::OptimizerSpec, base: &crate::scenario::OptimizerSpec, threads: usize, quiet: bool) -> Result<Settings, SettingsError> {
-        let st = Settings {
-            runs: over.runs.or(base.runs).unwrap_or(DEFAULT_RUNS),
-            max_generations: over.max_generations.or(base.max_generations).unwrap_or(DEFAULT_MAX_GENERATIONS),
-            max_sets: over.max_sets.or(base.max_sets).unwrap_or(DEFAULT_MAX_SETS),
-            min_improvement: over.min_improvement.or(base.min_improvement).unwrap_or(DEFAULT_MIN_IMPROVEMENT),
-            lambda: over.lambda.or(base.lambda),
-            mu: over.mu.or(base.mu),
-            seed: over.seed.or(base.seed).unwrap_or(DEFAULT_SEED),
-            threads,
-            quiet,
-            stop_after: None,
-            seeding: SeedOptions {
-                mean: over.init_mean.or(base.init_mean).unwrap_or(SeedOptions::default().mean),
-                std: over.init_std.or(base.init_std).unwrap_or(SeedOptions::default().std),
-                std_factor: over.init_std_factor.or(base.init_std_factor).unwrap_or(1.0),
-                std_offset: over.init_std_offset.or(base.init_std_offset).unwrap_or(0.0),
-            },
-            restart_std: over.restart_std.or(base.restart_std).unwrap_or(DEFAULT_RESTART_STD),
-            active_cma: over.active_cma.or(base.active_cma).unwrap_or(DEFAULT_ACTIVE_CMA),
-        };
-        let err = |key, overridden: bool, message| SettingsError { key, overridden, message };
-        if !(st.seeding.std_factor.is_finite() && st.seeding.std_factor > 0.0) {
-            return Err(err("init_std_factor", over.init_std_factor.is_some(), format!("must be a positive number, not {}", st.seeding.std_factor)));
-        }
-        if !st.seeding.std_offset.is_finite() {
-            return Err(err("init_std_offset", over.init_std_offset.is_some(), format!("must be finite, not {}", st.seeding.std_offset)));
-        }
-        match (st.lambda, st.mu) {
-            (Some(l), Some(m)) if m > l => Err(err("mu", over.mu.is_some() || over.lambda.is_some(), format!("mu ({m}) must not exceed lambda ({l})"))),
-            _ => Ok(st),
-        }
-    }
-}
-
-/// A protocol setting that cannot be used: its key, whether the overriding settings (command
-/// line, sweep file) or the scenario's `optimizer:` block set it, and why.
-#[derive(Debug, Clone)]
-pub struct SettingsError {
-    pub key: &'static str,
-    pub(crate) overridden: bool,
-    pub message: String,
-}
+pub use crate::scenario::{Settings, SettingsError};
 
 /// A refusal of a setting from the scenario's `optimizer:` block, at the key's line.
 pub fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
@@ -159,22 +83,8 @@ fn mix(a: u64, b: u64) -> u64 {
     crate::optim::cmaes::splitmix_finalise(a ^ b.wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
-/// Protocol defaults when neither the command line nor the scenario sets them: a short
-/// version of Ong et al.'s (10 runs, 1500 generations per set, sets until the best improves
-/// by less than 5 %), sized for a workstation; scenarios for the study set their own.
-pub const DEFAULT_RUNS: usize = 4;
-pub const DEFAULT_MAX_GENERATIONS: usize = 200;
-pub const DEFAULT_MAX_SETS: usize = 3;
-pub const DEFAULT_MIN_IMPROVEMENT: f64 = 0.05;
-pub const DEFAULT_SEED: u64 = 1;
 /// A run whose largest step size falls below this has converged (its set ends early).
 const CONVERGED_STD: f64 = 1e-12;
-
-/// Whether runs use active CMA unless a scenario says otherwise (measured: docs/optimization.md).
-pub const DEFAULT_ACTIVE_CMA: bool = false;
-
-/// Width of later sets unless a scenario says otherwise (measured: docs/optimization.md).
-pub const DEFAULT_RESTART_STD: RestartStd = RestartStd::Previous;
 
 /// The runs of one set, all starting from `mean` with per-parameter width `std`.
 fn new_set(sc: &Scenario, st: &Settings, set: usize, mean: &[f64], std: &[f64]) -> Vec<Cmaes> {

@@ -31,27 +31,12 @@ impl Recorded {
     /// Refuse a setting given now (flag or sweep file) that differs from the recorded one.
     /// The error names the setting's flag (`--max-generations`).
     fn check_unchanged(&self, over: &OptimizerSpec, file: &Path) -> Result<(), InputError> {
-        let (st, rec) = (&self.settings, file.display());
-        let same = |key: &str, given: Option<String>, recorded: String| match given {
-            Some(g) if g != recorded => Err(InputError::new("command line", None, format!("--{}", key.replace('_', "-")), format!("{g} differs from the {recorded} this optimization started with ({rec}); \
-                a resumed optimization keeps its settings: drop the option, or start a new one with --out")).changed_since_start()),
-            _ => Ok(()),
-        };
-        let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "default".into());
-        let name = |v: &dyn std::fmt::Debug| format!("{v:?}").to_lowercase();
-        same("runs", over.runs.map(|v| v.to_string()), st.runs.to_string())?;
-        same("max_generations", over.max_generations.map(|v| v.to_string()), st.max_generations.to_string())?;
-        same("max_sets", over.max_sets.map(|v| v.to_string()), st.max_sets.to_string())?;
-        same("min_improvement", over.min_improvement.map(|v| v.to_string()), st.min_improvement.to_string())?;
-        same("lambda", over.lambda.map(|v| v.to_string()), opt(st.lambda))?;
-        same("mu", over.mu.map(|v| v.to_string()), opt(st.mu))?;
-        same("seed", over.seed.map(|v| v.to_string()), st.seed.to_string())?;
-        same("init_mean", over.init_mean.map(|v| name(&v)), name(&st.seeding.mean))?;
-        same("init_std", over.init_std.map(|v| name(&v)), name(&st.seeding.std))?;
-        same("init_std_factor", over.init_std_factor.map(|v| v.to_string()), st.seeding.std_factor.to_string())?;
-        same("init_std_offset", over.init_std_offset.map(|v| v.to_string()), st.seeding.std_offset.to_string())?;
-        same("restart_std", over.restart_std.map(|v| name(&v)), name(&st.restart_std))?;
-        same("active_cma", over.active_cma.map(|v| v.to_string()), st.active_cma.to_string())
+        match self.settings.changed(over) {
+            Some((key, given, recorded)) => Err(InputError::new("command line", None, format!("--{}", key.replace('_', "-")), format!(
+                "{given} differs from the {recorded} this optimization started with ({}); \
+                a resumed optimization keeps its settings: drop the option, or start a new one with --out", file.display())).changed_since_start()),
+            None => Ok(()),
+        }
     }
 }
 

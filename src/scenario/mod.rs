@@ -17,7 +17,7 @@ pub use base::{is_scone, scone_yaml};
 pub use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};
 pub use files::{embedded_files, Disk, Embedded, Files, Overlay, EMBEDDED_INIT_PAR, EMBEDDED_SCENARIO};
 pub use initial_state::{InitialState, InitialStateSpec, StateVar};
-pub use optimizer::{check_count, count_limit, OptimizerBlock, OptimizerSpec, MAX_LAMBDA, MAX_RUNS};
+pub use optimizer::{reference_table, OptimizerBlock, OptimizerFlags, OptimizerSpec, Settings, SettingsError, MAX_LAMBDA, MAX_RUNS};
 pub use simulation::{Simulation, SimulationSpec, MAX_DURATION, MAX_STEP, MIN_STEP};
 
 use crate::control::format::GaitStateSpec;

@@ -379,3 +379,12 @@ fn objective_errors_name_their_line() {
         assert!(e.contains("s.yaml:4") && e.contains(field), "{block}: {e}");
     }
 }
+
+/// docs/optimization.md's settings table is the declarations' (scenario/optimizer.rs): a
+/// setting added, bounded or documented anew shows up in the table or fails here.
+#[test]
+fn the_optimizer_settings_table_in_the_docs_is_current() {
+    let docs = std::fs::read_to_string(root().join("docs/optimization.md")).unwrap();
+    let table = scenario::reference_table();
+    assert!(docs.contains(&table), "docs/optimization.md lacks the current settings table; paste this under \"Settings\":\n{table}");
+}
