@@ -1,7 +1,10 @@
 //! Acceleration stage: the joint-space mass matrix from segment Jacobians and the
 //! Cholesky solve for u'. Reads `seg`, `rhs`; writes `udot`.
 
-use super::*;
+use super::position::kinematics;
+use super::{perp, State};
+use crate::model::{MatN, Model, VecN, MAX_DOF};
+use nalgebra::Vector2;
 
 /// In-place Cholesky solve of the leading n x n block of `a` (symmetric positive definite),
 /// reading only its lower triangle (j <= i): the implicit contact terms fill no more.

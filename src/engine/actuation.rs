@@ -1,7 +1,10 @@
 //! Actuation stage: tendon forces and fiber velocities of every muscle, and their
 //! generalized forces. Reads activations, fiber and MTU lengths; writes `fiber`, `muscle_torque`.
 
-use super::*;
+use super::position::{kinematics, muscle_geometry};
+use super::State;
+use crate::model::{Model, MuscleModel, VecN};
+use crate::muscle;
 
 /// Set every fiber to the length that balances its tendon, as OpenSim's equilibrateMuscles:
 /// Thelen muscles share the MTU lengthening speed between fiber and tendon, m2012fast

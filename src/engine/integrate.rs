@@ -4,7 +4,9 @@
 //! Simbody's SemiExplicitEuler2 (semi_explicit_euler2.rs, adaptive within each call), each
 //! followed by the finiteness check that turns a diverged state into a fall.
 
-use super::*;
+use super::{evaluate, semi_explicit_euler2, State};
+use crate::model::{Integrator, Model, Muscle, VecN, MAX_DOF};
+use crate::muscle::{self, FiberEval};
 
 pub(crate) fn check_finite(model: &Model, st: &mut State) {
     let n = model.ndof();

@@ -10,9 +10,8 @@
 //! Equations: M(q) u' = Q_muscle + Q_contact + Q_ligament + Q_gravity - C(q, u) with
 //! M = sum_s [ m_s Jc_s^T Jc_s + I_s Jt_s^T Jt_s ] built from analytic segment Jacobians.
 
-use crate::contact::{friction_force, hunt_crossley};
-use crate::model::*;
-use crate::muscle::{self, FiberEval};
+use crate::model::{MatN, Model, VecN, MAX_DOF};
+use crate::muscle::FiberEval;
 use nalgebra::{Matrix2, Vector2};
 
 mod acceleration;
@@ -157,8 +156,6 @@ impl State {
         st
     }
 }
-
-pub(crate) use crate::model::rot;
 
 #[inline]
 pub(crate) fn perp(v: Vector2<f64>) -> Vector2<f64> {

@@ -2,7 +2,10 @@
 //! ligaments. Reads `seg`, q, u; writes `grf`, `sphere_force`, `ligament_torque`, `rhs`
 //! and, for an implicit step, the iteration matrix.
 
-use super::*;
+use super::State;
+use crate::contact::{friction_force, hunt_crossley};
+use crate::model::{ContactSphere, Ligament, LigamentLaw, MatN, Model, VecN, MAX_DOF};
+use nalgebra::Vector2;
 
 /// A sphere's penetration of the ground and the point where its force acts (the middle of
 /// the overlap, as in Simbody's HuntCrossleyForce), or None without contact. Needs kinematics.

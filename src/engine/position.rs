@@ -1,7 +1,9 @@
 //! Position stage: segment poses, velocities and Jacobians, then muscle path lengths,
 //! lengthening speeds and exact moment arms. Reads q, u; writes `seg`, `mtu_*`, `dl_dq`.
 
-use super::*;
+use super::{perp, SegmentKin, State};
+use crate::model::{rot, Mobilizer, Model, PathPoint, PathPointKind, VecN};
+use nalgebra::{Matrix2, Vector2};
 
 /// Tolerance of OpenSim's ConditionalPathPoint range test (ConditionalPathPoint.cpp).
 pub(crate) const CONDITIONAL_SLACK: f64 = 1e-5;

@@ -52,7 +52,9 @@
 //! no stiff-fiber treatment: the step control is what keeps stiff fibers stable.
 
 use super::integrate::check_finite;
-use super::*;
+use super::{evaluate, State};
+use crate::model::{Model, Muscle, VecN};
+use crate::muscle::{self, FiberEval};
 
 /// Simbody's default system time scale (s); the first step is a tenth of it.
 const TIME_SCALE: f64 = 0.1;

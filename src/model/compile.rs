@@ -1,9 +1,14 @@
 //! YAML model file -> [`Model`]. All validation happens here, once, so the step loop can
 //! trust every index and every positive parameter.
 
-use super::format::*;
-use super::*;
+use super::format::{CoordinateFile, JointFile, ModelFile, MuscleParamsFile, SplineFile, S};
+use super::{
+    check_accuracy, rot, side_of, BodyFrame, ContactMaterial, ContactSphere, Coordinate, CoordinateTree, DerivedParams, Integrator, Ligament,
+    LigamentLaw, Mobilizer, Model, Muscle, MuscleModel, MuscleParams, PathPoint, PathPointKind, Segment, DEFAULT_ACCURACY, MAX_DOF,
+};
 use crate::error::{yaml_error, InputError};
+use crate::spline::Spline;
+use nalgebra::Vector2;
 use std::collections::HashMap;
 
 type R<T> = Result<T, InputError>;
@@ -93,7 +98,6 @@ fn vec23(file: &str, ln: Option<u64>, field: &str, v: &[f64]) -> R<(Vector2<f64>
     }
 }
 
-use super::rot;
 
 fn defaults_for(model: MuscleModel) -> MuscleParams {
     // OpenSim Thelen2003Muscle constructProperties() defaults; Hyfydy m2012fast defaults.
