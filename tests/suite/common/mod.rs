@@ -1,4 +1,3 @@
-#![allow(dead_code)]
 #[path = "../../support/scratch.rs"]
 mod scratch;
 pub use scratch::Scratch;
