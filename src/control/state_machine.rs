@@ -48,7 +48,7 @@ pub fn update_leg_states(model: &Model, c: &GaitController, p: &ControllerParams
 /// x leg length in front; LP -> ES (or S -> ES, in front of the other foot) when the load
 /// exceeds `stance_load`. `None` (start-up) resolves from load and position alone.
 pub fn next_states(prev: [Option<GaitState>; 2], load: [f64; 2], pos: [f64; 2], th: &[Thresholds<f64>], leg_length: [f64; 2]) -> [Option<GaitState>; 2] {
-    use GaitState::*;
+    use GaitState::{EarlyStance, LandingPreparation, MidStance, PreSwing, Swing};
     let stance = [load[0] > th[0].stance_load, load[1] > th[1].stance_load];
     let mut out = prev;
     for i in 0..2 {

@@ -57,3 +57,40 @@ fn modules_depend_only_on_earlier_layers() {
     }
     assert!(wrong.is_empty(), "dependencies against the layer order:\n{}", wrong.join("\n"));
 }
+
+/// Dead code is an error everywhere (Cargo.toml `[lints.rust]`): no source file of the
+/// library, the binary, the tests or the Python package may switch the lint off, and no
+/// glob import outside a test module hides where a name comes from (preludes excepted).
+#[test]
+fn no_file_allows_dead_code_or_imports_by_glob() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for d in ["src", "tests", "python/src", "examples", "benches"] {
+        if root.join(d).is_dir() {
+            rust_files(&root.join(d), &mut files);
+        }
+    }
+    assert!(files.len() > 100, "only {} files found", files.len());
+    // built from pieces, so that this file does not name them itself
+    let (dead, unused) = (["allow(", "dead_code"].concat(), ["allow(", "unused"].concat());
+    let mut wrong = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        // a test module's own `use super::*` is the idiom; it comes after `mod tests`
+        let before_tests = text.split("mod tests").next().unwrap_or("");
+        for (i, l) in text.lines().enumerate() {
+            let code = l.split("//").next().unwrap_or("");
+            // main.rs's CPUID call is `unsafe` only on some toolchains (allow(unused_unsafe))
+            if code.contains(&dead) || code.contains(&unused) && !code.contains("unused_unsafe") {
+                wrong.push(format!("{}:{}: {}", f.display(), i + 1, l.trim()));
+            }
+        }
+        for (i, l) in before_tests.lines().enumerate() {
+            let code = l.trim();
+            if code.starts_with("use ") && code.ends_with("::*;") && !code.contains("prelude") && !f.starts_with(root.join("tests")) {
+                wrong.push(format!("{}:{}: {}", f.display(), i + 1, code));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "dead code allowed or a glob import:\n{}", wrong.join("\n"));
+}
