@@ -250,7 +250,8 @@ fn checkpoint_settings() -> Settings {
 }
 
 /// A checkpoint the target accepts: both runs three generations into a quadratic bowl
-/// (tests/data/fuzz/checkpoint/ holds it as the target's seed).
+/// (tests/data/fuzz/checkpoint/example.yaml holds it as the target's seed; example.txt is
+/// the same checkpoint in the checkpoint.txt format of earlier builds).
 pub fn example_checkpoint() -> String {
     let st = checkpoint_settings();
     let runs = (0..st.runs).map(|r| {
@@ -262,34 +263,45 @@ pub fn example_checkpoint() -> String {
         }
         c
     }).collect();
-    Progress::of_runs(runs).to_text(&checkpoint_names())
+    Progress::of_runs(runs).to_yaml(&checkpoint_names())
 }
 
-/// A checkpoint of `CHECKPOINT_NAMES`, with and without its recorded settings; one that is
-/// accepted writes back to the same text, and its sound runs sample finite candidates.
+/// The checkpoint readers: checkpoint.yaml's and that of checkpoint.txt (earlier builds).
+type CheckpointReader = fn(&str, &str, &[String], Option<&Settings>) -> Result<Progress, InputError>;
+const CHECKPOINT_READERS: [(&str, CheckpointReader); 2] = [("checkpoint.yaml", Progress::from_yaml), ("checkpoint.txt", Progress::from_v1_text)];
+
+/// A checkpoint of `CHECKPOINT_NAMES` in either format, with and without its recorded
+/// settings; one that is accepted writes to a checkpoint.yaml that reads back to the same
+/// text, and its sound runs sample finite candidates.
 pub fn checkpoint(data: &[u8]) -> Outcome {
-    let t = match text(data, "checkpoint.txt") {
+    let t = match text(data, "checkpoint") {
         Ok(t) => t,
         Err(refusal) => return refusal,
     };
     let names = checkpoint_names();
-    if let Ok(p) = Progress::from_text("checkpoint.txt", t, &names, Some(&checkpoint_settings())) {
-        check_progress(&p, &names);
-    }
-    match Progress::from_text("checkpoint.txt", t, &names, None) {
-        Ok(p) => {
+    let mut refusal = None;
+    for (file, read) in CHECKPOINT_READERS {
+        if let Ok(p) = read(file, t, &names, Some(&checkpoint_settings())) {
             check_progress(&p, &names);
-            Outcome::Accepted { diverged: false }
         }
-        Err(e) => refused(e),
+        match read(file, t, &names, None) {
+            Ok(p) => {
+                check_progress(&p, &names);
+                return Outcome::Accepted { diverged: false };
+            }
+            // the refusal of the format the text claims (checkpoint.txt's starts with its name)
+            Err(e) if refusal.is_none() || t.starts_with("gaitsim-checkpoint 1") => refusal = Some(e),
+            Err(_) => {}
+        }
     }
+    refused(refusal.expect("every reader refused"))
 }
 
 fn check_progress(p: &Progress, names: &[String]) {
-    let written = p.to_text(names);
-    let again = Progress::from_text("checkpoint.txt", &written, names, None)
+    let written = p.to_yaml(names);
+    let again = Progress::from_yaml("checkpoint.yaml", &written, names, None)
         .unwrap_or_else(|e| panic!("checkpoint: an accepted checkpoint, written again, is refused: {e}"));
-    assert_eq!(again.to_text(names), written, "checkpoint: writing is not stable");
+    assert_eq!(again.to_yaml(names), written, "checkpoint: writing is not stable");
     for c in &p.runs {
         if c.sound() {
             assert!(c.ask().iter().all(|k| k.x.iter().all(|v| v.is_finite())), "checkpoint: a sound run samples a non-finite candidate");

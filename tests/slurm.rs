@@ -55,7 +55,7 @@ fn wait_for(what: &str, timeout_s: u64, mut done: impl FnMut() -> bool) {
 }
 
 fn case_done(dir: &Path) -> bool {
-    std::fs::read_to_string(dir.join("checkpoint.txt")).is_ok_and(|t| t.lines().any(|l| l == "finished true"))
+    gaitsim::optim::checkpoint::finished(dir)
 }
 
 fn history_rows(dir: &Path) -> usize {

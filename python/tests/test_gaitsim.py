@@ -180,7 +180,7 @@ def test_optimize_writes_the_cli_files(root, cli, tmp_path):
     r = gaitsim.optimize(root / SMOKE, max_generations=2, runs=1, lambda_=4, mu=2, threads=2, out=tmp_path / "o",
                          progress=seen.append)
     assert [g["generation"] for g in seen] == [1, 2]
-    assert r["finished"] and (tmp_path / "o" / "best.par").exists() and (tmp_path / "o" / "checkpoint.txt").exists()
+    assert r["finished"] and (tmp_path / "o" / "best.par").exists() and (tmp_path / "o" / "checkpoint.yaml").exists()
     assert r["best_J"] == seen[-1]["best_J"] == min(g["best_J"] for g in seen)
     with pytest.raises(ValueError) as e:
         gaitsim.optimize(root / SMOKE, max_generations=2, out=tmp_path / "o")
@@ -206,6 +206,6 @@ def test_a_progress_exception_stops_after_the_checkpoint(root, tmp_path):
 
     with pytest.raises(KeyboardInterrupt):
         gaitsim.optimize(root / SMOKE, max_generations=3, runs=1, lambda_=4, mu=2, out=tmp_path / "s", progress=stop)
-    assert (tmp_path / "s" / "checkpoint.txt").exists()
+    assert (tmp_path / "s" / "checkpoint.yaml").exists()
     r = gaitsim.optimize(resume=tmp_path / "s")
     assert r["finished"]

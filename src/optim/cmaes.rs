@@ -152,7 +152,8 @@ impl Cmaes {
         self
     }
 
-    fn decompose(&mut self) {
+    /// Refresh the eigen decomposition after `cov` changed (`tell`, a checkpoint's run).
+    pub(crate) fn decompose(&mut self) {
         // enforce symmetry against round-off before the eigen solver
         let n = self.p.n;
         for i in 0..n {
@@ -266,72 +267,5 @@ impl Cmaes {
     /// Largest standard deviation along any axis (sigma * max D).
     pub fn max_std(&self) -> f64 {
         self.sigma * self.d.max()
-    }
-
-    // ------------------------------------------------------------ checkpoint text form
-
-    /// Exact text form (shortest round-trip float formatting) for checkpoints.
-    pub fn to_text(&self) -> String {
-        let v = |x: &[f64]| x.iter().map(|f| format!("{f:?}")).collect::<Vec<_>>().join(" ");
-        let mut s = String::new();
-        s.push_str(&format!("n {}\nlambda {}\nmu {}\nseed {}\ngeneration {}\nsigma {:?}\n",
-            self.p.n, self.p.lambda, self.p.mu, self.seed, self.generation, self.sigma));
-        if !self.p.negative_weights.is_empty() {
-            s.push_str("active 1\n");
-        }
-        if self.halted {
-            s.push_str("halted 1\n");
-        }
-        s.push_str(&format!("mean {}\n", v(self.mean.as_slice())));
-        s.push_str(&format!("p_sigma {}\n", v(self.p_sigma.as_slice())));
-        s.push_str(&format!("p_c {}\n", v(self.p_c.as_slice())));
-        s.push_str(&format!("lower {}\nupper {}\n", v(&self.lower), v(&self.upper)));
-        s.push_str(&format!("cov {}\n", v(self.cov.as_slice())));
-        s
-    }
-
-    /// A run from the text `to_text` wrote.
-    pub fn from_text(text: &str) -> Result<Cmaes, crate::error::InputError> {
-        Cmaes::from_fields(&super::checkpoint::Fields::parse("checkpoint", text, 1))
-    }
-
-    /// A run from its checkpoint section; every value is checked (dimensions, finite,
-    /// lambda >= 2, 1 <= mu <= lambda, sigma > 0).
-    pub fn from_fields(f: &super::checkpoint::Fields) -> Result<Cmaes, crate::error::InputError> {
-        let n = f.int("n")? as usize;
-        if n == 0 || n > MAX_DIMENSION {
-            return Err(f.err("n", format!("must be within [1, {MAX_DIMENSION}]")));
-        }
-        let lambda = f.int("lambda")? as usize;
-        let mu = f.int("mu")? as usize;
-        if !(2..=crate::scenario::MAX_LAMBDA).contains(&lambda) {
-            return Err(f.err("lambda", format!("must be within [2, {}]", crate::scenario::MAX_LAMBDA)));
-        }
-        if mu == 0 || mu > lambda {
-            return Err(f.err("mu", "must be within [1, lambda]"));
-        }
-        let mean = f.vec("mean", n)?;
-        let cov = f.vec("cov", n * n)?;
-        let (lower, upper) = (f.bounds("lower", n)?, f.bounds("upper", n)?);
-        if lower.iter().zip(&upper).any(|(l, u)| l > u) {
-            return Err(f.err("upper", "a bound lies below its lower bound"));
-        }
-        let mut c = Cmaes::new(&mean, &vec![1.0; n], &lower, &upper, Some(lambda), Some(mu), f.int("seed")?);
-        c.p = c.p.with_active(f.has("active") && f.text("active")? == "1");
-        c.generation = f.int("generation")?;
-        c.sigma = f.num("sigma")?;
-        if !(c.sigma.is_finite() && c.sigma > 0.0) {
-            return Err(f.err("sigma", "must be a positive number"));
-        }
-        c.p_sigma = DVector::from_vec(f.vec("p_sigma", n)?);
-        c.p_c = DVector::from_vec(f.vec("p_c", n)?);
-        c.cov = DMatrix::from_vec(n, n, cov);
-        c.decompose();
-        c.halted = f.has("halted") && f.text("halted")? == "1";
-        // a halted run keeps the distribution it had (its stds go into best.par), sound or not
-        if !c.halted && !c.sound() {
-            return Err(f.err("cov", format!("with sigma {:e}, not a sound distribution: not positive definite, or its condition exceeds {MAX_CONDITION:e}", c.sigma)));
-        }
-        Ok(c)
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod checkpoint;
 pub mod cmaes;
+pub mod history;
 pub mod parallel;
 pub mod protocol;
 pub mod stop;

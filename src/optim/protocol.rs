@@ -9,8 +9,8 @@
 use crate::io::par::{format_par, RestartStd, Seed, SeedOptions};
 use crate::error::InputError;
 use crate::io::write_atomic;
-use crate::objective::{Objective, Terms, KEYS};
-use crate::optim::checkpoint::Fields;
+use crate::objective::{Objective, Terms};
+use crate::optim::history::{self, RowKey, Rows};
 use crate::optim::cmaes::Cmaes;
 use crate::rollout::{rollout, RolloutSummary};
 use crate::scenario::Scenario;
@@ -150,7 +150,7 @@ pub struct RunBest {
 }
 
 impl RunBest {
-    fn none() -> RunBest {
+    pub(crate) fn none() -> RunBest {
         RunBest { f: f64::INFINITY, x: None }
     }
 }
@@ -220,28 +220,6 @@ impl Progress {
         self.runs.first().map(|r| r.generation).unwrap_or(0)
     }
 
-    pub fn to_text(&self, names: &[String]) -> String {
-        let mut s = String::new();
-        s.push_str("gaitsim-checkpoint 1\n");
-        s.push_str(&format!("parameters {}\n", names.join(" ")));
-        s.push_str(&format!("set {}\nprevious_set_best {:?}\nbest_f {:?}\nbest_run {}\nevaluations {}\nfinished {}\n",
-            self.set, self.previous_set_best, self.best_f, self.best_run, self.evaluations, self.finished));
-        s.push_str(&format!("best_x {}\n", self.best_x.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(" ")));
-        for (i, r) in self.runs.iter().enumerate() {
-            s.push_str(&format!("=== run {i}\n"));
-            s.push_str(&r.to_text());
-            // the run's own best, after the CMA-ES state (a checkpoint without these lines
-            // is of an earlier build; `from_text` reads both)
-            if let Some(b) = self.run_best.get(i) {
-                s.push_str(&format!("run_best_f {:?}\n", b.f));
-                if let Some(x) = &b.x {
-                    s.push_str(&format!("run_best_x {}\n", x.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(" ")));
-                }
-            }
-        }
-        s
-    }
-
     /// J of each run's best in the current set, from history.csv's rows of that set, for a
     /// checkpoint that did not keep them; the vector is known only for the run that found
     /// the overall best in this set (it is best_x).
@@ -249,11 +227,10 @@ impl Progress {
         if self.run_best_recorded {
             return;
         }
-        for l in history.lines().skip(1) {
-            if let Some((set, run, best)) = history_run_best(l)
-                && set == self.set && run < self.run_best.len() && best < self.run_best[run].f {
-                    self.run_best[run].f = best;
-                }
+        for (set, run, best) in history::run_bests(history) {
+            if set == self.set && run < self.run_best.len() && best < self.run_best[run].f {
+                self.run_best[run].f = best;
+            }
         }
         if let Some(b) = self.run_best.get_mut(self.best_run)
             && b.f.to_bits() == self.best_f.to_bits() {
@@ -261,166 +238,6 @@ impl Progress {
             }
         self.run_best_recorded = true;
     }
-
-    /// The progress in a checkpoint's text (`file` names it in errors): refused, with the
-    /// line and key, when it does not match `names` or holds a value no run can have, or
-    /// (given the recorded `settings`) one no run with those settings can have.
-    pub fn from_text(file: &str, text: &str, names: &[String], settings: Option<&Settings>) -> Result<Progress, InputError> {
-        let mut parts = text.split("=== run ");
-        let head_text = parts.next().unwrap_or("");
-        let head = Fields::parse(file, head_text, 1);
-        if !head_text.starts_with("gaitsim-checkpoint 1") {
-            return Err(InputError::new(file, Some(1), "gaitsim-checkpoint", "not a gaitsim checkpoint"));
-        }
-        let stored: Vec<&str> = head.text("parameters")?.split_whitespace().collect();
-        if stored != names {
-            return Err(head.err("parameters", "the checkpoint's parameters differ from the scenario's"));
-        }
-        let set = head.int("set")? as usize;
-        if set == 0 {
-            return Err(head.err("set", "sets count from 1"));
-        }
-        let mut runs = Vec::new();
-        let mut run_best: Vec<Option<RunBest>> = Vec::new();
-        let mut line = 1 + head_text.lines().count() as u64;
-        for p in parts {
-            let body = p.split_once('\n').map(|(_, b)| b).unwrap_or("");
-            let fields = Fields::parse(file, body, line + 1);
-            let c = Cmaes::from_fields(&fields)?;
-            if c.p.n != names.len() {
-                return Err(fields.err("n", format!("the run has {} parameters, the scenario {}", c.p.n, names.len())));
-            }
-            if let Some(st) = settings {
-                check_run(&fields, &c, st, runs.first().map(|r: &Cmaes| r.generation))?;
-            }
-            runs.push(c);
-            run_best.push(read_run_best(&fields, names.len())?);
-            line += 1 + body.lines().count() as u64;
-        }
-        if runs.is_empty() {
-            return Err(InputError::new(file, Some(line), "=== run", "the checkpoint holds no run"));
-        }
-        if let Some(st) = settings {
-            if runs.len() != st.runs {
-                return Err(InputError::new(file, Some(line), "=== run", format!("the checkpoint holds {} runs, settings.yaml records {}", runs.len(), st.runs)));
-            }
-            if set > st.max_sets {
-                return Err(head.err("set", format!("set {set} is past max_sets {} (settings.yaml)", st.max_sets)));
-            }
-        }
-        let best_run = head.int("best_run")? as usize;
-        if best_run >= runs.len() {
-            return Err(head.err("best_run", format!("must be below the number of runs ({})", runs.len())));
-        }
-        Ok(Progress {
-            set,
-            runs,
-            previous_set_best: head.num("previous_set_best")?,
-            best_x: head.vec("best_x", names.len())?,
-            best_f: head.num("best_f")?,
-            best_run,
-            evaluations: head.int("evaluations")?,
-            finished: head.text("finished")? == "true",
-            run_best_recorded: run_best.iter().all(Option::is_some),
-            run_best: run_best.into_iter().map(|b| b.unwrap_or_else(RunBest::none)).collect(),
-        })
-    }
-}
-
-/// A checkpoint run section's own best (`run_best_f`, `run_best_x`); None when the section
-/// has neither (a checkpoint of a build that did not keep them).
-fn read_run_best(f: &Fields, n: usize) -> Result<Option<RunBest>, InputError> {
-    if !f.has("run_best_f") {
-        if f.has("run_best_x") {
-            return Err(f.err("run_best_x", "given without run_best_f"));
-        }
-        return Ok(None);
-    }
-    let best = f.num("run_best_f")?;
-    let x = if f.has("run_best_x") { Some(f.vec("run_best_x", n)?) } else { None };
-    if x.is_some() && !best.is_finite() {
-        return Err(f.err("run_best_f", "a run with a best point has a finite J"));
-    }
-    Ok(Some(RunBest { f: best, x }))
-}
-
-/// A checkpoint's run against the settings the optimization recorded: the same lambda, mu
-/// and active CMA, a generation within max_generations and equal to the first run's.
-fn check_run(f: &Fields, c: &Cmaes, st: &Settings, first_generation: Option<u64>) -> Result<(), InputError> {
-    let want = crate::optim::cmaes::CmaParams::new(c.p.n, st.lambda, st.mu).with_active(st.active_cma);
-    for (key, has, wants) in [("lambda", c.p.lambda, want.lambda), ("mu", c.p.mu, want.mu)] {
-        if has != wants {
-            return Err(f.err(key, format!("{key} {has}, but settings.yaml records settings that give {wants}")));
-        }
-    }
-    if c.p.negative_weights.is_empty() != want.negative_weights.is_empty() {
-        return Err(f.err("active", format!("active CMA {}, settings.yaml records {}", !c.p.negative_weights.is_empty(), st.active_cma)));
-    }
-    if c.generation > st.max_generations as u64 {
-        return Err(f.err("generation", format!("generation {} is past max_generations {} (settings.yaml)", c.generation, st.max_generations)));
-    }
-    if let Some(g) = first_generation.filter(|g| *g != c.generation) {
-        return Err(f.err("generation", format!("generation {}, the first run's is {g}; a set's runs advance together", c.generation)));
-    }
-    Ok(())
-}
-
-/// history.csv's header: the protocol's columns, then every term of J (`objective::KEYS`).
-pub fn history_header() -> String {
-    format!("set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,{}", KEYS.join(","))
-}
-
-/// Where a history row belongs: set, run, generation, evaluations so far.
-struct RowKey(usize, usize, u64, u64);
-
-/// One history.csv row: the generation's best and median J, the run's sigma, and the
-/// generation's best rollout.
-fn history_row(RowKey(set, run, generation, evals): RowKey, [best, median, sigma]: [f64; 3], s: Option<&RolloutSummary>) -> String {
-    let values = s.map(|s| s.terms.values).unwrap_or_default();
-    let (d, v) = s.map(|s| (s.duration, s.speed)).unwrap_or((0.0, 0.0));
-    let mut row = format!("{set},{run},{generation},{evals},{best},{median},{sigma},{d},{v}");
-    for value in values {
-        row.push_str(&format!(",{value}"));
-    }
-    row.push('\n');
-    row
-}
-
-/// (set, generation) of a history.csv row; None for a row that does not parse.
-pub fn history_position(row: &str) -> Option<(usize, u64)> {
-    let mut c = row.split(',');
-    let set = c.next()?.parse().ok()?;
-    let generation = c.nth(1)?.parse().ok()?;
-    Some((set, generation))
-}
-
-/// (set, run, best J of the generation) of a history.csv row; None for a row that does not
-/// parse or holds no finite J.
-pub fn history_run_best(row: &str) -> Option<(usize, usize, f64)> {
-    let mut c = row.split(',');
-    let set = c.next()?.parse().ok()?;
-    let run = c.next()?.parse().ok()?;
-    let best: f64 = c.nth(2)?.parse().ok()?;
-    best.is_finite().then_some((set, run, best))
-}
-
-/// Keep history rows up to the checkpoint's generation (rows of a generation that was
-/// running when the process stopped are dropped; that generation is redone).
-fn trim_history(text: &str, set: usize, generation: u64) -> String {
-    let mut out = String::new();
-    for (i, l) in text.lines().enumerate() {
-        if i == 0 {
-            out.push_str(l);
-            out.push('\n');
-            continue;
-        }
-        let (s, g) = history_position(l).unwrap_or((usize::MAX, u64::MAX));
-        if s < set || (s == set && g <= generation) {
-            out.push_str(l);
-            out.push('\n');
-        }
-    }
-    out
 }
 
 pub struct Outcome {
@@ -462,20 +279,20 @@ impl GenerationReport<'_> {
 struct Call {
     /// history.csv rows of the generation being run, appended to the file once it ends
     /// (the file is not held in memory: it grows with every generation).
-    rows: String,
+    rows: Rows,
     best_summary: Option<RolloutSummary>,
     rollouts: u64,
 }
 
-/// Run (or continue) the protocol, writing into `dir`: checkpoint.txt, history.csv, best.par.
+/// Run (or continue) the protocol, writing into `dir`: checkpoint.yaml, history.csv, best.par.
 /// `on_generation` hears after every generation; `on_set_end(set, progress, best)` whenever
 /// a set ends, with the number of the set that ended.
 pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress, mut on_generation: impl FnMut(&GenerationReport),
     mut on_set_end: impl FnMut(usize, &Progress, &RolloutSummary) -> std::io::Result<()>) -> std::io::Result<Outcome> {
     let names: Vec<String> = sc.params.names();
     let history = match std::fs::read_to_string(dir.join("history.csv")) {
-        Ok(t) => trim_history(&t, progress.set, progress.generation()),
-        Err(_) => format!("{}\n", history_header()),
+        Ok(t) => history::trim(&t, progress.set, progress.generation()),
+        Err(_) => format!("{}\n", history::header()),
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(st.threads.max(1)).build()
         .map_err(|e| std::io::Error::other(e.to_string()))?;
@@ -485,7 +302,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
     // then appended to generation by generation
     write_atomic(&dir.join("history.csv"), history.as_bytes())?;
     drop(history);
-    let mut call = Call { rows: String::new(), best_summary: None, rollouts: 0 };
+    let mut call = Call { rows: Rows::new(), best_summary: None, rollouts: 0 };
     if progress.evaluations > 0 {
         // resumed: best.par may be behind or ahead of the checkpoint too
         write_results(sc, dir, &progress, &mut call.rows)?;
@@ -521,7 +338,7 @@ pub fn optimize(sc: &Scenario, st: &Settings, dir: &Path, mut progress: Progress
             on_set_end(ended_set, &progress, &s)?;
         }
         // last: a checkpoint never claims more than the files on disk hold
-        write_atomic(&dir.join("checkpoint.txt"), progress.to_text(&names).as_bytes())?;
+        crate::optim::checkpoint::write(dir, &progress, &names)?;
     }
     // the best rollout of this call is already known; rerun it only after a resume that found nothing better
     let best = call.best_summary.or_else(|| score(sc, &progress.best_x).summary);
@@ -562,8 +379,8 @@ fn run_generation(sc: &Scenario, pool: &rayon::ThreadPool, progress: &mut Progre
         }
         let run = &mut progress.runs[r];
         let sigma = run.sigma;
-        call.rows.push_str(&history_row(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
-            s[kbest].summary.as_ref()));
+        call.rows.push(RowKey(progress.set, r, run.generation + 1, progress.evaluations), [costs[kbest], sorted[sorted.len() / 2], sigma],
+            s[kbest].summary.as_ref());
         run.tell(a, &costs);
     }
     scores.len() as f64 / dt.max(1e-9)
@@ -589,11 +406,11 @@ fn end_set(sc: &Scenario, st: &Settings, progress: &mut Progress) {
 
 /// history.csv's new `rows` (appended, then cleared) and best.par as of `progress` (the
 /// checkpoint is written after them). A row cut short by a stop lies past the checkpoint,
-/// and `trim_history` drops it on resume.
-fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, rows: &mut String) -> std::io::Result<()> {
-    if !rows.is_empty() {
-        crate::io::append(&dir.join("history.csv"), rows.as_bytes())?;
-        rows.clear();
+/// and `history::trim` drops it on resume.
+fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, rows: &mut Rows) -> std::io::Result<()> {
+    let new = rows.take();
+    if !new.is_empty() {
+        crate::io::append(&dir.join("history.csv"), &new)?;
     }
     let r = progress.best_cma();
     write_atomic(&dir.join("best.par"), format_par(&sc.params, &progress.best_x, r.mean.as_slice(), &r.stds()).as_bytes())

@@ -36,17 +36,17 @@ pub struct RunConvergence {
 /// does not parse is refused with its line (history.csv is the optimization's own file, so
 /// a bad row means it was edited or damaged).
 pub fn series_from_history(file: &str, text: &str) -> Result<Vec<RunSeries>, InputError> {
-    let mut header = text.lines().next().unwrap_or("").split(',');
-    if [header.next(), header.next(), header.next(), header.nth(1)] != [Some("set"), Some("run"), Some("generation"), Some("best")] {
+    let mut records = crate::optim::history::records(text);
+    let header = records.next().map(|(_, r)| r).unwrap_or_default();
+    if [0, 1, 2, 4].map(|k| header.get(k)) != [Some("set"), Some("run"), Some("generation"), Some("best")] {
         return Err(InputError::new(file, Some(1), "header", "not a history.csv (set,run,generation,evaluations,best,...)"));
     }
     let mut by_run: std::collections::BTreeMap<(usize, usize), Vec<(u64, f64)>> = Default::default();
-    for (i, l) in text.lines().enumerate().skip(1) {
-        let c: Vec<&str> = l.split(',').collect();
-        let field = |k: usize, name: &str| c.get(k).ok_or_else(|| InputError::new(file, Some(i as u64 + 1), name, "missing"));
-        let int = |k: usize, name: &str| field(k, name)?.parse::<u64>().map_err(|e| InputError::new(file, Some(i as u64 + 1), name, e.to_string()));
+    for (line, c) in records {
+        let field = |k: usize, name: &str| c.get(k).ok_or_else(|| InputError::new(file, Some(line), name, "missing"));
+        let int = |k: usize, name: &str| field(k, name)?.parse::<u64>().map_err(|e| InputError::new(file, Some(line), name, e.to_string()));
         let (set, run, generation) = (int(0, "set")? as usize, int(1, "run")? as usize, int(2, "generation")?);
-        let best: f64 = field(4, "best")?.parse().map_err(|e: std::num::ParseFloatError| InputError::new(file, Some(i as u64 + 1), "best", e.to_string()))?;
+        let best: f64 = field(4, "best")?.parse().map_err(|e: std::num::ParseFloatError| InputError::new(file, Some(line), "best", e.to_string()))?;
         by_run.entry((set, run)).or_default().push((generation, best));
     }
     // a set starts after the generations of the sets before it (a set can end early)

@@ -31,7 +31,7 @@ pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_int
     let wall = t0.elapsed().as_secs_f64();
     write_atomic(&dir.join("trajectory.csv"), table.as_bytes())?;
     let summary = Summary { inputs_digest: digest, ..Summary::new(sc, &s, par) };
-    write_atomic(&dir.join("summary.yaml"), summary.to_yaml().as_bytes())?;
+    write_atomic(&dir.join("summary.yaml"), summary.to_yaml().map_err(std::io::Error::other)?.as_bytes())?;
     Ok((s, wall))
 }
 
@@ -46,7 +46,7 @@ pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progre
     let title = format!("{}: best J so far by generation, a line per run", sc.name);
     let write_summary = |s: &RolloutSummary, convergence, spread| {
         let summary = Summary { convergence, spread, ..Summary::new(sc, s, Some("best.par")) };
-        write_atomic(&dir.join("summary.yaml"), summary.to_yaml().as_bytes())
+        write_atomic(&dir.join("summary.yaml"), summary.to_yaml().map_err(std::io::Error::other)?.as_bytes())
     };
     let mut summary_is_final = false;
     let outcome = optimize(sc, st, dir, progress, on_generation, |set, p, s| {

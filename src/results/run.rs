@@ -11,7 +11,6 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 pub const SETTINGS_FILE: &str = "settings.yaml";
-pub const CHECKPOINT_FILE: &str = "checkpoint.txt";
 pub const INIT_FILE: &str = "init.par";
 
 /// The settings an optimization started with, and the scenario copy it runs. Threads are
@@ -212,10 +211,8 @@ pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, thread
     crate::io::remove_temporaries(dir).map_err(|e| InputError::new(&dir.display().to_string(), None, "--resume", e.to_string()))?;
     let _ = std::fs::remove_file(dir.join(STARTING_MARKER)); // a kill right after settings.yaml
     let settings = Settings { threads, quiet, stop_after: None, ..rec.settings.clone() };
-    let ck = dir.join(CHECKPOINT_FILE);
-    let progress = if ck.exists() {
-        let ckl = ck.display().to_string();
-        Progress::from_text(&ckl, &crate::io::read_input(&ck)?, &sc.params.names(), Some(&settings))?
+    let progress = if let Some(p) = crate::optim::checkpoint::read(dir, &sc.params.names(), Some(&settings))? {
+        p
     } else {
         let init = dir.join(INIT_FILE).display().to_string();
         let seed = crate::io::par::read_seed(&init, &sc.params, &SeedOptions { mean: InitMean::Mean, std: InitStd::File, std_factor: 1.0, std_offset: 0.0 })?.0;

@@ -151,8 +151,9 @@ impl Summary {
         }
     }
 
-    pub fn to_yaml(&self) -> String {
-        serde_saphyr::to_string(self).unwrap_or_else(|e| format!("# summary not written: {e}\n"))
+    /// summary.yaml's text; an error instead of a file that is not the summary.
+    pub fn to_yaml(&self) -> Result<String, serde_saphyr::SerializeError> {
+        serde_saphyr::to_string(self)
     }
 
     /// Read a summary.yaml; errors name the file and line.

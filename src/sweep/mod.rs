@@ -124,11 +124,13 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
 /// State of a case's result folder: done (its checkpoint says finished), interrupted
 /// (started: it has recorded settings or a checkpoint) or todo.
 pub fn status(dir: &Path) -> &'static str {
-    match crate::io::read_text(&dir.join(crate::results::run::CHECKPOINT_FILE)) {
-        Ok(t) if t.lines().any(|l| l == "finished true") => "done",
-        Ok(_) => "interrupted",
-        Err(_) if dir.join(crate::results::run::SETTINGS_FILE).exists() => "interrupted",
-        Err(_) => "todo",
+    use crate::optim::checkpoint;
+    if checkpoint::finished(dir) {
+        "done"
+    } else if checkpoint::exists(dir) || dir.join(crate::results::run::SETTINGS_FILE).exists() {
+        "interrupted"
+    } else {
+        "todo"
     }
 }
 
@@ -272,7 +274,7 @@ pub fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn F
 /// (set, generation) of the last row of a result folder's history.csv: how far the case got.
 pub fn last_generation(dir: &Path) -> Option<(u64, u64)> {
     let text = std::fs::read_to_string(dir.join("history.csv")).ok()?;
-    let (set, generation) = text.lines().skip(1).filter_map(crate::optim::protocol::history_position).last()?;
+    let (set, generation) = crate::optim::history::last_position(&text)?;
     Some((set as u64, generation))
 }
 

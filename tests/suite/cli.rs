@@ -130,7 +130,7 @@ fn optimize_writes_results_and_never_overwrites() {
     let (ok, out, err) = gaitsim_out(&args);
     assert!(ok, "{err}");
     assert!(out.contains("rollouts/s"), "{out}");
-    for f in ["best.par", "history.csv", "checkpoint.txt", "summary.yaml", "inputs/scenarios/smoke.yaml", "inputs/models/ong2019.yaml",
+    for f in ["best.par", "history.csv", "checkpoint.yaml", "summary.yaml", "inputs/scenarios/smoke.yaml", "inputs/models/ong2019.yaml",
         "inputs/scenarios/ong2019/controller.yaml"] {
         assert!(dir.join(f).exists(), "missing {f}");
     }

@@ -104,7 +104,7 @@ fn checkpoint_text_round_trips_exactly() {
         let f: Vec<f64> = k.iter().map(|x| rosenbrock(&x.x)).collect();
         c.tell(&k, &f);
     }
-    let d = Cmaes::from_text(&c.to_text()).unwrap();
+    let d = Cmaes::from_yaml("run", &c.to_yaml()).unwrap();
     assert_eq!(c.mean, d.mean);
     assert_eq!(c.cov, d.cov);
     assert_eq!(c.sigma.to_bits(), d.sigma.to_bits());
@@ -179,7 +179,7 @@ fn an_unsound_covariance_halts_the_run_with_finite_widths() {
     assert!(c.halted, "a covariance of condition 1e20 must halt the run");
     assert!(c.ask().is_empty());
     assert_eq!(c.generation, 20);
-    let d = Cmaes::from_text(&c.to_text()).unwrap();
+    let d = Cmaes::from_yaml("run", &c.to_yaml()).unwrap();
     assert!(d.halted && d.ask().is_empty());
 
     // a sound start of the same size never halts on the sphere

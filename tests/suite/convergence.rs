@@ -157,7 +157,7 @@ fn summary_holds_the_spread_of_the_last_sets_runs() {
     let sp = summary.spread.expect("a spread block");
     assert_eq!((sp.set, sp.runs), (1, st.runs));
     let names = sc.params.names();
-    let p = Progress::from_text("checkpoint.txt", &std::fs::read_to_string(dir.join("checkpoint.txt")).unwrap(), &names, None).unwrap();
+    let p = Progress::from_yaml("checkpoint.yaml", &std::fs::read_to_string(dir.join("checkpoint.yaml")).unwrap(), &names, None).unwrap();
     let run_j: Vec<f64> = p.run_best.iter().map(|b| b.f).collect();
     assert_eq!(sp.j, Stats::of(&run_j));
     // each run's kept best is the point that scored its J

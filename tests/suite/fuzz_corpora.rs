@@ -82,19 +82,22 @@ fn entry_points_accept_the_repository_files() {
     assert!(matches!(ok, gaitsim::fuzz::Outcome::Accepted { .. }), "first_step: {ok:?}");
 }
 
-/// The checkpoint target's seed (tests/data/fuzz/checkpoint/example.txt) is what
+/// The checkpoint target's seed (tests/data/fuzz/checkpoint/example.yaml) is what
 /// `gaitsim::fuzz::example_checkpoint` writes, and the target accepts it. After a change of
-/// the checkpoint format, write it again with GAITSIM_WRITE_FUZZ_SEED=1.
+/// the checkpoint format, write it again with GAITSIM_WRITE_FUZZ_SEED=1. (example.txt, the
+/// same checkpoint in the checkpoint.txt format of earlier builds, seeds that reader.)
 #[test]
 fn the_checkpoint_seed_is_the_example_and_is_accepted() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let path = root.join("tests/data/fuzz/checkpoint/example.txt");
+    let path = root.join("tests/data/fuzz/checkpoint/example.yaml");
     let text = gaitsim::fuzz::example_checkpoint();
     if std::env::var_os("GAITSIM_WRITE_FUZZ_SEED").is_some() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, &text).unwrap();
     }
     assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "the seed differs from example_checkpoint()");
-    let out = gaitsim::fuzz::run("checkpoint", root, text.as_bytes()).unwrap();
-    assert!(matches!(out, gaitsim::fuzz::Outcome::Accepted { .. }), "{out:?}");
+    for seed in [text.into_bytes(), std::fs::read(root.join("tests/data/fuzz/checkpoint/example.txt")).unwrap()] {
+        let out = gaitsim::fuzz::run("checkpoint", root, &seed).unwrap();
+        assert!(matches!(out, gaitsim::fuzz::Outcome::Accepted { .. }), "{out:?}");
+    }
 }

@@ -36,8 +36,6 @@ enum Want {
     Has(String),
     /// Any one of these.
     AnyOf(Vec<String>),
-    /// `name:` followed by a digit (a line number, when the exact line is not known).
-    LineOf(String),
     /// Not this substring.
     Not(String),
 }
@@ -62,10 +60,6 @@ impl Want {
         match self {
             Want::Has(s) => (!err.contains(s.as_str())).then(|| format!("`{s}`")),
             Want::AnyOf(v) => (!v.iter().any(|s| err.contains(s.as_str()))).then(|| format!("one of {v:?}")),
-            Want::LineOf(f) => {
-                let ok = err.match_indices(&format!("{f}:")).any(|(i, m)| err[i + m.len()..].starts_with(|c: char| c.is_ascii_digit()));
-                (!ok).then(|| format!("`{f}:<line>`"))
-            }
             Want::Not(s) => err.contains(s.as_str()).then(|| format!("says `{s}`")),
         }
     }
@@ -553,64 +547,75 @@ fn starting_widths(c: &mut Corpus, ck_base: &Path) {
         vec![at("seed.par", line), has("pelvis_tilt.offset"), has("1e7")]);
 }
 
+/// The line of checkpoint.yaml whose key (inside a run entry too: `  - n: 90`) is `key`,
+/// its value replaced by `f(value)`.
+fn edit_key(text: &str, key: &str, f: impl Fn(&str) -> String) -> (String, usize) {
+    let prefix = format!("{key}: ");
+    edit_line_where(text, |l| l.trim_start().trim_start_matches("- ").starts_with(&prefix), |l| {
+        let at = l.find(&prefix).unwrap() + prefix.len();
+        format!("{}{}", &l[..at], f(&l[at..]))
+    })
+}
+
+fn edit_line_where(text: &str, pick: impl Fn(&str) -> bool, f: impl Fn(&str) -> String) -> (String, usize) {
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let i = lines.iter().position(|l| pick(l)).expect("a line to edit");
+    lines[i] = f(&lines[i]);
+    (lines.join("\n") + "\n", i + 1)
+}
+
+/// A flow list `[a, b, c]` edited as its items.
+fn list(v: &str, f: impl Fn(&mut Vec<&str>)) -> String {
+    let mut items: Vec<&str> = v.trim().trim_start_matches('[').trim_end_matches(']').split(", ").collect();
+    f(&mut items);
+    format!("[{}]", items.join(", "))
+}
+
 /// Class 4, checkpoints: each a copy of the base optimization's folder with one entry broken.
 fn checkpoint_corruptions(c: &mut Corpus, ck_base: &Path) {
     // checkpoints: copies of the base optimization's folder (a finished one: its resume only
-    // reports that, as the control below shows) with one entry of checkpoint.txt broken; a
+    // reports that, as the control below shows) with one entry of checkpoint.yaml broken; a
     // resume must read the checkpoint and refuse it. The settings are those of the base run.
-    let ck_text = fs::read_to_string(ck_base.join("checkpoint.txt")).unwrap();
+    let ck_text = fs::read_to_string(ck_base.join("checkpoint.yaml")).unwrap();
     let resume = |dir: &Path| s(&["optimize", "scenarios/smoke.yaml", "--resume", &p(dir), "--threads", "1", "--quiet"]);
-    let first_tokens = |l: &str, k: usize| -> String { l.split(' ').take(k).collect::<Vec<_>>().join(" ") };
-    let corruptions: Vec<(&str, String, Option<usize>, &str)> = {
+    let corruptions: Vec<(&str, String, usize, &str)> = {
         let mut v = Vec::new();
-        let (t, l) = edit_line(&ck_text, "sigma ", |_| "sigma NaN".into());
-        v.push(("sigma_nan", t, Some(l), "sigma"));
-        let (t, l) = edit_line(&ck_text, "mean ", |l| {
-            let mut tok: Vec<&str> = l.split(' ').collect();
-            tok[1] = "NaN";
-            tok.join(" ")
-        });
-        v.push(("mean_nan", t, Some(l), "mean"));
-        let (t, l) = edit_line(&ck_text, "best_x ", |l| {
-            let n = l.split(' ').count();
-            first_tokens(l, n - 1)
-        });
-        v.push(("best_x_short", t, Some(l), "best_x"));
-        let (t, l) = edit_line(&ck_text, "set ", |_| "set 0".into());
-        v.push(("set_0", t, Some(l), "set"));
-        let (t, l) = edit_line(&ck_text, "lambda ", |_| "lambda 0".into());
-        v.push(("lambda_0", t, Some(l), "lambda"));
-        let (t, l) = edit_line(&ck_text, "cov ", |l| {
-            let mut tok: Vec<&str> = l.split(' ').collect();
-            tok[1] = "-5";
-            tok.join(" ")
-        });
-        v.push(("cov_negative", t, Some(l), "cov"));
+        let mut add = |tag, key, edit: &dyn Fn(&str) -> String, blamed| {
+            let (t, l) = edit_key(&ck_text, key, edit);
+            v.push((tag, t, l, blamed));
+        };
+        add("sigma_nan", "sigma", &|_| ".nan".into(), "sigma");
+        add("sigma_text", "sigma", &|_| "wide".into(), "sigma");
+        add("mean_nan", "mean", &|l| list(l, |v| v[1] = ".nan"), "mean");
+        add("best_x_short", "best_x", &|l| list(l, |v| { v.pop(); }), "best_x");
+        add("set_0", "set", &|_| "0".into(), "set");
+        add("lambda_0", "lambda", &|_| "0".into(), "lambda");
+        add("cov_negative", "cov", &|l| list(l, |v| v[0] = "-5"), "cov");
         // values a run can have, but not one with the settings settings.yaml records
-        let (t, l) = edit_line(&ck_text, "mu ", |_| "mu 3".into());
-        v.push(("mu_not_recorded", t, Some(l), "mu"));
-        let (t, l) = edit_line(&ck_text, "set ", |_| "set 99".into());
-        v.push(("set_past_max_sets", t, Some(l), "set"));
-        let (t, l) = edit_line(&ck_text, "generation ", |_| "generation 99999999".into());
-        v.push(("generation_past_max", t, Some(l), "generation"));
-        let cut = ck_text.find("=== run").expect("checkpoint has run sections");
-        v.push(("runs_removed", ck_text[..cut].to_string(), None, "run"));
+        add("mu_not_recorded", "mu", &|_| "3".into(), "mu");
+        add("set_past_max_sets", "set", &|_| "99".into(), "set");
+        add("generation_past_max", "generation", &|_| "99999999".into(), "generation");
+        let cut = ck_text.find("\nruns:").expect("checkpoint has runs") + 1;
+        v.push(("runs_removed", format!("{}runs: []\n", &ck_text[..cut]), ck_text[..cut].lines().count() + 1, "runs"));
         v
     };
     for (tag, text, line, key) in corruptions {
         let name = format!("checkpoint_{tag}");
         let d = c.dir(&name).join("result");
         copy_result(ck_base, &d);
-        fs::write(d.join("checkpoint.txt"), text).unwrap();
-        let loc = match line {
-            Some(l) => at("checkpoint.txt", l),
-            None => Want::LineOf("checkpoint.txt".into()),
-        };
-        c.add(4, &name, resume(&d), vec![loc, has(key)]);
+        fs::write(d.join("checkpoint.yaml"), text).unwrap();
+        c.add(4, &name, resume(&d), vec![at("checkpoint.yaml", line), has(key)]);
     }
+    // the checkpoint.txt of an earlier build (tests/data/checkpoint_v1/smoke) is checked as
+    // checkpoint.yaml is
+    let old = Path::new(REPO).join("tests/data/checkpoint_v1/smoke");
+    let (text, line) = edit_line(&fs::read_to_string(old.join("checkpoint.txt")).unwrap(), "sigma ", |_| "sigma -1".into());
+    let d = c.dir("checkpoint_txt_sigma").join("result");
+    copy_result(&old, &d);
+    fs::write(d.join("checkpoint.txt"), text).unwrap();
+    c.add(4, "checkpoint_txt_sigma", s(&["optimize", "--resume", &p(&d), "--threads", "1", "--quiet"]), vec![at("checkpoint.txt", line), has("sigma")]);
     let d = c.dir("resume_control").join("result");
     copy_result(ck_base, &d);
-    fs::write(d.join("checkpoint.txt"), &ck_text).unwrap();
     c.control_ok("control_resume_checkpoint", resume(&d));
 }
 

@@ -52,7 +52,7 @@ fn temporaries(dir: &Path) -> Vec<PathBuf> {
     found
 }
 
-const COMPARED: [&str; 4] = ["best.par", "history.csv", "set1.par", "checkpoint.txt"];
+const COMPARED: [&str; 4] = ["best.par", "history.csv", "set1.par", "checkpoint.yaml"];
 
 #[test]
 fn a_kill_at_any_rename_resumes_to_the_uninterrupted_result() {
@@ -107,7 +107,7 @@ fn a_running_optimization_keeps_its_folder_to_itself() {
     let mut first = Reaped::new(Command::new(BIN).current_dir(ROOT)
         .args(["optimize", "scenarios/smoke.yaml", "--threads", "1", "--seed", "3", "--quiet", "--max-generations", "2000", "--out"])
         .arg(&out).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("gaitsim starts"));
-    let ck = out.join("checkpoint.txt");
+    let ck = out.join("checkpoint.yaml");
     let t0 = std::time::Instant::now();
     while !ck.exists() {
         assert!(t0.elapsed().as_secs() < 120, "no checkpoint within 120 s");
@@ -259,7 +259,7 @@ fn a_history_row_cut_short_is_dropped_on_resume() {
         let o = optimize(&dir, n);
         assert!(!o.status.success(), "the run ended before a kill point with rows and a checkpoint");
         let text = std::fs::read_to_string(dir.join("history.csv")).unwrap_or_default();
-        (text.lines().count() >= 3 && dir.join("checkpoint.txt").exists()).then_some((dir, text))
+        (text.lines().count() >= 3 && dir.join("checkpoint.yaml").exists()).then_some((dir, text))
     }).unwrap();
     let history = dir.join("history.csv");
     let last = text.lines().last().unwrap().to_string();
@@ -270,5 +270,43 @@ fn a_history_row_cut_short_is_dropped_on_resume() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     for f in COMPARED {
         assert!(std::fs::read(dir.join(f)).unwrap() == std::fs::read(reference.join(f)).unwrap(), "{f} differs from the uninterrupted run");
+    }
+}
+
+/// A result folder stopped by the build before checkpoint.yaml (tests/data/checkpoint_v1/smoke:
+/// the smoke optimization killed in its second generation, a checkpoint.txt of generation 2
+/// and history rows past it) resumes to what an uninterrupted run of the same scenario copy
+/// writes, byte for byte, and its checkpoint.txt gives way to checkpoint.yaml.
+#[test]
+fn a_checkpoint_txt_of_an_earlier_build_resumes_to_the_uninterrupted_result() {
+    let scratch = crate::common::Scratch::new("v1-resume");
+    let fixture = Path::new(ROOT).join("tests/data/checkpoint_v1/smoke");
+    let old = scratch.join("old");
+    copy_dir(&fixture, &old);
+    let r = resume(&old);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(!old.join("checkpoint.txt").exists() && old.join("checkpoint.yaml").exists(), "checkpoint.txt not replaced");
+    // the uninterrupted run reads the same inputs (the folder's copy), with the same defaults
+    let whole = scratch.join("whole");
+    let o = Command::new(BIN).current_dir(ROOT).arg("optimize").arg(fixture.join("inputs/scenarios/smoke.yaml"))
+        .args(["--threads", "2", "--quiet", "--out"]).arg(&whole).output().expect("gaitsim runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in COMPARED {
+        assert_eq!(std::fs::read(old.join(f)).ok(), std::fs::read(whole.join(f)).ok(), "{f} differs");
+    }
+    // summary.yaml names the scenario file each run was given
+    let summary = |d: &Path| std::fs::read_to_string(d.join("summary.yaml")).unwrap().lines()
+        .filter(|l| !l.starts_with("scenario_file:")).collect::<Vec<_>>().join("\n");
+    assert_eq!(summary(&old), summary(&whole));
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
     }
 }

@@ -61,25 +61,28 @@ fn resume_continues_exactly() {
     h.push_str("1,0,3,999,1,1,1,0,0,0,0,0,0,0\n");
     std::fs::write(part.join("history.csv"), h).unwrap();
     let names: Vec<String> = sc.params.names();
-    let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
-    let p = Progress::from_text("checkpoint.txt", &text, &names, None).unwrap();
+    let text = std::fs::read_to_string(part.join("checkpoint.yaml")).unwrap();
+    let p = Progress::from_yaml("checkpoint.yaml", &text, &names, None).unwrap();
     assert_eq!(p.generation(), 2);
     let c = optimize(&sc, &st, &part, p, |_| {}, |_, _, _| Ok(())).unwrap();
     assert!(c.progress.finished);
     assert_eq!(c.progress.best_f.to_bits(), a.progress.best_f.to_bits());
     assert_eq!(c.progress.best_x, a.progress.best_x);
-    for f in ["best.par", "history.csv", "checkpoint.txt"] {
+    for f in ["best.par", "history.csv", "checkpoint.yaml"] {
         assert_eq!(std::fs::read_to_string(full.join(f)).unwrap(), std::fs::read_to_string(part.join(f)).unwrap(), "{f}");
     }
     // a checkpoint of another scenario is refused
     let mut other = names.clone();
     other[0] = "something_else".into();
-    assert!(Progress::from_text("checkpoint.txt", &text, &other, None).is_err());
+    assert!(Progress::from_yaml("checkpoint.yaml", &text, &other, None).is_err());
 }
 
-/// A checkpoint written before each run's best was kept (no `run_best_f` / `run_best_x`
+/// A checkpoint.txt written before each run's best was kept (no `run_best_f` / `run_best_x`
 /// lines) still resumes to the uninterrupted result; the runs' best J are recovered from
 /// history.csv, and a run whose best point is unknown is named, not guessed, in the spread.
+/// tests/data/checkpoint_v1/set2 is this test's optimization stopped in its last set (set 2,
+/// generation 1), whose runs' bests the spread is of, written by the build before
+/// checkpoint.yaml (README there).
 #[test]
 fn a_checkpoint_without_run_bests_resumes_to_the_same_result() {
     let sc = smoke();
@@ -88,20 +91,18 @@ fn a_checkpoint_without_run_bests_resumes_to_the_same_result() {
     let full = dir("full-old");
     let a = optimize(&sc, &st, &full, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
     let part = dir("part-old");
-    let mut stopped = st.clone();
-    // stopped in the last set (set 2, generation 1), whose runs' bests the spread is of
-    stopped.stop_after = Some(4);
-    optimize(&sc, &stopped, &part, Progress::start(&sc, &st, &x0), |_| {}, |_, _, _| Ok(())).unwrap();
-    let text = std::fs::read_to_string(part.join("checkpoint.txt")).unwrap();
+    let fixture = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/checkpoint_v1/set2"));
+    std::fs::copy(fixture.join("history.csv"), part.join("history.csv")).unwrap();
+    let text = std::fs::read_to_string(fixture.join("checkpoint.txt")).unwrap();
     assert!(text.contains("run_best_f ") && text.contains("run_best_x "), "the checkpoint keeps each run's best");
     let old: String = text.lines().filter(|l| !l.starts_with("run_best_")).map(|l| format!("{l}\n")).collect();
     let names: Vec<String> = sc.params.names();
-    let p = Progress::from_text("checkpoint.txt", &old, &names, None).unwrap();
+    let p = Progress::from_v1_text("checkpoint.txt", &old, &names, None).unwrap();
     assert_eq!(p.set, 2);
     assert!(p.run_best.iter().all(|b| b.x.is_none() && b.f == f64::INFINITY));
     // resumed and stopped before its first generation: the runs' best J are those the
     // checkpoint with run bests holds, recovered from history.csv
-    let kept = Progress::from_text("checkpoint.txt", &text, &names, None).unwrap();
+    let kept = Progress::from_v1_text("checkpoint.txt", &text, &names, None).unwrap();
     let js = |p: &Progress| p.run_best.iter().map(|b| b.f.to_bits()).collect::<Vec<_>>();
     let mut at_once = st.clone();
     at_once.stop_after = Some(0);
@@ -118,6 +119,6 @@ fn a_checkpoint_without_run_bests_resumes_to_the_same_result() {
     assert_eq!(sp.left_out.iter().filter(|w| w.contains("not kept")).count(), unknown);
     // a run_best_x without its J is refused with its line
     let bad = text.replacen("run_best_f ", "run_best_g ", 1);
-    let e = Progress::from_text("checkpoint.txt", &bad, &names, None).unwrap_err();
+    let e = Progress::from_v1_text("checkpoint.txt", &bad, &names, None).unwrap_err();
     assert_eq!(e.field, "run_best_x", "{e}");
 }

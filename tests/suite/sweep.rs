@@ -168,7 +168,7 @@ fn a_case_stopped_by_sigterm_exits_75_after_a_checkpoint_and_resumes_exactly() {
         let (ok, _, err) = gaitsim(&["sweep", &dir.join(file).display().to_string(), "--case", "a", "--quiet"]);
         assert!(ok, "{err}");
     }
-    for f in ["best.par", "history.csv", "checkpoint.txt"] {
+    for f in ["best.par", "history.csv", "checkpoint.yaml"] {
         assert_eq!(std::fs::read_to_string(dir.join("stopped/a").join(f)).unwrap(), std::fs::read_to_string(dir.join("whole/a").join(f)).unwrap(), "{f}");
     }
 }
