@@ -102,7 +102,7 @@ fn record(sc: &scenario::Scenario, x: &[f64]) -> Vec<Strike> {
             }
         }
     };
-    while r.step_observed(None, Some(&mut observe)) {}
+    while r.step_observed(&mut observe) {}
     strikes
 }
 

@@ -112,7 +112,7 @@ fn step_scenario(sc: &Scenario, x: &[f64], what: &str) -> Outcome {
     let mut r = Rollout::new(sc, x);
     assert_finite(&r.st, what);
     for _ in 0..STEPS {
-        let going = r.step(None);
+        let going = r.step();
         assert_finite(&r.st, what);
         if !going {
             break;
@@ -165,7 +165,7 @@ fn model_file(data: &[u8], file: &str) -> Outcome {
         Err(refusal) => return refusal,
     };
     match crate::model::compile::compile_model_any(t, file) {
-        Ok(m) => step_model(&m, crate::simulate::grounded_state(&m), file),
+        Ok(m) => step_model(&m, crate::scenario::start::grounded_state(&m), file),
         Err(e) => refused(e),
     }
 }
@@ -185,7 +185,7 @@ pub fn sto(data: &[u8]) -> Outcome {
         Err(refusal) => return refusal,
     };
     let sc = default_scenario();
-    match crate::simulate::load_init_str(&sc.model, "fuzz.sto", t) {
+    match crate::scenario::start::load_init_str(&sc.model, "fuzz.sto", t) {
         Ok(st) => step_model(&sc.model, st, "sto"),
         Err(e) => refused(e),
     }
@@ -226,7 +226,7 @@ pub fn excitation(data: &[u8]) -> Outcome {
         Ok(e) => e,
         Err(e) => return refused(e),
     };
-    let mut st = crate::simulate::grounded_state(model);
+    let mut st = crate::scenario::start::grounded_state(model);
     let opts = crate::simulate::SimOptions { duration: STEPS as f64 * model.step, step: model.step, output_interval: 1.0 };
     let s = crate::simulate::run(model, &mut st, &exc, &opts, None);
     assert_finite(&st, "excitation");

@@ -1,150 +1,18 @@
-//! One closed-loop rollout of a scenario for one parameter vector: initial state from the
-//! scenario and its offsets, then the step loop with the reflex controller in the loop.
-//! A fall (centre of mass below `fall_height` of its start) or a diverged state ends it.
+//! One closed-loop rollout of a scenario for one parameter vector: from the initial state
+//! (`scenario::start`), the step loop with the reflex controller in the loop, which every
+//! command runs; what a caller records of it (trajectory rows, frames) it sees through an
+//! `Observer`. A fall (centre of mass below `fall_height` of its start) or a diverged state
+//! ends it.
 
-use crate::contact::hunt_crossley;
 use crate::control::{self, ControllerState};
 use crate::engine::{self, center_of_mass, State};
-use crate::io::push_num;
+use crate::io::csv_rows::{io_error, CsvRows};
 use crate::model::Model;
-use nalgebra::Vector2;
-use crate::scenario::{Scenario, StateVar};
 use crate::objective::{Ending, Measures, Terms};
+use crate::scenario::{start, Scenario};
 use crate::simulate;
-
-/// Vertical ground force of a static pose (penetration only, no velocity terms).
-pub fn static_ground_force(model: &Model, st: &mut State) -> f64 {
-    engine::kinematics(model, st);
-    model.spheres.iter().map(|s| {
-        let Some((depth, _)) = engine::sphere_contact(model, st, s) else { return 0.0 };
-        hunt_crossley(s.stiffness, s.material.dissipation, depth, 0.0).0
-    }).sum()
-}
-
-/// SCONE's Model::GetTotalContactForce: for each leg the length of its contact force vector
-/// (the sum over its spheres of normal and friction force at the state's velocities), summed
-/// over the legs (scone-core Model.cpp GetTotalContactForce, Leg.cpp GetContactForce,
-/// ContactForceOpenSim3.cpp UpdateForceValues). A sliding foot adds its friction here, so
-/// this is more than the vertical load whenever a foot moves along the ground.
-pub fn scone_total_contact_force(model: &Model, st: &mut State) -> f64 {
-    engine::ground_contact(model, st);
-    st.grf.iter().map(|f| f.norm()).sum()
-}
-
-/// SCONE's ModelOpenSim3::FixTkState for initial_load: step pelvis_ty up by 0.1 m until the
-/// contact force is at most the target, down until it exceeds it, then bisect until it is
-/// within 10 % (SCONE's fix_accuracy); if that fails, keep the height. The force compared is
-/// `scone_total_contact_force`, as in SCONE (ModelOpenSim3.cpp FixTkState).
-pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
-    const STEP: f64 = 0.1;
-    const RANGE: f64 = 10.0;
-    const ACCURACY: f64 = 0.1;
-    let Some(ty) = model.coordinate_index("pelvis_ty") else { return };
-    let target = load * model.total_mass * model.gravity.norm();
-    let init = st.q[ty];
-    let mut top = init;
-    while scone_total_contact_force(model, st) > target && top - init < RANGE {
-        top += STEP;
-        st.q[ty] = top;
-    }
-    let mut bottom = top;
-    loop {
-        bottom -= STEP;
-        st.q[ty] = bottom;
-        if !(scone_total_contact_force(model, st) <= target && bottom - init > -RANGE) {
-            break;
-        }
-    }
-    for _ in 0..100 {
-        let mid = 0.5 * (top + bottom);
-        st.q[ty] = mid;
-        let f = scone_total_contact_force(model, st);
-        if (f - target).abs() / target <= ACCURACY {
-            return;
-        }
-        if f > target { bottom = mid } else { top = mid }
-    }
-    st.q[ty] = init;
-}
-
-/// SCONE's InitializeController: fibers balanced at `INITIAL_EQUILIBRATION_ACTIVATION`, the
-/// controller's first output computed from that state, activations set to it and the fibers
-/// balanced again; the sensor histories then start afresh.
-/// Returns the controller state holding that first sample: SCONE records no other at t = 0,
-/// so until t > delay the delayed sensors read the state at the first equilibrium, and
-/// the first control step reuses it (Model_Simbody.cpp, InitializeController and
-/// SetStateValues, scone 8ea2a91c 2018).
-fn scone_initial_activations(sc: &Scenario, cp: &control::ControllerParams, st: &mut State) -> ControllerState {
-    let model: &Model = &sc.model;
-    st.activation.iter_mut().for_each(|a| *a = INITIAL_EQUILIBRATION_ACTIVATION);
-    engine::equilibrate_fibers(model, st);
-    let mut cs = ControllerState::new(model, &sc.controller, sc.simulation.step * sc.simulation.control_every as f64);
-    engine::forward(model, st);
-    control::update(model, &sc.controller, cp, &mut cs, st);
-    for (a, (u, m)) in st.activation.iter_mut().zip(st.excitation.iter().zip(&model.muscles)) {
-        *a = u.clamp(m.params.minimum_activation, 1.0);
-    }
-    engine::equilibrate_fibers(model, st);
-    cs.reuse_latest_sample();
-    cs
-}
-
-/// SCONE's Model::initial_equilibration_activation default (scone-core Model.cpp).
-/// The ground load search lowers the pelvis in 5 cm steps down to 50 cm below contact
-/// (far deeper than any load a stance can carry), then bisects.
-const GROUND_LOAD_SEARCH_STEP: f64 = 0.05;
-const GROUND_LOAD_SEARCH_DEPTH: f64 = 0.5;
-
-pub const INITIAL_EQUILIBRATION_ACTIVATION: f64 = 0.05;
-
-/// Set pelvis_ty so the ground carries `load` x body weight (bisection; the force grows
-/// monotonically as the model is lowered).
-pub fn set_ground_load(model: &Model, st: &mut State, load: f64) {
-    let Some(ty) = model.coordinate_index("pelvis_ty") else { return };
-    simulate::place_on_ground(model, st);
-    let target = load * model.total_mass * model.gravity.norm();
-    if target <= 0.0 {
-        return;
-    }
-    let top = st.q[ty];
-    let (mut hi, mut lo) = (top, top - GROUND_LOAD_SEARCH_STEP);
-    st.q[ty] = lo;
-    while static_ground_force(model, st) < target && lo > top - GROUND_LOAD_SEARCH_DEPTH {
-        lo -= GROUND_LOAD_SEARCH_STEP;
-        st.q[ty] = lo;
-    }
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        st.q[ty] = mid;
-        if static_ground_force(model, st) > target { lo = mid } else { hi = mid }
-    }
-    st.q[ty] = 0.5 * (lo + hi);
-}
-
-/// The initial state for parameter vector `x`: file values plus offsets, placed at the
-/// scenario's ground load, fibers in zero-velocity equilibrium.
-pub fn initial_state(sc: &Scenario, x: &[f64]) -> State {
-    let model = &sc.model;
-    let mut st = State::new(model);
-    let init = &sc.initial;
-    for i in 0..model.ndof() {
-        st.q[i] = init.q[i];
-        st.u[i] = init.u[i];
-    }
-    st.activation.copy_from_slice(&init.activation);
-    st.excitation.copy_from_slice(&init.activation);
-    for (v, r) in &init.offsets {
-        match *v {
-            StateVar::Position(i) => st.q[i] += r.get(x),
-            StateVar::Speed(i) => st.u[i] += r.get(x),
-        }
-    }
-    if let Some(load) = init.ground_load {
-        if init.scone_init { set_ground_load_scone(model, &mut st, load) } else { set_ground_load(model, &mut st, load) }
-    }
-    engine::equilibrate_fibers(model, &mut st);
-    st
-}
+use nalgebra::Vector2;
+use std::io::Write;
 
 #[derive(Debug, Clone, Default)]
 pub struct RolloutSummary {
@@ -171,39 +39,79 @@ pub struct RolloutSummary {
     pub terms: Terms,
 }
 
-/// Trajectory header: the `simulate` columns, then leg states and excitations.
-pub fn header(model: &Model) -> String {
+/// Trajectory header: the `simulate` columns, then joint moments, leg states and excitations.
+pub fn header(model: &Model) -> Vec<String> {
     let mut h = simulate::header(model);
-    for c in &model.coordinates {
-        h.push_str(&format!(",{}.moment", c.name));
-    }
-    h.push_str(",state_r,state_l");
-    for m in &model.muscles {
-        h.push_str(&format!(",{}.excitation", m.name));
-    }
+    h.extend(model.coordinates.iter().map(|c| format!("{}.moment", c.name)));
+    h.extend(["state_r".to_string(), "state_l".to_string()]);
+    h.extend(model.muscles.iter().map(|m| format!("{}.excitation", m.name)));
     h
 }
 
-fn row(model: &Model, st: &State, cs: &ControllerState, out: &mut String) {
-    simulate::row_fields(model, st, out);
+fn row<W: Write>(model: &Model, st: &State, cs: &ControllerState, out: &mut CsvRows<W>) -> csv::Result<()> {
+    simulate::row_fields(model, st, out)?;
     // internal joint moment: muscle plus ligament generalized force at each coordinate
     for j in 0..model.ndof() {
-        out.push(',');
-        push_num(out, st.muscle_torque[j] + st.ligament_torque[j]);
+        out.number(st.muscle_torque[j] + st.ligament_torque[j])?;
     }
     for s in cs.leg_state {
-        out.push(',');
-        push_num(out, s.map(|s| s as i32 as f64).unwrap_or(-1.0));
+        out.number(s.map(|s| s as i32 as f64).unwrap_or(-1.0))?;
     }
     for e in &st.excitation {
-        out.push(',');
-        push_num(out, *e);
+        out.number(*e)?;
     }
-    out.push('\n');
+    out.end_row()
 }
 
-/// Sees the state of each step once it is evaluated and controlled (`Rollout::step_observed`).
-pub type Observer<'o> = dyn FnMut(&State, &ControllerState) + 'o;
+/// Sees each step of a rollout (`Rollout::step_observed`) once it is evaluated and the
+/// controller has set the excitations: step `k` (from 0) and its state. Any
+/// `FnMut(&State, &ControllerState)` is one.
+pub trait Observer {
+    fn observe(&mut self, k: u64, st: &State, cs: &ControllerState);
+}
+
+impl<F: FnMut(&State, &ControllerState)> Observer for F {
+    #[inline]
+    fn observe(&mut self, _: u64, st: &State, cs: &ControllerState) {
+        self(st, cs)
+    }
+}
+
+/// The trajectory rows of a rollout as CSV (`header` columns): a row every `every` steps
+/// and one at the end of the scenario's duration. Allocates nothing per row once `out`
+/// has room.
+pub struct TrajectoryWriter<'m, W: Write> {
+    model: &'m Model,
+    rows: CsvRows<W>,
+    every: u64,
+    last: u64,
+    /// The first failed row (no row is written after it).
+    error: Option<csv::Error>,
+}
+
+impl<'m, W: Write> TrajectoryWriter<'m, W> {
+    /// Rows of `rollout` into `out`, the header first.
+    pub fn new(rollout: &Rollout<'m>, every: u64, out: W) -> std::io::Result<Self> {
+        let model = &*rollout.sc.model;
+        Ok(TrajectoryWriter { model, rows: CsvRows::new(out, &header(model))?, every: every.max(1), last: rollout.nsteps, error: None })
+    }
+
+    /// The rows written, handed on to `out`, which is returned.
+    pub fn finish(self) -> std::io::Result<W> {
+        match self.error {
+            Some(e) => Err(io_error(e)),
+            None => self.rows.finish(),
+        }
+    }
+}
+
+impl<W: Write> Observer for TrajectoryWriter<'_, W> {
+    fn observe(&mut self, k: u64, st: &State, cs: &ControllerState) {
+        if self.error.is_none() && (k.is_multiple_of(self.every) || k == self.last) {
+            self.error = row(self.model, st, cs, &mut self.rows).err();
+        }
+    }
+}
 
 /// One closed-loop rollout in progress: everything it needs is allocated in `new`, so
 /// `step` (the loop body every command and test runs) does not allocate.
@@ -234,10 +142,7 @@ impl<'a> Rollout<'a> {
         let model: &Model = &sc.model;
         let sim = &sc.simulation;
         let cp = sc.controller.params(x);
-        let mut st = initial_state(sc, x);
-        let cs = if sc.initial.scone_init { scone_initial_activations(sc, &cp, &mut st) } else {
-            ControllerState::new(model, &sc.controller, sim.step * sim.control_every as f64)
-        };
+        let (st, cs) = start::rollout_start(sc, &cp, x);
         let com0 = center_of_mass(model, &st);
         let mut measures = Measures::for_rollout(model, &sc.objective, &st, sim.duration, (sim.duration * 4.0) as usize + 8);
         measures.strikes.push((0.0, com0.x));
@@ -268,22 +173,21 @@ impl<'a> Rollout<'a> {
         self.sc
     }
 
-    /// One integration step: evaluate, control, record, check for a fall, measure, advance.
-    /// With `table`, a row is appended every `every` steps. Returns false once the rollout
-    /// has ended (fell, diverged or reached its duration).
-    pub fn step(&mut self, table: Option<(&mut String, u64)>) -> bool {
-        self.step_observed(table, None)
+    /// One integration step: evaluate, control, check for a fall, measure, advance.
+    /// Returns false once the rollout has ended (fell, diverged or reached its duration).
+    pub fn step(&mut self) -> bool {
+        self.step_observed(&mut |_: &State, _: &ControllerState| {})
     }
 
     /// `step`, showing `observe` the state at each step's time once it is evaluated and
-    /// the controller has set the excitations (what an output row records).
-    pub fn step_observed(&mut self, table: Option<(&mut String, u64)>, observe: Option<&mut Observer>) -> bool {
+    /// the controller has set the excitations (what a trajectory row records).
+    pub fn step_observed<O: Observer + ?Sized>(&mut self, observe: &mut O) -> bool {
         let (sc, model, sim) = (self.sc, &*self.sc.model, &self.sc.simulation);
         let (st, cs, k) = (&mut self.st, &mut self.cs, self.k);
         if k > self.nsteps || self.out.fell {
             return false;
         }
-        // One evaluation serves the sensors, the output row and (semi-implicit) the step.
+        // One evaluation serves the sensors, the observer and (semi-implicit) the step.
         engine::prepare(model, st, sim.step);
         if k % sim.control_every == 0 {
             control::update(model, &sc.controller, &self.cp, cs, st);
@@ -291,13 +195,7 @@ impl<'a> Rollout<'a> {
                 st.excitation.copy_from_slice(&self.excitation);
             }
         }
-        if let Some((t, every)) = table
-            && (k % every == 0 || k == self.nsteps) {
-                row(model, st, cs, t);
-            }
-        if let Some(f) = observe {
-            f(st, cs);
-        }
+        observe.observe(k, st, cs);
         let com = center_of_mass(model, st);
         // SCONE samples its measures after every control step, the one that ends the
         // rollout by a fall included (ModelOpenSim3::AdvanceSimulationTo)
@@ -368,12 +266,21 @@ impl<'a> Rollout<'a> {
     }
 }
 
-/// Run the scenario with parameters `x`. With `table`, a trajectory row is appended every
-/// `every` integration steps (rows are states at their time, forces included).
-pub fn rollout(sc: &Scenario, x: &[f64], mut table: Option<(&mut String, u64)>) -> RolloutSummary {
+/// Run the scenario with parameters `x`.
+pub fn rollout(sc: &Scenario, x: &[f64]) -> RolloutSummary {
     let mut r = Rollout::new(sc, x);
-    while r.step(table.as_mut().map(|(t, e)| (&mut **t, *e))) {}
+    while r.step() {}
     r.summary()
+}
+
+/// `rollout`, recording a trajectory row every `every` integration steps (rows are states
+/// at their time, forces included): the summary and the CSV text, header first.
+pub fn rollout_recorded(sc: &Scenario, x: &[f64], every: u64) -> std::io::Result<(RolloutSummary, String)> {
+    let mut r = Rollout::new(sc, x);
+    let mut rows = TrajectoryWriter::new(&r, every, Vec::new())?;
+    while r.step_observed(&mut rows) {}
+    let text = String::from_utf8(rows.finish()?).map_err(std::io::Error::other)?;
+    Ok((r.summary(), text))
 }
 
 #[cfg(test)]
@@ -401,7 +308,7 @@ mod tests {
             }
             k += 1;
         };
-        while r.step_observed(None, Some(&mut see)) {}
+        while r.step_observed(&mut see) {}
         let got = r.summary();
         assert!(!got.fell && (got.duration - 0.104).abs() < 1e-12, "{got:?}");
         let energy = expect.integral(crate::objective::CostOfTransport::KEY);

@@ -45,7 +45,7 @@ fn stepping_does_not_allocate() {
             m.integrator = i;
         }
         let mut st = State::new(&m);
-        gaitsim::simulate::place_on_ground(&m, &mut st);
+        gaitsim::scenario::start::place_on_ground(&m, &mut st);
         for (i, _) in m.muscles.iter().enumerate() {
             st.excitation[i] = 0.3;
         }
@@ -81,10 +81,11 @@ fn closed_loop_steps_do_not_allocate() {
             sc.params.means()
         };
         let mut r = gaitsim::rollout::Rollout::new(&sc, &x);
-        let mut table = String::with_capacity(1 << 22);
+        let mut table = gaitsim::rollout::TrajectoryWriter::new(&r, 10, Vec::with_capacity(1 << 22)).unwrap();
         let mut run = |n: usize, r: &mut gaitsim::rollout::Rollout| {
             for _ in 0..n {
-                assert!(r.step(if rows { Some((&mut table, 10)) } else { None }), "{file}: the rollout ended early");
+                let going = if rows { r.step_observed(&mut table) } else { r.step() };
+                assert!(going, "{file}: the rollout ended early");
             }
         };
         run(10, &mut r);

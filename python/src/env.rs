@@ -68,7 +68,7 @@ impl Episode {
                     power = Some(obj.cost_of_transport().metabolic_power(model, st));
                 }
             };
-            alive = r.step_observed(None, Some(&mut see));
+            alive = r.step_observed(&mut see);
             if !alive {
                 break;
             }

@@ -99,14 +99,14 @@ fn evaluate<'py>(py: Python<'py>, scenario: &PyScenario, x: PyReadonlyArray1<'py
         return Err(input_err(InputError::new("command line", None, "--output-interval", format!("must be a positive number, got {output_interval}"))));
     };
     let every = ((interval / sc.simulation.step).round() as u64).max(1);
-    let (s, table) = py.detach(|| guarded(|| {
-        let mut table = String::new();
-        let s = gaitsim::rollout::rollout(&sc, &x, if trajectory { Some((&mut table, every)) } else { None });
-        (s, table)
-    }))?;
-    let header: Vec<String> = gaitsim::rollout::header(&sc.model).split(',').map(str::to_string).collect();
+    let (s, table) = py.detach(|| guarded(|| match trajectory {
+        true => gaitsim::rollout::rollout_recorded(&sc, &x, every),
+        false => Ok((gaitsim::rollout::rollout(&sc, &x), String::new())),
+    }))?.map_err(|e| PyOSError::new_err(e.to_string()))?;
+    let header = gaitsim::rollout::header(&sc.model);
     let mut data = Vec::with_capacity(if trajectory { table.len() / 8 } else { 0 });
-    for line in table.lines() {
+    // the header line first, then the rows
+    for line in table.lines().skip(1) {
         for f in line.split(',') {
             data.push(f.parse::<f64>().unwrap_or(f64::NAN));
         }
@@ -136,7 +136,7 @@ fn evaluate_batch<'py>(py: Python<'py>, scenario: &PyScenario, xs: PyReadonlyArr
     }
     let rows: Vec<Vec<f64>> = flat.chunks(d.max(1)).take(n).map(|r| r.to_vec()).collect();
     let pool = pool(threads)?;
-    let out: Vec<RolloutSummary> = py.detach(|| guarded(|| gaitsim::optim::parallel::map_each(&pool, &rows, |x| gaitsim::rollout::rollout(&sc, x, None))))?;
+    let out: Vec<RolloutSummary> = py.detach(|| guarded(|| gaitsim::optim::parallel::map_each(&pool, &rows, |x| gaitsim::rollout::rollout(&sc, x))))?;
     let dict = PyDict::new(py);
     let col = |f: &dyn Fn(&RolloutSummary) -> f64| PyArray1::from_vec(py, out.iter().map(f).collect());
     dict.set_item("J", col(&|s| s.terms.total))?;

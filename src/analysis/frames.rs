@@ -66,7 +66,7 @@ pub fn replay(sc: &Scenario, x: &[f64], grf_threshold: f64, skip_steps: usize) -
         grf_y[0].push(st.grf[0].y);
         grf_y[1].push(st.grf[1].y);
     };
-    while r.step_observed(None, Some(&mut keep)) {}
+    while r.step_observed(&mut keep) {}
     let t: Vec<f64> = frames.iter().map(|f| f.time).collect();
     let bw = model.total_mass * model.gravity.norm();
     let events = events(&t, [&grf_y[0], &grf_y[1]], grf_threshold * bw, skip_steps);

@@ -271,7 +271,7 @@ pub struct Analysis {
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
 /// the default standing pose (the model's default pose, lowered onto the ground).
 pub fn standing_hip_height(model: &Model) -> f64 {
-    let mut st = crate::simulate::grounded_state(model);
+    let mut st = crate::scenario::start::grounded_state(model);
     crate::engine::kinematics(model, &mut st);
     let femur = model.body_index("femur_r").or_else(|| model.bodies.iter().position(|b| b.name.starts_with("femur")));
     match femur {

@@ -1,12 +1,12 @@
 //! `gaitsim bench`: Single-threaded rollout speed of the full model.
 
-use crate::engine;
 use crate::engine::State;
 use crate::error::InputError;
 use crate::rollout;
 use crate::scenario;
 use crate::simulate::Excitation;
 use crate::simulate::SimOptions;
+use std::ops::ControlFlow;
 use std::time::Instant;
 use super::CmdResult;
 use super::check_threads;
@@ -65,7 +65,7 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
     let mut sc = scenario::load(&path)?;
     integration_overrides(&mut sc, integrator, step, accuracy)?;
     let x = scenario_values(&sc, &par)?;
-    let one = rollout::rollout(&sc, &x, None);
+    let one = rollout::rollout(&sc, &x);
     outln!("scenario: {} ({} parameters), rollout {} {:.2} s of {} s, {} integration steps{}",
         sc.name, sc.params.len(), if one.fell { "falls after" } else { "walks" }, one.duration, sc.simulation.duration, one.integration_steps,
         if one.substeps > 0 { format!(" ({} accepted substeps, {} rejected)", one.substeps, one.rejected_substeps) } else { String::new() });
@@ -77,7 +77,7 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
         let mut walls = Vec::new();
         for _ in 0..repeats.max(1) {
             let t0 = Instant::now();
-            let n: u64 = crate::optim::parallel::map_each(&pool, &items, |_| rollout::rollout(&sc, &x, None).integration_steps).iter().sum();
+            let n: u64 = crate::optim::parallel::map_each(&pool, &items, |_| rollout::rollout(&sc, &x).integration_steps).iter().sum();
             walls.push((t0.elapsed().as_secs_f64(), n));
         }
         walls.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -89,6 +89,9 @@ fn closed_loop(path: String, a: Args) -> CmdResult {
     }
     Ok(())
 }
+
+/// How often the integration error trace compares the two runs (s).
+const TRACE_INTERVAL: f64 = 0.01;
 
 fn open_loop(a: Args) -> CmdResult {
     let Args { model, duration, step, integrator, accuracy, repeats, .. } = a;
@@ -107,7 +110,7 @@ fn open_loop(a: Args) -> CmdResult {
         return Err(InputError::new("command line", None, "--duration", format!("{duration} s is shorter than one step of {step} s")).into());
     }
     let exc = Excitation::Demo;
-    let fresh = || crate::simulate::grounded_state(&model);
+    let fresh = || scenario::start::grounded_state(&model);
     let mut walls = Vec::new();
     let mut last = None;
     for _ in 0..repeats.max(1) {
@@ -121,25 +124,16 @@ fn open_loop(a: Args) -> CmdResult {
     let wall = walls[walls.len() / 2];
     let (s, substeps, rejected) = last.unwrap();
     // Integration error: the same start and excitation at step/10, compared every 10 ms
-    // over the first second (before the open-loop model has fallen).
+    // over the first second (before the open-loop model has fallen); both runs are
+    // `simulate`'s own loop, observed, so the error measured is that of the command.
     let window = duration.min(1.0);
     let trace = |h: f64| -> Vec<(State, f64)> {
-        let mut st = fresh();
         let mut out = Vec::new();
-        let n = (window / h).round() as usize;
-        let every = ((0.01 / h).round() as usize).max(1);
-        let mut exc_buf = vec![0.0; model.muscles.len()];
-        for k in 0..=n {
-            if k % every == 0 {
-                engine::forward(&model, &mut st);
-                let g = st.grf[0].y + st.grf[1].y;
-                out.push((st.clone(), g));
-            }
-            if k == n { break; }
-            exc.eval(&model, st.time, &mut exc_buf);
-            st.excitation.copy_from_slice(&exc_buf);
-            engine::step(&model, &mut st, h);
-        }
+        let mut keep = |st: &State| {
+            out.push((st.clone(), st.grf[0].y + st.grf[1].y));
+            ControlFlow::Continue(())
+        };
+        crate::simulate::run(&model, &mut fresh(), &exc, &SimOptions { duration: window, step: h, output_interval: TRACE_INTERVAL }, Some(&mut keep));
         out
     };
     let coarse = trace(step);

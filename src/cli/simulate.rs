@@ -1,9 +1,12 @@
 //! `gaitsim simulate`: Open-loop forward simulation of a model under given excitations.
 
+use crate::engine::State;
 use crate::error::InputError;
+use crate::io::csv_rows::{io_error, CsvRows};
 use crate::scenario;
 use crate::simulate::Excitation;
 use crate::simulate::SimOptions;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Instant;
 use super::CmdResult;
@@ -71,8 +74,8 @@ pub fn run(a: Args) -> CmdResult {
         (None, None) => Excitation::Demo,
     };
     let mut st = match &init {
-        Some(p) => crate::simulate::load_init(&model, p)?,
-        None => crate::simulate::grounded_state(&model),
+        Some(p) => scenario::start::load_init(&model, p)?,
+        None => scenario::start::grounded_state(&model),
     };
     for name in &lock {
         let i = model.coordinate_index(name).ok_or_else(|| InputError::new("command line", None, "--lock",
@@ -80,18 +83,22 @@ pub fn run(a: Args) -> CmdResult {
         st.locked[i] = true;
         st.u[i] = 0.0;
     }
-    let mut table = crate::simulate::header(&model);
-    table.push('\n');
     let t0 = Instant::now();
     // rows stream into a temporary file, renamed into place when the run is complete
-    let mut file = crate::io::AtomicFile::create(&out)?;
-    let mut flush = |text: &str| std::io::Write::write_all(&mut file, text.as_bytes());
-    let mut rows = crate::simulate::Rows { text: table, flush: &mut flush, error: None };
-    let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval }, Some(&mut rows));
-    if let Some(e) = rows.error {
+    let mut rows = CsvRows::new(crate::io::AtomicFile::create(&out)?, &crate::simulate::header(&model))?;
+    let mut failed = None;
+    let mut write_row = |st: &State| match crate::simulate::write_row(&model, st, &mut rows) {
+        Ok(()) => ControlFlow::Continue(()),
+        Err(e) => {
+            failed = Some(io_error(e));
+            ControlFlow::Break(())
+        }
+    };
+    let s = crate::simulate::run(&model, &mut st, &exc, &SimOptions { duration, step, output_interval }, Some(&mut write_row));
+    if let Some(e) = failed {
         return Err(crate::io::with_path(e, &out).into());
     }
-    file.finish()?;
+    rows.finish().map_err(|e| crate::io::with_path(e, &out))?.finish()?;
     eprintln!("simulated {:.3} s in {} steps of {} s ({:.2} s wall){}; wrote {}", s.simulated_time, s.steps, step,
         t0.elapsed().as_secs_f64(), if s.diverged { "; SIMULATION DIVERGED and was stopped" } else { "" }, out.display());
     Ok(())

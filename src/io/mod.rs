@@ -305,6 +305,7 @@ pub fn push_num(out: &mut String, x: f64) {
     let _ = write!(out, "{}", x);
 }
 
+pub mod csv_rows;
 pub mod ordered;
 pub mod par;
 

@@ -113,7 +113,7 @@ pub struct Score {
 /// `Objective::worst` (10 x the speed weight), so one bad rollout never ends an optimization.
 pub fn score(sc: &Scenario, x: &[f64]) -> Score {
     let worst = sc.objective.worst();
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| rollout(sc, x, None))) {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| rollout(sc, x))) {
         Ok(s) if s.terms.total.is_finite() => Score { cost: s.terms.total, summary: Some(s) },
         Ok(s) => Score { cost: worst, summary: Some(s) },
         Err(_) => Score { cost: worst, summary: None },

@@ -24,10 +24,8 @@ use std::time::Instant;
 pub fn evaluate_into(sc: &Scenario, x: &[f64], dir: &std::path::Path, output_interval: f64, par: Option<&str>,
     digest: Option<String>) -> std::io::Result<(RolloutSummary, f64)> {
     let every = ((output_interval / sc.simulation.step).round() as u64).max(1);
-    let mut table = rollout::header(&sc.model);
-    table.push('\n');
     let t0 = Instant::now();
-    let s = rollout::rollout(sc, x, Some((&mut table, every)));
+    let (s, table) = rollout::rollout_recorded(sc, x, every)?;
     let wall = t0.elapsed().as_secs_f64();
     write_atomic(&dir.join("trajectory.csv"), table.as_bytes())?;
     let summary = Summary { inputs_digest: digest, ..Summary::new(sc, &s, par) };

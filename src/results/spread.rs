@@ -14,10 +14,8 @@ const ROW_INTERVAL: f64 = 0.01;
 /// The gait measures of one point's rollout, or why there are none.
 fn gait_of(sc: &Scenario, x: &[f64]) -> Result<Vec<f64>, String> {
     let every = ((ROW_INTERVAL / sc.simulation.step).round() as u64).max(1);
-    let mut table = crate::rollout::header(&sc.model);
-    table.push('\n');
-    let s = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| crate::rollout::rollout(sc, x, Some((&mut table, every)))))
-        .map_err(|_| "the rollout failed".to_string())?;
+    let (s, table) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| crate::rollout::rollout_recorded(sc, x, every)))
+        .map_err(|_| "the rollout failed".to_string())?.map_err(|e| e.to_string())?;
     if s.diverged {
         return Err(format!("diverged after {:.2} s", s.duration));
     }

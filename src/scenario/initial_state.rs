@@ -51,7 +51,7 @@ pub struct InitialState {
     pub offsets: Vec<(StateVar, ParamRef)>,
     pub ground_load: Option<f64>,
     /// SCONE's initialisation: ground load found as ModelOpenSim3::FixTkState does, and
-    /// activations from the controller's first output (rollout.rs).
+    /// activations from the controller's first output (start.rs).
     pub(crate) scone_init: bool,
 }
 
@@ -82,7 +82,7 @@ pub(super) fn compile(init_s: Option<&Sourced<InitialStateSpec>>, model: &Model,
         let ip = rel(&init_from.file, &f.value);
         let ips = ip.display().to_string();
         let itext = fs.read(&ip).map_err(|e| InputError::new(path, Some(f.referenced.line()), "initial_state.file", e.describe(&ip)))?;
-        let st = crate::simulate::load_init_str(model, &ips, &itext)?;
+        let st = super::start::load_init_str(model, &ips, &itext)?;
         initial.q = st.q.iter().take(n).copied().collect();
         initial.u = st.u.iter().take(n).copied().collect();
         initial.activation = st.activation.clone();

@@ -3,7 +3,8 @@
 //! into an immutable `Scenario` whose free parameters form one ordered vector. One file per
 //! top-level keyword: `base.rs`, `deficits.rs`, `initial_state.rs`, `simulation.rs`,
 //! `controller.rs` (`include:`), `optimizer.rs`; `objective:` lives in `crate::objective`;
-//! `files.rs` says where files come from (disk or the binary).
+//! `files.rs` says where files come from (disk or the binary); `start.rs` builds the state a
+//! run starts from.
 
 mod base;
 mod controller;
@@ -12,6 +13,7 @@ mod files;
 mod initial_state;
 mod optimizer;
 mod simulation;
+pub mod start;
 
 pub use base::{is_scone, scone_yaml};
 pub use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};

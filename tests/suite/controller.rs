@@ -289,8 +289,8 @@ fn an_asymmetric_scone_controller_has_scones_per_leg_parameters_and_a_symmetric_
     assert_eq!((cs.imported, cs.from_symmetric), (90, 0));
     assert_eq!((ca.imported, ca.from_symmetric, ca.missing.len()), (164, 148, 0), "{ca:?}");
     assert!(ca.describe("sym.par", "mean").iter().any(|l| l.contains("148 per-leg parameters start from their symmetric value")));
-    let a = gaitsim::rollout::rollout(&asym, &xa, None);
-    let s = gaitsim::rollout::rollout(&sym, &xs, None);
+    let a = gaitsim::rollout::rollout(&asym, &xa);
+    let s = gaitsim::rollout::rollout(&sym, &xs);
     assert_eq!((a.duration.to_bits(), a.distance.to_bits(), a.terms.total.to_bits()), (s.duration.to_bits(), s.distance.to_bits(), s.terms.total.to_bits()),
         "per-leg copy of the symmetric solution: {} s {} m J {} against {} s {} m J {}", a.duration, a.distance, a.terms.total, s.duration, s.distance, s.terms.total);
     // the reverse: a per-leg file into the symmetric scenario names the file's line
@@ -335,7 +335,7 @@ fn a_per_leg_copy_of_a_symmetric_solution_walks_bit_identically() {
     let xs = gaitsim::io::par::values_from_par("best.par", &entries, &sym.params).unwrap().0;
     let (xa, cov) = gaitsim::io::par::values_from_par("best.par", &entries, &asym.params).unwrap();
     assert_eq!(cov.from_symmetric, 148);
-    let (a, s) = (gaitsim::rollout::rollout(&asym, &xa, None), gaitsim::rollout::rollout(&sym, &xs, None));
+    let (a, s) = (gaitsim::rollout::rollout(&asym, &xa), gaitsim::rollout::rollout(&sym, &xs));
     assert!(!s.fell && s.steps > 20, "the symmetric solution walks: {s:?}");
     assert_eq!((a.distance.to_bits(), a.steps, a.terms.total.to_bits()), (s.distance.to_bits(), s.steps, s.terms.total.to_bits()),
         "{} m J {} against {} m J {}", a.distance, a.terms.total, s.distance, s.terms.total);
@@ -405,7 +405,7 @@ fn a_unilateral_deficit_and_its_mirror_give_mirrored_gaits() {
         let mut r = gaitsim::rollout::Rollout::new(sc, x);
         let n = sc.model.ndof();
         let mut see = |st: &State, _: &ControllerState| rows.push(st.q.iter().take(n).chain(st.u.iter().take(n)).chain(st.activation.iter()).copied().collect());
-        while r.step_observed(None, Some(&mut see)) {}
+        while r.step_observed(&mut see) {}
         (rows, r.summary())
     };
     let ((ra, sa), (rb, sb)) = (run(&a, &xa), run(&b, &xb));

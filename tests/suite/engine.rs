@@ -138,13 +138,13 @@ fn integrators_converge_at_their_order() {
 fn left_and_right_stay_identical_from_symmetric_start() {
     let m = model("ong2019");
     let mut st = State::new(&m);
-    gaitsim::simulate::place_on_ground(&m, &mut st);
+    gaitsim::scenario::start::place_on_ground(&m, &mut st);
     for side in ["r", "l"] {
         st.q[m.coordinate_index(&format!("hip_flexion_{side}")).unwrap()] = 0.2;
         st.q[m.coordinate_index(&format!("knee_angle_{side}")).unwrap()] = -0.3;
         st.u[m.coordinate_index(&format!("ankle_angle_{side}")).unwrap()] = 0.5;
     }
-    gaitsim::simulate::place_on_ground(&m, &mut st);
+    gaitsim::scenario::start::place_on_ground(&m, &mut st);
     for (i, mm) in m.muscles.iter().enumerate() {
         st.excitation[i] = if mm.name.starts_with("soleus") || mm.name.starts_with("vasti") { 0.4 } else { 0.05 };
     }
@@ -185,7 +185,7 @@ contact:\n  material: {stiffness: 500000.0, dissipation: 1.0, static_friction: 0
 fn standing_model_carries_its_weight_on_the_feet() {
     let m = model("ong2019");
     let mut st = State::new(&m);
-    gaitsim::simulate::place_on_ground(&m, &mut st);
+    gaitsim::scenario::start::place_on_ground(&m, &mut st);
     for name in ["pelvis_tilt", "pelvis_tx", "hip_flexion_r", "hip_flexion_l", "knee_angle_r", "knee_angle_l", "ankle_angle_r", "ankle_angle_l"] {
         st.locked[m.coordinate_index(name).unwrap()] = true;
     }
@@ -279,7 +279,7 @@ fn published_solution_converges_with_the_accuracy() {
         let mut r = gaitsim::rollout::Rollout::new(&sc, &x);
         let mut qs = vec![];
         let mut see = |st: &State, _: &gaitsim::control::ControllerState| qs.push(st.q);
-        while r.step_observed(None, Some(&mut see)) {}
+        while r.step_observed(&mut see) {}
         let s = r.summary();
         assert!(!s.fell);
         (qs, s.substeps)

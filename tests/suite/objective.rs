@@ -139,9 +139,9 @@ fn a_coarser_measure_step_changes_only_the_quadrature_of_j() {
     let entries = gaitsim::io::par::read_par(&par).expect("par reads");
     let x = gaitsim::io::par::values_from_par(&par, &entries, &sc.params).expect("par matches").0;
     sc.simulation.set_measure_every(std::num::NonZeroU64::MIN);
-    let every = gaitsim::rollout::rollout(&sc, &x, None);
+    let every = gaitsim::rollout::rollout(&sc, &x);
     sc.simulation.set_measure_every(std::num::NonZeroU64::new(5).unwrap());
-    let fifth = gaitsim::rollout::rollout(&sc, &x, None);
+    let fifth = gaitsim::rollout::rollout(&sc, &x);
     assert!(!every.fell && every.steps >= 6, "walks: {every:?}");
     assert_eq!((every.distance.to_bits(), every.duration.to_bits(), every.steps), (fifth.distance.to_bits(), fifth.duration.to_bits(), fifth.steps));
     let rel = (fifth.terms.total - every.terms.total).abs() / every.terms.total;

@@ -62,7 +62,7 @@ proptest! {
         act in prop::collection::vec(0.01..1.0f64, 18), drop in 0.0..0.1f64) {
         let m = common::model("ong2019");
         let mut st = state_from(&m, &unit_q, &unit_u, 1.0);
-        gaitsim::simulate::place_on_ground(&m, &mut st);
+        gaitsim::scenario::start::place_on_ground(&m, &mut st);
         // lowered into the ground a little, so that both feet may carry load
         st.q[m.coordinate_index("pelvis_ty").unwrap()] -= drop;
         st.activation.copy_from_slice(&act);
@@ -119,7 +119,7 @@ proptest! {
         let sc = gaitsim::scenario::load(path.to_str().unwrap());
         prop_assert!(sc.is_ok(), "refused: {:?}", sc.err().map(|e| e.to_string()));
         let sc = sc.unwrap();
-        let r = gaitsim::rollout::rollout(&sc, &sc.params.means(), None);
+        let r = gaitsim::rollout::rollout(&sc, &sc.params.means());
         prop_assert!(r.terms.total.is_finite() && r.duration > 0.0, "{factor} x {name}: J {} after {} s", r.terms.total, r.duration);
     }
 }
@@ -148,7 +148,7 @@ proptest! {
         let b = gaitsim::scenario::load(out.join("variant.yaml").to_str().unwrap()).unwrap();
         prop_assert_eq!(a.params.names(), b.params.names());
         let x: Vec<f64> = a.params.params.iter().zip(&unit).map(|(p, u)| p.min + u * (p.max - p.min)).collect();
-        let (ra, rb) = (gaitsim::rollout::rollout(&a, &x, None), gaitsim::rollout::rollout(&b, &x, None));
+        let (ra, rb) = (gaitsim::rollout::rollout(&a, &x), gaitsim::rollout::rollout(&b, &x));
         prop_assert!(ra.duration > 0.0);
         prop_assert_eq!(ra.duration.to_bits(), rb.duration.to_bits());
         prop_assert_eq!(ra.terms.total.to_bits(), rb.terms.total.to_bits());

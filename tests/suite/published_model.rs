@@ -220,8 +220,8 @@ fn scone_convert_round_trip_is_bit_identical() {
     let text = std::fs::read_to_string(root(PAR)).unwrap();
     let entries = gaitsim::io::par::parse_par(PAR, &text).unwrap();
     let x = gaitsim::io::par::values_from_par(PAR, &entries, &a.params).unwrap().0;
-    let ra = gaitsim::rollout::rollout(&a, &x, None);
-    let rb = gaitsim::rollout::rollout(&b, &x, None);
+    let ra = gaitsim::rollout::rollout(&a, &x);
+    let rb = gaitsim::rollout::rollout(&b, &x);
     assert!(ra.duration > 0.5);
     assert_eq!(ra.duration.to_bits(), rb.duration.to_bits());
     assert_eq!(ra.terms.total.to_bits(), rb.terms.total.to_bits());
@@ -281,9 +281,9 @@ fn bad_scone_and_sto_files_name_their_line() {
     assert!(e.starts_with("a.scone:2:"), "{e}");
     let m = model();
     let sto = "x\nversion=1\nendheader\ntime\tpelvis_tilt\tbogus\n0\t0.1\t0.2\n";
-    let e = gaitsim::simulate::load_init_str(&m, "s.sto", sto).err().unwrap().to_string();
+    let e = gaitsim::scenario::start::load_init_str(&m, "s.sto", sto).err().unwrap().to_string();
     assert!(e.starts_with("s.sto:5:") && e.contains("bogus"), "{e}");
-    let e = gaitsim::simulate::load_init_str(&m, "s.sto", "x\nendheader\ntime\tpelvis_tilt\n0\tnan\n").err().unwrap().to_string();
+    let e = gaitsim::scenario::start::load_init_str(&m, "s.sto", "x\nendheader\ntime\tpelvis_tilt\n0\tnan\n").err().unwrap().to_string();
     assert!(e.starts_with("s.sto:4:"), "{e}");
 }
 
@@ -344,7 +344,7 @@ fn published_fall(integrator: Option<gaitsim::model::Integrator>, accuracy: Opti
     let text = std::fs::read_to_string(root(PAR)).unwrap();
     let entries = gaitsim::io::par::parse_par(PAR, &text).unwrap();
     let x = gaitsim::io::par::values_from_par(PAR, &entries, &sc.params).unwrap().0;
-    gaitsim::rollout::rollout(&sc, &x, None)
+    gaitsim::rollout::rollout(&sc, &x)
 }
 
 /// The .scone file names SemiExplicitEuler2 at integration_accuracy 0.001 with a 1 ms control

@@ -4,7 +4,8 @@
 use crate::common;
 
 use gaitsim::io::par::{format_par, parse_par, values_from_par};
-use gaitsim::rollout::{initial_state, rollout, static_ground_force};
+use gaitsim::rollout::rollout;
+use gaitsim::scenario::start::{initial_state, static_ground_force};
 use gaitsim::scenario;
 use std::path::PathBuf;
 
@@ -255,8 +256,8 @@ fn offsets_move_the_initial_state() {
 fn rollouts_are_deterministic_and_report_falls() {
     let sc = scenario::load(&scenario_path("scenarios/ong2019/healthy_self_selected.yaml")).unwrap();
     let x = sc.params.means();
-    let a = rollout(&sc, &x, None);
-    let b = rollout(&sc, &x, None);
+    let a = rollout(&sc, &x);
+    let b = rollout(&sc, &x);
     assert_eq!(a.duration.to_bits(), b.duration.to_bits());
     assert_eq!(a.distance.to_bits(), b.distance.to_bits());
     // the untuned controller does not walk 30 s: the fall is detected, not simulated through
