@@ -105,7 +105,7 @@ impl GaitController {
         if !(0.0..=MAX_DELAY).contains(&leg_load_delay) {
             return Err(InputError::new(file, None, "leg_load_sensor_delay", format!("must be within [0, {MAX_DELAY}] s")));
         }
-        for (k, v) in &spec.parameters.0 {
+        for (k, v) in &spec.parameters {
             let r = ctx.value(&k.value, &format!("parameters.{}", k.value), v)?;
             ctx.shared.insert(k.value.clone(), r);
         }

@@ -1,7 +1,7 @@
 //! The controller block of a scenario file, as written. Names and defaults follow SCONE's
 //! GaitStateController, MuscleReflex and DofReflex so SCONE users can read it directly.
 
-use crate::io::ordered::OrderedMap;
+use indexmap::IndexMap;
 use crate::param::ParamValue;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
@@ -28,7 +28,7 @@ pub struct GaitStateSpec {
     pub(crate) upper_body: Option<Spanned<String>>,
     /// Shared values referenced as `$name` from any law (fixed or free).
     #[serde(default)]
-    pub parameters: OrderedMap<Spanned<String>, Value>,
+    pub parameters: IndexMap<Spanned<String>, Value>,
     /// LandingPreparation/Swing -> EarlyStance when leg load exceeds this (body weights).
     pub stance_load_threshold: Option<Value>,
     /// PreSwing -> Swing when leg load drops to this; default = stance_load_threshold.

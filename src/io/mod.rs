@@ -306,7 +306,6 @@ pub fn push_num(out: &mut String, x: f64) {
 }
 
 pub mod csv_rows;
-pub mod ordered;
 pub mod par;
 
 /// A file stem made a plain name for folders (`scenario::check_name`'s letters, digits and

@@ -1,6 +1,6 @@
 //! summary.yaml: what one rollout did and what it cost, written and read with the YAML crate.
 
-use crate::io::ordered::OrderedMap;
+use indexmap::IndexMap;
 use crate::rollout::RolloutSummary;
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -37,14 +37,14 @@ pub struct ObjectiveSummary {
     pub total: f64,
     /// Every reported term (`Objective::reported`), in order.
     #[serde(flatten)]
-    pub terms: OrderedMap<String, TermSummary>,
+    pub terms: IndexMap<String, TermSummary>,
     #[serde(rename = "metabolic_energy_J")]
     pub(crate) metabolic_energy: f64,
     pub(crate) step_speeds_m_s: Vec<f64>,
     /// SCONE's measures (a `.scone` objective): each one's weighted result by its SCONE
     /// name, as `sconecmd` prints them; they sum to J.
-    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
-    pub measures: OrderedMap<String, f64>,
+    #[serde(default, skip_serializing_if = "IndexMap::is_empty")]
+    pub measures: IndexMap<String, f64>,
     /// The first GaitMeasure's steps (SCONE's step_count) and their mean velocity.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gait_measure: Option<GaitMeasureSummary>,
@@ -116,7 +116,7 @@ impl Summary {
     pub fn new(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Summary {
         let (t, o) = (&s.terms, &sc.objective);
         let se2 = sc.model.integrator == crate::model::Integrator::SemiExplicitEuler2;
-        let terms = o.reported().map(|(i, term)| (term.key().to_string(),
+        let terms: IndexMap<String, TermSummary> = o.reported().map(|(i, term)| (term.key().to_string(),
             TermSummary { value: t.values[i], weight: term.weight(), unit: o.unit(term).to_string() })).collect();
         Summary {
             gaitsim: crate::VERSION.to_string(),
@@ -142,9 +142,9 @@ impl Summary {
             integration_substeps: se2.then_some(s.substeps),
             rejected_substeps: se2.then_some(s.rejected_substeps),
             diverged_reason: s.diverged_reason.map(str::to_string),
-            objective: ObjectiveSummary { total: t.total, terms: OrderedMap(terms), metabolic_energy: t.metabolic_energy,
+            objective: ObjectiveSummary { total: t.total, terms, metabolic_energy: t.metabolic_energy,
                 step_speeds_m_s: t.step_speeds.clone(),
-                measures: OrderedMap(o.measures.iter().zip(&t.parts).map(|(m, p)| (m.name.clone(), *p)).collect()),
+                measures: o.measures.iter().zip(&t.parts).map(|(m, p)| (m.name.clone(), *p)).collect(),
                 gait_measure: t.gait.map(|g| GaitMeasureSummary { step_count: g.step_count, step_velocity_m_s: g.step_velocity }) },
             convergence: Vec::new(),
             spread: None,
@@ -165,6 +165,6 @@ impl Summary {
 
     /// The unweighted value of a reported term, by its key.
     pub fn term(&self, key: &str) -> Option<f64> {
-        self.objective.terms.0.iter().find(|(k, _)| k == key).map(|(_, t)| t.value)
+        self.objective.terms.get(key).map(|t| t.value)
     }
 }

@@ -15,7 +15,7 @@ pub(super) fn resolve(ctrl_s: Sourced<GaitStateSpec>, fs: &dyn Files, sources: &
     let line = Some(inc.referenced.line());
     let c = &ctrl_s.value;
     // `symmetric` may stand beside the include: the same controller, per leg (issue 33)
-    if !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.0.is_empty() {
+    if !c.conditional.is_empty() || c.stance_load_threshold.is_some() || !c.parameters.is_empty() {
         return Err(InputError::new(path, line, "controller.include", "an included controller takes no other keys here but `symmetric`"));
     }
     let symmetric = c.symmetric;
