@@ -23,7 +23,7 @@ pub fn hunt_crossley(stiffness: f64, dissipation: f64, depth: f64, rate: f64) ->
 
 /// Simbody's friction coefficient as a function of slip speed (>= 0) and its slope.
 #[inline]
-pub fn friction_coefficient(m: &ContactMaterial, slip: f64) -> (f64, f64) {
+pub(crate) fn friction_coefficient(m: &ContactMaterial, slip: f64) -> (f64, f64) {
     let vt = m.transition_velocity;
     let x = slip / vt;
     let ms = m.static_friction;

@@ -11,7 +11,7 @@ pub struct InputError {
     pub message: String,
     /// The input differs from what a resumed optimization recorded at its start (a flag, a
     /// sweep's settings, the scenario), as opposed to being wrong in itself.
-    pub changed_since_start: bool,
+    pub(crate) changed_since_start: bool,
 }
 
 impl InputError {
@@ -20,7 +20,7 @@ impl InputError {
     }
 
     /// Mark this refusal as a change since the optimization started.
-    pub fn changed_since_start(mut self) -> Self {
+    pub(crate) fn changed_since_start(mut self) -> Self {
         self.changed_since_start = true;
         self
     }
@@ -29,7 +29,7 @@ impl InputError {
 impl InputError {
     /// This error, found in a file that `file:line` named under `key` (a `base:`, `model:` or
     /// include): the message says which key pointed there, so both ends are named.
-    pub fn referenced_from(mut self, file: &str, line: Option<u64>, key: &str) -> Self {
+    pub(crate) fn referenced_from(mut self, file: &str, line: Option<u64>, key: &str) -> Self {
         if self.file != file {
             let at = match line { Some(l) => format!("{file}:{l}"), None => file.to_string() };
             self.message = format!("{} (read as `{key}` of {at})", self.message);

@@ -142,7 +142,7 @@ fn scenario_at(root: &Path, path: &str, text: &str, x: Option<&[f64]>, what: &st
 }
 
 /// A SCONE scenario, read as the published Unimpaired_model.scone with its includes.
-pub fn scone(root: &Path, data: &[u8]) -> Outcome {
+pub(crate) fn scone(root: &Path, data: &[u8]) -> Outcome {
     match text(data, SCONE_PATH) {
         Ok(t) => scenario_at(root, SCONE_PATH, t, None, "scone"),
         Err(refusal) => refusal,
@@ -151,7 +151,7 @@ pub fn scone(root: &Path, data: &[u8]) -> Outcome {
 
 /// A YAML scenario, read as the embedded default scenario (its controller include, model,
 /// state file and the other repository files around it).
-pub fn scenario_yaml(root: &Path, data: &[u8]) -> Outcome {
+pub(crate) fn scenario_yaml(root: &Path, data: &[u8]) -> Outcome {
     match text(data, EMBEDDED_SCENARIO) {
         Ok(t) => scenario_at(root, EMBEDDED_SCENARIO, t, None, "scenario"),
         Err(refusal) => refusal,
@@ -170,16 +170,16 @@ fn model_file(data: &[u8], file: &str) -> Outcome {
     }
 }
 
-pub fn osim(data: &[u8]) -> Outcome {
+pub(crate) fn osim(data: &[u8]) -> Outcome {
     model_file(data, "fuzz.osim")
 }
 
-pub fn model_yaml(data: &[u8]) -> Outcome {
+pub(crate) fn model_yaml(data: &[u8]) -> Outcome {
     model_file(data, "fuzz.yaml")
 }
 
 /// An OpenSim states file as the default model's initial state.
-pub fn sto(data: &[u8]) -> Outcome {
+pub(crate) fn sto(data: &[u8]) -> Outcome {
     let t = match text(data, "fuzz.sto") {
         Ok(t) => t,
         Err(refusal) => return refusal,
@@ -193,7 +193,7 @@ pub fn sto(data: &[u8]) -> Outcome {
 
 /// A `.par` file against the default scenario: read as parameter values and as a seed;
 /// the values are then rolled out.
-pub fn par(data: &[u8]) -> Outcome {
+pub(crate) fn par(data: &[u8]) -> Outcome {
     let t = match text(data, "fuzz.par") {
         Ok(t) => t,
         Err(refusal) => return refusal,
@@ -215,7 +215,7 @@ pub fn par(data: &[u8]) -> Outcome {
 }
 
 /// An excitation CSV driving the default model from its standing state.
-pub fn excitation(data: &[u8]) -> Outcome {
+pub(crate) fn excitation(data: &[u8]) -> Outcome {
     let t = match text(data, "fuzz.csv") {
         Ok(t) => t,
         Err(refusal) => return refusal,
@@ -273,7 +273,7 @@ const CHECKPOINT_READERS: [(&str, CheckpointReader); 2] = [("checkpoint.yaml", P
 /// A checkpoint of `CHECKPOINT_NAMES` in either format, with and without its recorded
 /// settings; one that is accepted writes to a checkpoint.yaml that reads back to the same
 /// text, and its sound runs sample finite candidates.
-pub fn checkpoint(data: &[u8]) -> Outcome {
+pub(crate) fn checkpoint(data: &[u8]) -> Outcome {
     let t = match text(data, "checkpoint") {
         Ok(t) => t,
         Err(refusal) => return refusal,
@@ -312,7 +312,7 @@ fn check_progress(p: &Progress, names: &[String]) {
 /// Structured input for the path from a parsed scenario to its first steps: the bytes pick
 /// the default scenario's parameters within their bounds (two bytes each), then one deficit
 /// (muscle, side, property, factor within its allowed range) and the integration step.
-pub fn first_step(root: &Path, data: &[u8]) -> Outcome {
+pub(crate) fn first_step(root: &Path, data: &[u8]) -> Outcome {
     let sc = default_scenario();
     let mut bytes = data.iter().copied();
     let mut unit = || f64::from(u16::from_le_bytes([bytes.next().unwrap_or(0), bytes.next().unwrap_or(0)])) / 65535.0;

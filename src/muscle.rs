@@ -9,7 +9,7 @@ use crate::model::{Muscle, MuscleModel, MuscleParams};
 
 /// l_opt sin(pennation at l_opt): the fixed width of the pennation model (cached).
 #[inline]
-pub fn fiber_width(m: &Muscle) -> f64 {
+pub(crate) fn fiber_width(m: &Muscle) -> f64 {
     m.fiber_width
 }
 
@@ -107,7 +107,7 @@ pub fn thelen_velocity(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> f64 {
 
 /// Velocity and its derivative with respect to `fm`.
 #[inline]
-pub fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f64, f64) {
+pub(crate) fn thelen_velocity_slope(p: &MuscleParams, a: f64, fal: f64, fm: f64) -> (f64, f64) {
     let inv_af = p.derived.inv_force_velocity_af;
     let flen = p.force_velocity_flen;
     let afl = (a * fal).max(1e-6);
@@ -192,7 +192,7 @@ pub struct FiberEval {
     pub velocity_slope: f64,
     /// d(fiber velocity)/d(MTU length) (1/s), analytic, at fixed fiber length and activation:
     /// how fast the equilibrium moves as the MTU lengthens (the stiff-fiber update uses it).
-    pub velocity_mtu_slope: f64,
+    pub(crate) velocity_mtu_slope: f64,
 }
 
 /// Compliant tendon: tendon force from the fiber length and the velocity that keeps the
@@ -207,14 +207,14 @@ pub fn eval_compliant(kind: MuscleModel, m: &Muscle, a: f64, fiber_length: f64, 
 /// and division form one dependent chain; `muscle_forces` takes it for all muscles before
 /// the rest, so that the chains of different muscles overlap.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Pennated {
+pub(crate) struct Pennated {
     l: f64,
     inv_cosp: f64,
     strain: f64,
 }
 
 #[inline]
-pub fn pennate(m: &Muscle, fiber_length: f64, mtu_length: f64) -> Pennated {
+pub(crate) fn pennate(m: &Muscle, fiber_length: f64, mtu_length: f64) -> Pennated {
     let l = fiber_length.max(min_fiber_length(m));
     let cosp = cos_pennation(m, l);
     let inv_cosp = 1.0 / cosp;
@@ -224,7 +224,7 @@ pub fn pennate(m: &Muscle, fiber_length: f64, mtu_length: f64) -> Pennated {
 
 /// The rest of `eval_compliant`, from `pennate`'s result.
 #[inline]
-pub fn eval_pennated(kind: MuscleModel, m: &Muscle, a: f64, pn: Pennated) -> FiberEval {
+pub(crate) fn eval_pennated(kind: MuscleModel, m: &Muscle, a: f64, pn: Pennated) -> FiberEval {
     let p = &m.params;
     let lopt = m.optimal_fiber_length;
     let (inv_lopt, inv_lslack) = (m.inv_optimal_fiber_length, m.inv_tendon_slack_length);
@@ -260,7 +260,7 @@ pub fn eval_pennated(kind: MuscleModel, m: &Muscle, a: f64, pn: Pennated) -> Fib
 }
 
 /// Rigid tendon: fiber length follows the MTU length; force from the forward curves.
-pub fn eval_rigid(kind: MuscleModel, m: &Muscle, a: f64, mtu_length: f64, mtu_speed: f64) -> (FiberEval, f64) {
+pub(crate) fn eval_rigid(kind: MuscleModel, m: &Muscle, a: f64, mtu_length: f64, mtu_speed: f64) -> (FiberEval, f64) {
     let p = &m.params;
     let lopt = m.optimal_fiber_length;
     let w = fiber_width(m);
@@ -312,7 +312,7 @@ pub fn equilibrium_fiber_length(kind: MuscleModel, m: &Muscle, a: f64, mtu_lengt
 /// (along the tendon) = speed k_T / (k_F + k_T), and the fiber force then follows the
 /// force-velocity curve. A slack tendon takes all of the speed. Zero speed gives
 /// `equilibrium_fiber_length`.
-pub fn equilibrium_fiber_length_moving(m: &Muscle, a: f64, mtu_length: f64, mtu_speed: f64) -> f64 {
+pub(crate) fn equilibrium_fiber_length_moving(m: &Muscle, a: f64, mtu_length: f64, mtu_speed: f64) -> f64 {
     let kind = MuscleModel::Thelen2003;
     if mtu_speed == 0.0 {
         return equilibrium_fiber_length(kind, m, a, mtu_length);
@@ -363,7 +363,7 @@ fn bisect_fiber_length(m: &Muscle, mtu_length: f64, residual: impl Fn(f64) -> f6
 /// First-order activation dynamics (OpenSim's MuscleFirstOrderActivationDynamicModel):
 /// time constant grows with activation when activating and shrinks when deactivating.
 #[inline]
-pub fn activation_time_constant(p: &MuscleParams, u: f64, a: f64) -> f64 {
+pub(crate) fn activation_time_constant(p: &MuscleParams, u: f64, a: f64) -> f64 {
     if u > a {
         p.activation_time_constant * (0.5 + 1.5 * a)
     } else {

@@ -9,7 +9,7 @@ use std::fmt;
 /// A value as written in a scenario: a number (fixed), a declaration string, or a
 /// reference `$name` to a shared value declared under `parameters:`.
 #[derive(Debug, Clone, PartialEq)]
-pub enum ParamValue {
+pub(crate) enum ParamValue {
     Number(f64),
     Text(String),
 }
@@ -41,7 +41,7 @@ impl<'de> Deserialize<'de> for ParamValue {
 
 /// A parsed declaration.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Decl {
+pub(crate) enum Decl {
     Fixed(f64),
     Free { mean: f64, std: f64, min: f64, max: f64 },
 }
@@ -58,11 +58,11 @@ fn num(s: &str, what: &str) -> Result<f64, String> {
 /// Default auto_std_factor: the std of a `~mean<min,max>` declaration is
 /// max(0.1 |mean|, 0.01), a tenth of the starting value, wide enough for CMA-ES to move
 /// every parameter and narrow enough to stay near a working gait.
-pub const DEFAULT_AUTO_STD_FACTOR: f64 = 0.1;
+pub(crate) const DEFAULT_AUTO_STD_FACTOR: f64 = 0.1;
 
 /// Parse `mean~std<min,max>`. Forms: `x` (fixed), `mean~std`, `mean~std<min,max>`,
 /// `~mean<min,max>` (SCONE: std = max(auto_std_factor |mean|, 0.01)).
-pub fn parse_decl(text: &str, auto_std_factor: f64) -> Result<Decl, String> {
+pub(crate) fn parse_decl(text: &str, auto_std_factor: f64) -> Result<Decl, String> {
     let s = text.trim();
     let (body, bounds) = match s.find('<') {
         Some(i) => {
@@ -103,10 +103,10 @@ pub fn parse_decl(text: &str, auto_std_factor: f64) -> Result<Decl, String> {
 /// the covariance diag(std^2); past a condition number of 1e14 (pycma's tolconditioncov) the
 /// eigen decomposition loses the narrow directions to round-off, and the step size then
 /// grows without bound.
-pub const MAX_STD_RATIO: f64 = 1e7;
+pub(crate) const MAX_STD_RATIO: f64 = 1e7;
 
 /// The (widest, narrowest) pair of `std` when their ratio exceeds `MAX_STD_RATIO`.
-pub fn std_ratio_violation(std: &[f64]) -> Option<(usize, usize)> {
+pub(crate) fn std_ratio_violation(std: &[f64]) -> Option<(usize, usize)> {
     let by = |a: &(usize, &f64), b: &(usize, &f64)| a.1.total_cmp(b.1);
     let wide = std.iter().enumerate().max_by(by)?.0;
     let narrow = std.iter().enumerate().min_by(by)?.0;
@@ -114,28 +114,28 @@ pub fn std_ratio_violation(std: &[f64]) -> Option<(usize, usize)> {
 }
 
 /// The message for `std_ratio_violation`'s pair.
-pub fn std_ratio_message(names: &[String], std: &[f64], (wide, narrow): (usize, usize)) -> String {
+pub(crate) fn std_ratio_message(names: &[String], std: &[f64], (wide, narrow): (usize, usize)) -> String {
     format!("initial std {:e} is {:.1e} times that of `{}` ({:e}); CMA-ES takes at most {:e} times (a covariance condition of 1e14)",
         std[wide], std[wide] / std[narrow], names[narrow], std[narrow], MAX_STD_RATIO)
 }
 
 /// A number resolved at run time: fixed, or the value of free parameter `i`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ParamRef {
+pub(crate) enum ParamRef {
     Fixed(f64),
     Free(usize),
 }
 
 impl ParamRef {
     #[inline]
-    pub fn get(&self, x: &[f64]) -> f64 {
+    pub(crate) fn get(&self, x: &[f64]) -> f64 {
         match *self {
             ParamRef::Fixed(v) => v,
             ParamRef::Free(i) => x[i],
         }
     }
     /// Largest value this can take (for sizing delay buffers).
-    pub fn upper(&self, set: &ParamSet) -> f64 {
+    pub(crate) fn upper(&self, set: &ParamSet) -> f64 {
         match *self {
             ParamRef::Fixed(v) => v,
             ParamRef::Free(i) => {
@@ -159,7 +159,7 @@ pub struct FreeParam {
 /// gives the per-leg parameters of both legs, or a per-leg name of a symmetric controller's
 /// parameter (docs/controller.md, "Per-leg controllers").
 #[derive(Debug, Clone, PartialEq)]
-pub enum Alias {
+pub(crate) enum Alias {
     /// The symmetric name of these per-leg parameters (one per leg): a symmetric `.par`
     /// seeds each of them.
     Symmetric(Vec<usize>),
@@ -198,13 +198,13 @@ impl ParamSet {
         self.params.iter().map(|p| p.std).collect()
     }
     /// The parameters another controller form names `name` (`Alias`), if any.
-    pub fn alias(&self, name: &str) -> Option<&Alias> {
+    pub(crate) fn alias(&self, name: &str) -> Option<&Alias> {
         self.aliases.get(name)
     }
 
     /// Record `name` as the other controller form's name of free parameter `p`: its
     /// symmetric name (`per_leg`: p is a per-leg parameter) or one of its per-leg names.
-    pub fn add_alias(&mut self, name: &str, p: ParamRef, per_leg: bool) {
+    pub(crate) fn add_alias(&mut self, name: &str, p: ParamRef, per_leg: bool) {
         let ParamRef::Free(i) = p else { return };
         if self.index.contains_key(name) {
             return;
@@ -220,7 +220,7 @@ impl ParamSet {
     }
 
     /// Register a declaration under `name`; fixed values need no entry.
-    pub fn declare(&mut self, name: &str, decl: Decl) -> ParamRef {
+    pub(crate) fn declare(&mut self, name: &str, decl: Decl) -> ParamRef {
         match decl {
             Decl::Fixed(v) => ParamRef::Fixed(v),
             Decl::Free { mean, std, min, max } => {

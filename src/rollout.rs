@@ -21,13 +21,13 @@ pub struct RolloutSummary {
     pub fell: bool,
     pub fall_time: Option<f64>,
     /// The state became non-finite or unbounded (counted as a fall).
-    pub diverged: bool,
+    pub(crate) diverged: bool,
     /// Why, when the integrator gave up rather than the state (semi_explicit_euler2's
     /// step limit).
-    pub diverged_reason: Option<&'static str>,
+    pub(crate) diverged_reason: Option<&'static str>,
     /// semi_explicit_euler2's accepted and rejected steps (0 for the fixed-step integrators).
     pub substeps: u64,
-    pub rejected_substeps: u64,
+    pub(crate) rejected_substeps: u64,
     /// Forward displacement of the centre of mass (m).
     pub distance: f64,
     pub speed: f64,
@@ -97,7 +97,7 @@ impl<'m, W: Write> TrajectoryWriter<'m, W> {
     }
 
     /// The rows written, handed on to `out`, which is returned.
-    pub fn finish(self) -> std::io::Result<W> {
+    pub(crate) fn finish(self) -> std::io::Result<W> {
         match self.error {
             Some(e) => Err(io_error(e)),
             None => self.rows.finish(),

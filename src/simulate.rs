@@ -11,7 +11,7 @@ use std::ops::ControlFlow;
 
 /// Where muscle excitations come from in an open-loop run.
 #[derive(Debug, Clone)]
-pub enum Excitation {
+pub(crate) enum Excitation {
     Constant(f64),
     /// Piecewise-linear in time; muscles without a column stay at minimum activation.
     Table { time: Vec<f64>, columns: Vec<(usize, Vec<f64>)> },
@@ -20,12 +20,12 @@ pub enum Excitation {
 }
 
 impl Excitation {
-    pub fn from_csv(model: &Model, path: &str) -> Result<Excitation, InputError> {
+    pub(crate) fn from_csv(model: &Model, path: &str) -> Result<Excitation, InputError> {
         Excitation::from_table(model, path, read_numeric_csv(path)?)
     }
 
     /// `from_csv` of a file's text (`path` names it in errors).
-    pub fn from_csv_text(model: &Model, path: &str, text: &str) -> Result<Excitation, InputError> {
+    pub(crate) fn from_csv_text(model: &Model, path: &str, text: &str) -> Result<Excitation, InputError> {
         Excitation::from_table(model, path, crate::io::parse_numeric_csv(path, text)?)
     }
 
@@ -54,7 +54,7 @@ impl Excitation {
     }
 
     /// Fill `out` with excitations at time `t`.
-    pub fn eval(&self, model: &Model, t: f64, out: &mut [f64]) {
+    pub(crate) fn eval(&self, model: &Model, t: f64, out: &mut [f64]) {
         match self {
             Excitation::Constant(v) => out.iter_mut().for_each(|o| *o = *v),
             Excitation::Table { time, columns } => {
@@ -95,20 +95,20 @@ impl Excitation {
     }
 }
 
-pub struct SimOptions {
-    pub duration: f64,
-    pub step: f64,
+pub(crate) struct SimOptions {
+    pub(crate) duration: f64,
+    pub(crate) step: f64,
     pub(crate) output_interval: f64,
 }
 
-pub struct SimSummary {
-    pub steps: u64,
+pub(crate) struct SimSummary {
+    pub(crate) steps: u64,
     pub(crate) simulated_time: f64,
-    pub diverged: bool,
+    pub(crate) diverged: bool,
 }
 
 /// CSV header for `simulate` output.
-pub fn header(model: &Model) -> Vec<String> {
+pub(crate) fn header(model: &Model) -> Vec<String> {
     let mut cols: Vec<String> = vec!["time".into()];
     cols.extend(model.coordinates.iter().map(|c| c.name.clone()));
     cols.extend(model.coordinates.iter().map(|c| format!("{}_u", c.name)));
@@ -127,13 +127,13 @@ pub fn header(model: &Model) -> Vec<String> {
 }
 
 /// One `simulate` output row.
-pub fn write_row<W: Write>(model: &Model, st: &State, out: &mut CsvRows<W>) -> csv::Result<()> {
+pub(crate) fn write_row<W: Write>(model: &Model, st: &State, out: &mut CsvRows<W>) -> csv::Result<()> {
     row_fields(model, st, out)?;
     out.end_row()
 }
 
 /// The fields of one output row, in `header` order (a trajectory row begins with them).
-pub fn row_fields<W: Write>(model: &Model, st: &State, out: &mut CsvRows<W>) -> csv::Result<()> {
+pub(crate) fn row_fields<W: Write>(model: &Model, st: &State, out: &mut CsvRows<W>) -> csv::Result<()> {
     out.number(st.time)?;
     let n = model.ndof();
     for i in 0..n {
@@ -158,11 +158,11 @@ pub fn row_fields<W: Write>(model: &Model, st: &State, out: &mut CsvRows<W>) -> 
 
 /// Sees the state at every output interval of an open-loop run, evaluated at its time
 /// (forces included); `Break` ends the run there (a row that could not be written).
-pub type Observer<'o> = dyn FnMut(&State) -> ControlFlow<()> + 'o;
+pub(crate) type Observer<'o> = dyn FnMut(&State) -> ControlFlow<()> + 'o;
 
 /// Run open loop for `opts.duration`, showing `observe` (if given) the state every output
 /// interval and at the end. Stops early at a diverged state or when `observe` breaks.
-pub fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, mut observe: Option<&mut Observer>) -> SimSummary {
+pub(crate) fn run(model: &Model, st: &mut State, exc: &Excitation, opts: &SimOptions, mut observe: Option<&mut Observer>) -> SimSummary {
     let nsteps = (opts.duration / opts.step).round() as u64;
     let every = ((opts.output_interval / opts.step).round() as u64).max(1);
     let mut exc_buf = vec![0.0; model.muscles.len()];

@@ -5,7 +5,7 @@
 //! moving-point geometry reproduce OpenSim's numbers.
 
 #[derive(Debug, Clone)]
-pub struct Spline {
+pub(crate) struct Spline {
     x: Vec<f64>,
     y: Vec<f64>,
     b: Vec<f64>,
@@ -16,7 +16,7 @@ pub struct Spline {
 impl Spline {
     /// `x` must be strictly increasing with at least two knots (checked by the caller so the
     /// error can carry a file position).
-    pub fn new(x: &[f64], y: &[f64]) -> Spline {
+    pub(crate) fn new(x: &[f64], y: &[f64]) -> Spline {
         let n = x.len();
         let mut b = vec![0.0; n];
         let mut c = vec![0.0; n];
@@ -76,7 +76,7 @@ impl Spline {
 
     /// Value, first and second derivative at `t`.
     #[inline]
-    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+    pub(crate) fn eval(&self, t: f64) -> (f64, f64, f64) {
         let n = self.x.len();
         if t < self.x[0] {
             return (self.y[0] + (t - self.x[0]) * self.b[0], self.b[0], 0.0);

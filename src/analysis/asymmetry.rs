@@ -57,12 +57,12 @@ pub struct SideMeasure {
 /// What the per-side measures are taken from: the trajectory's time, each side's signals
 /// (`lab_signals`, lab conventions), vertical ground reaction (N) and heel position (m).
 pub(crate) struct SideInputs<'a> {
-    pub t: &'a [f64],
-    pub signals: &'a HashMap<String, [Vec<f64>; 2]>,
-    pub grf_y: [&'a [f64]; 2],
-    pub threshold_n: f64,
+    pub(crate) t: &'a [f64],
+    pub(crate) signals: &'a HashMap<String, [Vec<f64>; 2]>,
+    pub(crate) grf_y: [&'a [f64]; 2],
+    pub(crate) threshold_n: f64,
     /// Heel x of each side at each sample (m).
-    pub heel_x: [Vec<f64>; 2],
+    pub(crate) heel_x: [Vec<f64>; 2],
 }
 
 /// Every measure of SIDE_MEASURES for both sides, in that order.
@@ -83,7 +83,7 @@ pub(crate) fn side_measures(inp: &SideInputs, ev: &[LegEvents; 2]) -> Vec<SideMe
 }
 
 /// Robinson, Herzog & Nigg 1987: 100 (R - L) / (0.5 (R + L)), in %.
-pub fn robinson_index(right: f64, left: f64) -> f64 {
+pub(crate) fn robinson_index(right: f64, left: f64) -> f64 {
     100.0 * (right - left) / (0.5 * (right + left))
 }
 
@@ -120,7 +120,7 @@ fn cycle_measures(inp: &SideInputs, s: usize, c: &Cycle) -> [f64; N] {
 
 /// The report's table: each side's mean and SD over its cycles, the difference and its
 /// spread, and the symmetry index.
-pub fn sides_html(sides: &[SideMeasure]) -> String {
+pub(crate) fn sides_html(sides: &[SideMeasure]) -> String {
     use super::output::f;
     let mut h = String::from("<h2>Left and right</h2><table><tr><th>measure</th><th>unit</th><th>right mean</th><th>right SD</th>\
         <th>left mean</th><th>left SD</th><th>right - left</th><th>spread of the difference</th><th>symmetry index (%)</th><th>cycles r/l</th></tr>\n");
@@ -140,7 +140,7 @@ pub fn sides_html(sides: &[SideMeasure]) -> String {
 
 /// Table columns of the per-side measures (the sweep summary's): per measure the right and
 /// left means, then the symmetry index, or for an angle the difference.
-pub fn column_names() -> Vec<String> {
+pub(crate) fn column_names() -> Vec<String> {
     SIDE_MEASURES.iter().flat_map(|(k, u, scale)| {
         let last = match scale { Scale::Ratio => format!("{k}_symmetry_index [%]"), Scale::Interval => format!("{k}_right_minus_left [{u}]") };
         [format!("{k}_right [{u}]"), format!("{k}_left [{u}]"), last]
@@ -148,7 +148,7 @@ pub fn column_names() -> Vec<String> {
 }
 
 /// One gait's cells under `column_names` (empty where a side had no cycle).
-pub fn cells(sides: &[SideMeasure]) -> Vec<String> {
+pub(crate) fn cells(sides: &[SideMeasure]) -> Vec<String> {
     let cell = |v: Option<f64>| v.map(|v| v.to_string()).unwrap_or_default();
     SIDE_MEASURES.iter().flat_map(|(k, _, scale)| {
         let m = sides.iter().find(|m| m.measure == *k);

@@ -7,9 +7,9 @@ use super::plot::{fonts, LAYER_COLORS};
 use plotters::prelude::*;
 
 /// One run of one set: its best J so far (y) by generation over all sets (x).
-pub struct ConvergenceLine<'a> {
-    pub run: usize,
-    pub points: &'a [(f64, f64)],
+pub(crate) struct ConvergenceLine<'a> {
+    pub(crate) run: usize,
+    pub(crate) points: &'a [(f64, f64)],
 }
 
 const SIZE: (u32, u32) = (1100, 600);
@@ -17,7 +17,7 @@ const SIZE: (u32, u32) = (1100, 600);
 /// PNG bytes and SVG text of the figure. `set_starts`: (x where the set starts, set number)
 /// of every set after the first. Non-finite points are left out (they never come from
 /// history.csv's costs, which are finite, but a figure must not draw one).
-pub fn convergence_figure(title: &str, lines: &[ConvergenceLine], set_starts: &[(f64, usize)]) -> Result<(Vec<u8>, String), String> {
+pub(crate) fn convergence_figure(title: &str, lines: &[ConvergenceLine], set_starts: &[(f64, usize)]) -> Result<(Vec<u8>, String), String> {
     fonts();
     let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
     draw(BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area(), title, lines, set_starts)?;

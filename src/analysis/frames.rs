@@ -3,7 +3,6 @@
 //! per integration step, re-evaluated on demand, and the gait cycles from its ground reaction.
 
 use super::{events, LegEvents};
-use crate::control::GaitState;
 use crate::engine::{self, State};
 use crate::model::{Model, VecN};
 use crate::rollout::Rollout;
@@ -13,13 +12,12 @@ use crate::scenario::Scenario;
 #[derive(Debug, Clone)]
 pub struct Frame {
     pub time: f64,
-    pub q: VecN,
-    pub u: VecN,
-    pub activation: Vec<f64>,
-    pub fiber_length: Vec<f64>,
+    pub(crate) q: VecN,
+    pub(crate) u: VecN,
+    pub(crate) activation: Vec<f64>,
+    pub(crate) fiber_length: Vec<f64>,
     /// The controller's output at this step (the simulated EMG).
-    pub excitation: Vec<f64>,
-    pub leg_state: [Option<GaitState>; 2],
+    pub(crate) excitation: Vec<f64>,
 }
 
 impl Frame {
@@ -43,12 +41,11 @@ impl Frame {
 pub struct Replay {
     pub frames: Vec<Frame>,
     pub step: f64,
-    pub grf_y: [Vec<f64>; 2],
-    pub events: [LegEvents; 2],
+    pub(crate) events: [LegEvents; 2],
 }
 
 impl Replay {
-    pub fn times(&self) -> Vec<f64> {
+    pub(crate) fn times(&self) -> Vec<f64> {
         self.frames.iter().map(|f| f.time).collect()
     }
 }
@@ -60,9 +57,9 @@ pub fn replay(sc: &Scenario, x: &[f64], grf_threshold: f64, skip_steps: usize) -
     let mut r = Rollout::new(sc, x);
     let mut frames = Vec::new();
     let mut grf_y = [Vec::new(), Vec::new()];
-    let mut keep = |st: &State, cs: &crate::control::ControllerState| {
+    let mut keep = |st: &State, _: &crate::control::ControllerState| {
         frames.push(Frame { time: st.time, q: st.q, u: st.u, activation: st.activation.clone(), fiber_length: st.fiber_length.clone(),
-            excitation: st.excitation.clone(), leg_state: cs.leg_state });
+            excitation: st.excitation.clone() });
         grf_y[0].push(st.grf[0].y);
         grf_y[1].push(st.grf[1].y);
     };
@@ -70,5 +67,5 @@ pub fn replay(sc: &Scenario, x: &[f64], grf_threshold: f64, skip_steps: usize) -
     let t: Vec<f64> = frames.iter().map(|f| f.time).collect();
     let bw = model.total_mass * model.gravity.norm();
     let events = events(&t, [&grf_y[0], &grf_y[1]], grf_threshold * bw, skip_steps);
-    Replay { frames, step: sc.simulation.step, grf_y, events }
+    Replay { frames, step: sc.simulation.step, events }
 }

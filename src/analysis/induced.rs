@@ -21,7 +21,7 @@ pub enum Constraint {
 }
 
 impl Constraint {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Constraint::Point => "point",
             Constraint::Rolling => "rolling",
@@ -32,27 +32,25 @@ impl Constraint {
 /// Targets per leg, in output order: mass-centre accelerations (m/s^2), the leg's joint
 /// angular accelerations with the lab's signs (rad/s^2), and the foot's ground reaction (N).
 pub const TARGETS: [&str; 7] = ["com_forward", "com_vertical", "hip_flexion", "knee_flexion", "ankle_dorsiflexion", "grf_forward", "grf_vertical"];
-pub const TARGET_UNITS: [&str; 7] = ["m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "N", "N"];
+pub(crate) const TARGET_UNITS: [&str; 7] = ["m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "N", "N"];
 pub const NT: usize = TARGETS.len();
 
 /// Vertical force (N) above which a foot is held: OpenSim's InducedAccelerations examples
 /// use 5 to 20 N; 10 N is above the contact model's light touches and far below a step's load.
-pub const DEFAULT_THRESHOLD_N: f64 = 10.0;
+pub(crate) const DEFAULT_THRESHOLD_N: f64 = 10.0;
 
 /// Sources after the muscles, in output order.
-pub const OTHER_SOURCES: [&str; 4] = ["gravity", "velocity", "ligaments", "other"];
+pub(crate) const OTHER_SOURCES: [&str; 4] = ["gravity", "velocity", "ligaments", "other"];
 
 /// One frame's contributions: `[source][leg][target]`, sources being the muscles in model
 /// order then `OTHER_SOURCES`; the muscles' contributions per newton; the model's actual
 /// values of the targets and the sum of the contributions.
 #[derive(Debug, Clone)]
 pub struct FrameInduced {
-    pub contribution: Vec<[[f64; NT]; 2]>,
-    pub per_newton: Vec<[[f64; NT]; 2]>,
+    pub(crate) contribution: Vec<[[f64; NT]; 2]>,
+    pub(crate) per_newton: Vec<[[f64; NT]; 2]>,
     pub actual: [[f64; NT]; 2],
     pub sum: [[f64; NT]; 2],
-    /// Number of constraint rows on each foot (0: the foot is free).
-    pub constraint_rows: [usize; 2],
 }
 
 /// The model's pieces the targets refer to, found once.
@@ -289,7 +287,7 @@ pub fn frame_induced(model: &Model, st: &mut State, tg: &Targets, constraint: Co
         }
     }
     let actual = actual_targets(model, tg, st, &jcom, com_bias, &actual_udot);
-    Some(FrameInduced { contribution, per_newton, actual, sum, constraint_rows })
+    Some(FrameInduced { contribution, per_newton, actual, sum })
 }
 
 /// The targets as the simulation has them (compliant contact, its own u').

@@ -12,28 +12,28 @@ use crate::model::Model;
 use std::collections::HashMap;
 
 /// Mean and SD over cycles of one curve (101 points).
-pub type Curve = (Vec<f64>, Vec<f64>);
+pub(crate) type Curve = (Vec<f64>, Vec<f64>);
 
 /// A source's curves and single-limb-stance averages, per target.
 #[derive(Debug, Clone)]
 pub struct SourceStats {
     pub label: String,
-    pub curves: Vec<Curve>,
+    pub(crate) curves: Vec<Curve>,
     /// (mean, SD) over cycles of the single-limb-stance average.
     pub single_limb: Vec<(f64, f64)>,
 }
 
 #[derive(Debug, Clone)]
 pub struct InducedCycles {
-    pub constraint: Constraint,
-    pub threshold_n: f64,
+    pub(crate) constraint: Constraint,
+    pub(crate) threshold_n: f64,
     pub cycles: usize,
-    pub single_limb_cycles: usize,
+    pub(crate) single_limb_cycles: usize,
     /// Mean foot off (% cycle).
-    pub foot_off: f64,
+    pub(crate) foot_off: f64,
     pub sources: Vec<SourceStats>,
     /// Muscles' contributions per newton of their force.
-    pub per_newton: Vec<SourceStats>,
+    pub(crate) per_newton: Vec<SourceStats>,
     /// The simulation's own values of the targets and the sum of the contributions.
     pub actual: SourceStats,
     pub sum: SourceStats,

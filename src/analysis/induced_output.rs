@@ -14,7 +14,7 @@ use std::path::Path;
 
 /// Muscles whose contributions the note and the figures single out (Arnold et al. 2005,
 /// Steele et al. 2010), by their names without side in the Ong et al. 2019 model.
-pub const KEY_MUSCLES: [&str; 5] = ["soleus", "gastroc", "vasti", "glut_max", "rect_fem"];
+pub(crate) const KEY_MUSCLES: [&str; 5] = ["soleus", "gastroc", "vasti", "glut_max", "rect_fem"];
 
 /// Targets drawn in the stacked figure: support, progression, knee.
 const STACKED_TARGETS: [usize; 3] = [1, 0, 3];
@@ -55,7 +55,7 @@ fn single_limb_csv(list: &[SourceStats]) -> String {
 }
 
 /// analysis.json's `induced` object: settings, the check, single-limb-stance averages.
-pub fn to_json(r: &InducedCycles, other: Option<&InducedCycles>) -> Value {
+pub(crate) fn to_json(r: &InducedCycles, other: Option<&InducedCycles>) -> Value {
     let table = |list: &[SourceStats]| -> Value {
         let mut o = serde_json::Map::new();
         for src in list {
@@ -103,7 +103,7 @@ fn layers(r: &InducedCycles, k: usize) -> Vec<(String, Vec<f64>)> {
 }
 
 /// Write every file of one analysis into `dir`; returns their names.
-pub fn write_induced(dir: &Path, source: &str, r: &InducedCycles, other: Option<&InducedCycles>) -> Result<Vec<String>, Box<dyn std::error::Error>> {
+pub(crate) fn write_induced(dir: &Path, source: &str, r: &InducedCycles, other: Option<&InducedCycles>) -> Result<Vec<String>, Box<dyn std::error::Error>> {
     std::fs::create_dir_all(dir)?;
     let mut files = Vec::new();
     for (k, t) in TARGETS.iter().enumerate() {
@@ -132,7 +132,7 @@ pub fn write_induced(dir: &Path, source: &str, r: &InducedCycles, other: Option<
 
 /// Overlay of several results: a panel per key muscle (vertical mass-centre acceleration)
 /// with one line per result, and the single-limb-stance table side by side.
-pub fn write_compare(dir: &Path, list: &[(&str, &InducedCycles)]) -> Result<Vec<String>, Box<dyn std::error::Error>> {
+pub(crate) fn write_compare(dir: &Path, list: &[(&str, &InducedCycles)]) -> Result<Vec<String>, Box<dyn std::error::Error>> {
     std::fs::create_dir_all(dir)?;
     let mut panels = Vec::new();
     for (k, unit) in [(1usize, "m/s^2"), (3, "rad/s^2")] {
@@ -151,7 +151,7 @@ pub fn write_compare(dir: &Path, list: &[(&str, &InducedCycles)]) -> Result<Vec<
 
 /// The induced-acceleration section of a report: settings, the single-limb-stance table of
 /// every source (per result), the check against the simulation, and the figures in `dir`.
-pub fn report_section(dir: &Path, list: &[(&str, &InducedCycles)], other: Option<&InducedCycles>) -> String {
+pub(crate) fn report_section(dir: &Path, list: &[(&str, &InducedCycles)], other: Option<&InducedCycles>) -> String {
     let mut h = String::from("<h2>Induced accelerations</h2>\n");
     for (label, r) in list {
         let _ = writeln!(h, "<p><b>{}</b>: {} constraint at feet loaded above {} N; {} cycles ({} with single-limb stance); foot off at {:.0} % of the cycle.</p>",

@@ -4,15 +4,15 @@
 //! Conventions and definitions are in docs/analysis.md.
 
 pub mod asymmetry;
-pub mod convergence_plot;
+pub(crate) mod convergence_plot;
 pub mod frames;
 pub mod induced;
 pub mod induced_cycles;
-pub mod induced_output;
-pub mod normative;
-pub mod output;
-pub mod paper;
-pub mod plot;
+pub(crate) mod induced_output;
+pub(crate) mod normative;
+pub(crate) mod output;
+pub(crate) mod paper;
+pub(crate) mod plot;
 pub mod spread;
 pub mod static_opt;
 
@@ -24,10 +24,10 @@ use serde_json::{json, Value};
 use std::collections::HashMap;
 
 /// Curve names in output order.
-pub const CURVE_NAMES: [&str; 9] = ["hip_flexion", "knee_flexion", "ankle_dorsiflexion", "pelvic_tilt", "hip_extension_moment",
+pub(crate) const CURVE_NAMES: [&str; 9] = ["hip_flexion", "knee_flexion", "ankle_dorsiflexion", "pelvic_tilt", "hip_extension_moment",
     "knee_extension_moment", "ankle_plantarflexion_moment", "grf_horizontal", "grf_vertical"];
 
-pub fn curve_unit(name: &str) -> &'static str {
+pub(crate) fn curve_unit(name: &str) -> &'static str {
     if name.ends_with("moment") { "N m/kg" } else if name.starts_with("grf") { "BW" } else { "deg" }
 }
 
@@ -61,7 +61,7 @@ impl Trajectory {
     }
 
     /// A trajectory from CSV text held in memory (a rollout's rows); `label` names it in errors.
-    pub fn parse(label: &str, text: &str) -> Result<Trajectory, InputError> {
+    pub(crate) fn parse(label: &str, text: &str) -> Result<Trajectory, InputError> {
         Ok(Trajectory::from_table(label, crate::io::parse_numeric_csv(label, text)?))
     }
 
@@ -72,14 +72,14 @@ impl Trajectory {
         }
         Trajectory { file: path.to_string(), columns }
     }
-    pub fn col(&self, name: &str) -> Result<&[f64], InputError> {
+    pub(crate) fn col(&self, name: &str) -> Result<&[f64], InputError> {
         self.columns.get(name).map(|v| v.as_slice())
             .ok_or_else(|| InputError::new(&self.file, Some(1), name, "column missing (write trajectories with `gaitsim evaluate`)"))
     }
 }
 
 /// Crossings of `y` through `threshold`: (rising times, falling times), linearly interpolated.
-pub fn crossings(t: &[f64], y: &[f64], threshold: f64) -> (Vec<f64>, Vec<f64>) {
+pub(crate) fn crossings(t: &[f64], y: &[f64], threshold: f64) -> (Vec<f64>, Vec<f64>) {
     let (mut up, mut down) = (Vec::new(), Vec::new());
     for k in 1..t.len().min(y.len()) {
         let (a, b) = (y[k - 1] - threshold, y[k] - threshold);
@@ -93,7 +93,7 @@ pub fn crossings(t: &[f64], y: &[f64], threshold: f64) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Linear interpolation of (t, y) at time x (clamped at the ends).
-pub fn interp(t: &[f64], y: &[f64], x: f64) -> f64 {
+pub(crate) fn interp(t: &[f64], y: &[f64], x: f64) -> f64 {
     if t.is_empty() {
         return f64::NAN;
     }
@@ -109,11 +109,11 @@ pub fn interp(t: &[f64], y: &[f64], x: f64) -> f64 {
 }
 
 /// Resample `y` over [t0, t1] at n evenly spaced points (0 to 100 % of the cycle).
-pub fn normalise(t: &[f64], y: &[f64], t0: f64, t1: f64, n: usize) -> Vec<f64> {
+pub(crate) fn normalise(t: &[f64], y: &[f64], t0: f64, t1: f64, n: usize) -> Vec<f64> {
     (0..n).map(|i| interp(t, y, t0 + (t1 - t0) * i as f64 / (n - 1) as f64)).collect()
 }
 
-pub fn mean_sd(cycles: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
+pub(crate) fn mean_sd(cycles: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
     let n = cycles.first().map(|c| c.len()).unwrap_or(0);
     let m = cycles.len() as f64;
     let mean: Vec<f64> = (0..n).map(|i| cycles.iter().map(|c| c[i]).sum::<f64>() / m).collect();
@@ -143,7 +143,7 @@ pub fn ncc(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// 51-point normative curve resampled to `n` points.
-pub fn resample_51(v: &[f64], n: usize) -> Vec<f64> {
+pub(crate) fn resample_51(v: &[f64], n: usize) -> Vec<f64> {
     let t: Vec<f64> = (0..v.len()).map(|i| i as f64 * 2.0).collect();
     (0..n).map(|i| interp(&t, v, 100.0 * i as f64 / (n - 1) as f64)).collect()
 }
@@ -157,7 +157,7 @@ pub struct Cycle {
 }
 
 /// Mean and SD of one curve: right leg, left leg, both legs pooled.
-pub type CurveStats = [(Vec<f64>, Vec<f64>); 3];
+pub(crate) type CurveStats = [(Vec<f64>, Vec<f64>); 3];
 
 #[derive(Debug, Clone, Default)]
 pub struct LegEvents {
@@ -241,12 +241,12 @@ pub fn events(t: &[f64], grf_y: [&[f64]; 2], threshold_n: f64, skip_steps: usize
 
 /// Everything the analysis computed, ready for output.
 pub struct Analysis {
-    pub source: String,
-    pub model: String,
-    pub options: Options,
+    pub(crate) source: String,
+    pub(crate) model: String,
+    pub(crate) options: Options,
     pub(crate) body_mass: f64,
     pub(crate) leg_length: f64,
-    pub events: [LegEvents; 2],
+    pub(crate) events: [LegEvents; 2],
     /// Per curve: per leg (r, l) and both legs pooled; mean and SD at 101 and at 51 points.
     pub curves: HashMap<String, CurveStats>,
     pub(crate) curves51: HashMap<String, CurveStats>,
@@ -260,17 +260,17 @@ pub struct Analysis {
     pub(crate) discrete_z: HashMap<String, (f64, f64, f64)>,
     /// Induced accelerations under the default foot constraint and under the other one,
     /// when the caller computed them from the result's frames (`gaitsim analyze` does).
-    pub induced: Option<(induced_cycles::InducedCycles, induced_cycles::InducedCycles)>,
+    pub(crate) induced: Option<(induced_cycles::InducedCycles, induced_cycles::InducedCycles)>,
     /// The run-to-run spread of the optimization the gait came from (its summary.yaml's
     /// `spread:` block), when the caller has one; shown in the report beside this gait.
-    pub spread: Option<spread::Spread>,
+    pub(crate) spread: Option<spread::Spread>,
     /// Each side on its own and their symmetry (asymmetry::SIDE_MEASURES order).
     pub sides: Vec<asymmetry::SideMeasure>,
 }
 
 /// Leg length for dimensionless speed: height of the hip joint centre above the ground in
 /// the default standing pose (the model's default pose, lowered onto the ground).
-pub fn standing_hip_height(model: &Model) -> f64 {
+pub(crate) fn standing_hip_height(model: &Model) -> f64 {
     let mut st = crate::scenario::start::grounded_state(model);
     crate::engine::kinematics(model, &mut st);
     let femur = model.body_index("femur_r").or_else(|| model.bodies.iter().position(|b| b.name.starts_with("femur")));
@@ -540,7 +540,7 @@ pub(crate) fn num(v: f64) -> Value {
 }
 
 impl Analysis {
-    pub fn to_json(&self) -> Value {
+    pub(crate) fn to_json(&self) -> Value {
         let ev = |l: &LegEvents| json!({
             "foot_strikes_s": l.strikes, "foot_offs_s": l.offs,
             "cycles": l.cycles.iter().map(|c| json!({"strike_s": c.strike, "foot_off_s": c.off, "next_strike_s": c.next})).collect::<Vec<_>>(),

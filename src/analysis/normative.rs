@@ -6,10 +6,10 @@ const SAGITTAL: &str = include_str!("../../data/reference/schwartz2008/sagittal_
 const EVENTS: &str = include_str!("../../data/reference/schwartz2008/cycle_events.csv");
 const PARAMETERS: &str = include_str!("../../data/reference/schwartz2008/parameters_by_speed.csv");
 
-pub const GROUPS: [&str; 5] = ["VerySlow", "Slow", "Free", "Fast", "VeryFast"];
+pub(crate) const GROUPS: [&str; 5] = ["VerySlow", "Slow", "Free", "Fast", "VeryFast"];
 
 /// The eight curves of Ong et al.'s Table 1 plus pelvic tilt: (our name, Schwartz column stem).
-pub const CURVES: [(&str, &str); 9] = [
+pub(crate) const CURVES: [(&str, &str); 9] = [
     ("hip_flexion", "hip_flexion_deg"),
     ("knee_flexion", "knee_flexion_deg"),
     ("ankle_dorsiflexion", "ankle_dorsiflexion_deg"),
@@ -25,13 +25,12 @@ pub const CURVES: [(&str, &str); 9] = [
 pub struct Group {
     pub name: String,
     /// Per curve name: mean and SD at 0, 2, ..., 100 % (51 points).
-    pub curves: HashMap<String, (Vec<f64>, Vec<f64>)>,
+    pub(crate) curves: HashMap<String, (Vec<f64>, Vec<f64>)>,
     pub(crate) dimensionless_speed: (f64, f64),
-    /// Ipsilateral foot off (% cycle) and double support (% cycle): mean, SD.
+    /// Ipsilateral foot off (% cycle): mean, SD.
     pub(crate) foot_off: (f64, f64),
-    pub double_support: (f64, f64),
     /// Discrete parameters by Schwartz's name: mean, SD.
-    pub parameters: HashMap<String, (f64, f64)>,
+    pub(crate) parameters: HashMap<String, (f64, f64)>,
 }
 
 fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
@@ -41,7 +40,7 @@ fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
-pub fn groups() -> Vec<Group> {
+pub(crate) fn groups() -> Vec<Group> {
     let (h, rows) = parse_csv(SAGITTAL);
     let col = |name: &str| h.iter().position(|c| c == name);
     let (eh, erows) = parse_csv(EVENTS);
@@ -74,14 +73,13 @@ pub fn groups() -> Vec<Group> {
             curves,
             dimensionless_speed: parameters.get("Dimensionless Speed").copied().unwrap_or((f64::NAN, f64::NAN)),
             foot_off: ev("Ipsilateral Foot Off"),
-            double_support: ev("Double Support"),
             parameters,
         }
     }).collect()
 }
 
 /// The group nearest in dimensionless speed (or the named one).
-pub fn select(dimensionless_speed: f64, name: Option<&str>) -> Option<Group> {
+pub(crate) fn select(dimensionless_speed: f64, name: Option<&str>) -> Option<Group> {
     let gs = groups();
     match name {
         Some(n) => gs.into_iter().find(|g| g.name.eq_ignore_ascii_case(n)),

@@ -10,7 +10,7 @@ use nalgebra::Vector2;
 use std::fmt::Write as _;
 use std::path::Path;
 
-pub fn curves_csv(a: &Analysis, n: usize) -> String {
+pub(crate) fn curves_csv(a: &Analysis, n: usize) -> String {
     let store = if n == 101 { &a.curves } else { &a.curves51 };
     let mut s = String::from("percent_cycle");
     for name in CURVE_NAMES {
@@ -43,7 +43,7 @@ fn pretty(name: &str) -> String {
 
 /// Figures for one or more analyses (overlaid); the normative band is the first analysis's
 /// reference group.
-pub fn figures(dir: &Path, list: &[(&str, &Analysis)]) -> Result<Vec<String>, String> {
+pub(crate) fn figures(dir: &Path, list: &[(&str, &Analysis)]) -> Result<Vec<String>, String> {
     let mut written = Vec::new();
     let first = list[0].1;
     for (stem, title, names) in GROUPS {
@@ -85,7 +85,7 @@ pub(crate) fn f(v: f64, d: usize) -> String {
 }
 
 /// Self-contained HTML: tables, the SVG figures and the animation inline.
-pub fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animation: Option<&str>) -> Result<String, String> {
+pub(crate) fn report_html(dir: &Path, title: &str, list: &[(&str, &Analysis)], animation: Option<&str>) -> Result<String, String> {
     let mut h = String::new();
     let _ = write!(h, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;margin:24px;max-width:1150px}}table{{border-collapse:collapse;margin:8px 0 20px}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}td:first-child{{text-align:left}}.fig svg{{max-width:100%;height:auto}}</style></head><body>\n", esc(title));
     let _ = writeln!(h, "<h1>{}</h1>", esc(title));
@@ -173,7 +173,7 @@ fn table1_section(h: &mut String, list: &[(&str, &Analysis)]) {
 }
 
 /// Stick figure of the walk as an animated SVG (SMIL), camera following the pelvis.
-pub fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result<String, crate::error::InputError> {
+pub(crate) fn animation_svg(model: &Model, tr: &Trajectory, max_seconds: f64) -> Result<String, crate::error::InputError> {
     let t = tr.col("time")?;
     if t.is_empty() {
         return Err(crate::error::InputError::new(&tr.file, None, "time", "the trajectory has no rows"));
@@ -277,7 +277,7 @@ fn svg_ground(w: f64, h: f64, ground_y: f64, scale: f64, ticks: &[f64], dur: f64
 
 /// OpenSim motion file (.mot): time and every coordinate (angles in degrees), plus the
 /// locked lumbar angle when the model welds the torso.
-pub fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate::error::InputError> {
+pub(crate) fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate::error::InputError> {
     let t = tr.col("time")?;
     let mut names: Vec<String> = vec!["time".into()];
     let mut cols: Vec<Vec<f64>> = vec![t.to_vec()];
@@ -304,7 +304,7 @@ pub fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate::error
 }
 
 /// Write every output of a single analysis into `dir`.
-pub fn write_all(dir: &Path, a: &Analysis, model: &Model, tr: &Trajectory) -> Result<Vec<String>, Box<dyn std::error::Error>> {
+pub(crate) fn write_all(dir: &Path, a: &Analysis, model: &Model, tr: &Trajectory) -> Result<Vec<String>, Box<dyn std::error::Error>> {
     std::fs::create_dir_all(dir)?;
     write_atomic(&dir.join("analysis.json"), serde_json::to_string_pretty(&a.to_json())?.as_bytes())?;
     write_atomic(&dir.join("curves.csv"), curves_csv(a, 101).as_bytes())?;

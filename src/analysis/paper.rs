@@ -7,15 +7,15 @@ const SELF_SELECTED: &str = include_str!("../../data/reference/ong2019/self_sele
 
 /// The abstract's criterion for a curve: RMSE below 1.6 SD, and NCC above 0.8 for every
 /// curve but the knee moment (whose NCC the paper reports as -0.04).
-pub const RMSE_BOUND: f64 = 1.6;
-pub const NCC_BOUND: f64 = 0.8;
+pub(crate) const RMSE_BOUND: f64 = 1.6;
+pub(crate) const NCC_BOUND: f64 = 0.8;
 
 /// One row of Table 1: RMSE (SD) and NCC, and where it stands in the article.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Table1Row {
-    pub rmse: f64,
-    pub ncc: f64,
-    pub source: String,
+pub(crate) struct Table1Row {
+    pub(crate) rmse: f64,
+    pub(crate) ncc: f64,
+    pub(crate) source: String,
 }
 
 /// The data rows of a built-in CSV table (header skipped), read by the csv crate.
@@ -26,7 +26,7 @@ fn rows(text: &str) -> Vec<Vec<String>> {
 
 /// Table 1's row for one of our curve names (`analysis::CURVE_NAMES`); None for a curve the
 /// paper does not report (pelvic tilt).
-pub fn table1(curve: &str) -> Option<Table1Row> {
+pub(crate) fn table1(curve: &str) -> Option<Table1Row> {
     rows(TABLE1).into_iter().find(|f| f[0] == curve).map(|f| Table1Row {
         rmse: f[1].parse().unwrap_or(f64::NAN),
         ncc: f[2].parse().unwrap_or(f64::NAN),
@@ -35,14 +35,14 @@ pub fn table1(curve: &str) -> Option<Table1Row> {
 }
 
 /// The paper's value of a spatio-temporal measure of the self-selected gait and its source.
-pub fn self_selected(measure: &str) -> Option<(f64, String)> {
+pub(crate) fn self_selected(measure: &str) -> Option<(f64, String)> {
     rows(SELF_SELECTED).into_iter().find(|f| f[0] == measure)
         .map(|f| (f[1].parse().unwrap_or(f64::NAN), f[3].clone()))
 }
 
 /// Whether our RMSE and NCC of `curve` meet the abstract's criterion; None where the paper
 /// states none (pelvic tilt) or a number is undefined.
-pub fn criterion_met(curve: &str, rmse: f64, ncc: f64) -> Option<bool> {
+pub(crate) fn criterion_met(curve: &str, rmse: f64, ncc: f64) -> Option<bool> {
     table1(curve)?;
     if !rmse.is_finite() || !ncc.is_finite() {
         return None;

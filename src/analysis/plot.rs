@@ -17,15 +17,15 @@ pub(crate) fn fonts() {
 }
 
 /// One curve to draw: label, 101-point mean (0..100 %) and optional SD.
-pub struct Series<'a> {
+pub(crate) struct Series<'a> {
     pub(crate) label: String,
-    pub mean: &'a [f64],
-    pub sd: Option<&'a [f64]>,
+    pub(crate) mean: &'a [f64],
+    pub(crate) sd: Option<&'a [f64]>,
 }
 
-pub struct Panel<'a> {
+pub(crate) struct Panel<'a> {
     pub(crate) title: String,
-    pub unit: &'static str,
+    pub(crate) unit: &'static str,
     /// Normative 51-point mean and SD.
     pub(crate) band: Option<(&'a [f64], &'a [f64])>,
     pub(crate) series: Vec<Series<'a>>,
@@ -94,7 +94,7 @@ where DB::ErrorType: 'static {
 }
 
 /// Write `<stem>.png` and `<stem>.svg`.
-pub fn figure(dir: &Path, stem: &str, title: &str, panels: &[Panel]) -> Result<(), String> {
+pub(crate) fn figure(dir: &Path, stem: &str, title: &str, panels: &[Panel]) -> Result<(), String> {
     fonts();
     let rows = panels.len().div_ceil(if panels.len() > 2 { 2 } else { panels.len().max(1) });
     let size = (1100, 60 + 330 * rows as u32);
@@ -118,7 +118,7 @@ fn png_and_svg(dir: &Path, stem: &str, size: (u32, u32), png: impl FnOnce(Area<B
 
 /// Ong 2019 Fig. 5 style: Z-score of each measure (x) per case (one colour per case), with
 /// the +-2 SD lines. Writes `<stem>.png` and `<stem>.svg`.
-pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String> {
+pub(crate) fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String> {
     fonts();
     fn draw_z<DB: DrawingBackend>(root: Area<DB>, title: &str, measures: &[String], cases: &[(String, Vec<(String, f64)>)]) -> Result<(), String>
     where DB::ErrorType: 'static {
@@ -175,12 +175,12 @@ pub fn z_figure(dir: &Path, stem: &str, title: &str, measures: &[String], cases:
 
 /// One panel of stacked contributions over the cycle: each layer's positive part stacked
 /// up from zero and its negative part down, and the net (the sum of the layers) as a line.
-pub struct StackedPanel<'a> {
-    pub title: String,
-    pub unit: &'static str,
-    pub layers: Vec<(String, &'a [f64])>,
+pub(crate) struct StackedPanel<'a> {
+    pub(crate) title: String,
+    pub(crate) unit: &'static str,
+    pub(crate) layers: Vec<(String, &'a [f64])>,
     /// Percent of the cycle drawn (0 to this), e.g. the mean foot off for stance.
-    pub x_max: f64,
+    pub(crate) x_max: f64,
 }
 
 pub(crate) const LAYER_COLORS: [RGBColor; 14] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40),
@@ -235,7 +235,7 @@ where DB::ErrorType: 'static {
 }
 
 /// Write `<stem>.png` and `<stem>.svg` of stacked panels, one above the other.
-pub fn stacked_figure(dir: &Path, stem: &str, title: &str, panels: &[StackedPanel]) -> Result<(), String> {
+pub(crate) fn stacked_figure(dir: &Path, stem: &str, title: &str, panels: &[StackedPanel]) -> Result<(), String> {
     fonts();
     let size = (1100, 60 + 360 * panels.len() as u32);
     png_and_svg(dir, stem, size, |a| draw_stacked(a, title, panels), |a| draw_stacked(a, title, panels))

@@ -45,7 +45,7 @@ impl Stats {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MeasureSpread {
     pub measure: String,
-    pub unit: String,
+    pub(crate) unit: String,
     /// The optimization's best (best.par); None when its gait could not be analysed.
     pub best: Option<f64>,
     /// Over the runs whose gait could be analysed; None when none could.
@@ -87,7 +87,7 @@ pub struct Spread {
 }
 
 /// The report's table of a spread: each measure's best value, mean, SD, range and count.
-pub fn spread_html(sp: &Spread) -> String {
+pub(crate) fn spread_html(sp: &Spread) -> String {
     let (set, analysed, runs, measures) = (sp.set, sp.analysed, sp.runs, &sp.measures);
     use super::output::f;
     let mut h = format!("<h2>Run-to-run spread (set {set}: {analysed} of {runs} runs' best gaits analysed)</h2>\

@@ -13,16 +13,16 @@ use crate::analysis::induced_cycles::{induced_cycles, InducedCycles};
 pub struct Args {
     /// An evaluate folder (trajectory.csv, summary.yaml) or an optimize folder (best.par, inputs/).
     #[arg(required_unless_present = "compare")]
-    pub result: Option<String>,
+    pub(crate) result: Option<String>,
     /// Overlay several results in the same plots, with a table of differences.
     #[arg(long, num_args = 2.., conflicts_with = "result")]
-    pub compare: Vec<String>,
+    pub(crate) compare: Vec<String>,
     /// Normative group (VerySlow, Slow, Free, Fast, VeryFast); default: nearest in dimensionless speed.
     #[arg(long)]
-    pub reference: Option<String>,
+    pub(crate) reference: Option<String>,
     /// Output folder (default: RESULT/analysis, or compare/ for --compare).
     #[arg(long)]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
     /// Vertical ground reaction threshold for contact, in body weights.
     #[arg(long, default_value_t = 0.02, value_parser = super::values::body_weights)]
     pub(crate) grf_threshold: f64,
@@ -31,13 +31,13 @@ pub struct Args {
     pub(crate) hip_offset: f64,
     /// Steps skipped at the start.
     #[arg(long, default_value_t = 2)]
-    pub skip_steps: usize,
+    pub(crate) skip_steps: usize,
     /// Replace an existing analysis folder.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { result, compare, reference, out, grf_threshold, hip_offset, skip_steps, force } = a;
     let opts = crate::analysis::Options { grf_threshold, hip_offset_deg: hip_offset, skip_steps, reference };
     if let Some(r) = result {

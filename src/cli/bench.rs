@@ -22,33 +22,33 @@ use super::scenario_values;
 #[command(allow_negative_numbers = true)]
 pub struct Args {
     #[arg(long)]
-    pub model: Option<String>,
+    pub(crate) model: Option<String>,
     #[arg(long, default_value_t = 10.0, value_parser = super::values::duration)]
-    pub duration: f64,
+    pub(crate) duration: f64,
     #[arg(long, value_parser = super::values::step)]
-    pub step: Option<f64>,
+    pub(crate) step: Option<f64>,
     /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (with
     /// --scenario, as `evaluate --integrator`).
     #[arg(long, value_parser = super::values::integrator)]
-    pub integrator: Option<crate::model::Integrator>,
+    pub(crate) integrator: Option<crate::model::Integrator>,
     /// semi_explicit_euler2's accuracy.
     #[arg(long, value_parser = super::values::accuracy)]
-    pub accuracy: Option<f64>,
+    pub(crate) accuracy: Option<f64>,
     /// Timed repetitions; the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
-    pub repeats: usize,
+    pub(crate) repeats: usize,
     /// Closed-loop mode: time rollouts of this scenario (controller, objective) instead.
     #[arg(long, conflicts_with = "model")]
-    pub scenario: Option<String>,
+    pub(crate) scenario: Option<String>,
     /// Parameters for the closed-loop rollouts (default: the scenario's means).
     #[arg(long, requires = "scenario")]
-    pub par: Option<String>,
+    pub(crate) par: Option<String>,
     /// Thread counts to time in closed-loop mode.
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
-    pub threads: Vec<usize>,
+    pub(crate) threads: Vec<usize>,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     match a.scenario.clone() {
         Some(path) => closed_loop(path, a),
         None => open_loop(a),

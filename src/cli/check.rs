@@ -9,10 +9,10 @@ use super::integration_label;
 // negative numbers parse as values, so `--duration -1` is refused by name
 #[command(allow_negative_numbers = true)]
 pub struct Args {
-    pub scenario: String,
+    pub(crate) scenario: String,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { scenario } = a;
     let sc = scenario::load(&scenario)?;
     let m = &sc.model;

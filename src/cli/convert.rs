@@ -8,16 +8,16 @@ use super::CmdResult;
 // negative numbers parse as values, so `--duration -1` is refused by name
 #[command(allow_negative_numbers = true)]
 pub struct Args {
-    pub file: String,
+    pub(crate) file: String,
     /// Output folder (created); the scenario, its model and its state and .par files go here.
     #[arg(long)]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Replace existing files.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { file, out, force } = a;
     for p in crate::convert::convert(&file, &out, force)? {
         outln!("wrote {}", p.display());

@@ -14,34 +14,34 @@ use super::scenario_values;
 // negative numbers parse as values, so `--duration -1` is refused by name
 #[command(allow_negative_numbers = true)]
 pub struct Args {
-    pub scenario: String,
+    pub(crate) scenario: String,
     /// SCONE-format parameter file (name best mean std).
     #[arg(long)]
-    pub par: Option<String>,
+    pub(crate) par: Option<String>,
     /// Output folder for trajectory.csv and summary.yaml.
     #[arg(long, default_value = "evaluate")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Trajectory row interval in seconds (rounded to whole integration steps).
     #[arg(long, default_value_t = 0.01, value_parser = super::values::positive)]
     pub(crate) output_interval: f64,
     /// Replace existing output files.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
     /// Integrator override: semi_implicit_euler, rk4 or semi_explicit_euler2 (a .scone file
     /// naming SemiExplicitEuler2 runs semi_explicit_euler2; `--integrator semi_implicit_euler`
     /// runs it at the fixed 1 ms of before).
     #[arg(long, value_parser = super::values::integrator)]
-    pub integrator: Option<crate::model::Integrator>,
+    pub(crate) integrator: Option<crate::model::Integrator>,
     /// Integration step override (s); semi_explicit_euler2's maximum step. Must divide the
     /// control interval.
     #[arg(long, value_parser = super::values::step)]
-    pub step: Option<f64>,
+    pub(crate) step: Option<f64>,
     /// semi_explicit_euler2's accuracy override (the .scone file's integration_accuracy).
     #[arg(long, value_parser = super::values::accuracy)]
-    pub accuracy: Option<f64>,
+    pub(crate) accuracy: Option<f64>,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { scenario, par, out, output_interval, force, integrator, step, accuracy } = a;
     let mut sc = scenario::load(&scenario)?;
     integration_overrides(&mut sc, integrator, step, accuracy)?;

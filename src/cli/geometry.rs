@@ -17,17 +17,17 @@ use super::model_arg;
 #[command(allow_negative_numbers = true)]
 pub struct Args {
     #[arg(long)]
-    pub model: Option<String>,
+    pub(crate) model: Option<String>,
     /// CSV with one row per pose and a column per coordinate (rad, m).
     #[arg(long)]
-    pub poses: String,
+    pub(crate) poses: String,
     #[arg(long)]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { model, poses, out, force } = a;
     let model = model_arg(&model)?;
     check_overwrite(&out, force)?;

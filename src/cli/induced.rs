@@ -11,29 +11,29 @@ use crate::analysis::induced_cycles::{induced_cycles, InducedCycles};
 pub struct Args {
     /// An optimize folder (best.par, inputs/) or an evaluate folder (summary.yaml).
     #[arg(required_unless_present = "compare")]
-    pub result: Option<String>,
+    pub(crate) result: Option<String>,
     /// Overlay two or more results (for example the healthy gait and a deficit).
     #[arg(long, num_args = 2.., conflicts_with = "result")]
-    pub compare: Vec<String>,
+    pub(crate) compare: Vec<String>,
     /// How a loaded foot is held: `rolling` (one rolling constraint at the centre of
     /// pressure) or `point` (every loaded contact sphere held in place).
     #[arg(long, default_value = "rolling", value_parser = constraint)]
-    pub constraint: Constraint,
+    pub(crate) constraint: Constraint,
     /// A foot (for `point`, a sphere) is constrained while its vertical force exceeds this (N).
     #[arg(long, default_value_t = crate::analysis::induced::DEFAULT_THRESHOLD_N, value_parser = super::values::force)]
-    pub threshold: f64,
+    pub(crate) threshold: f64,
     /// Output folder (default: RESULT/induced, or induced_compare/ for --compare).
     #[arg(long)]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
     /// Vertical ground reaction threshold for gait events, in body weights (as `analyze`).
     #[arg(long, default_value_t = 0.02, value_parser = super::values::body_weights)]
-    pub grf_threshold: f64,
+    pub(crate) grf_threshold: f64,
     /// Steps skipped at the start (as `analyze`).
     #[arg(long, default_value_t = 2)]
-    pub skip_steps: usize,
+    pub(crate) skip_steps: usize,
     /// Replace an existing analysis in the output folder.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
 fn constraint(s: &str) -> Result<Constraint, String> {
@@ -54,7 +54,7 @@ fn analyse(dir: &str, c: Constraint, a: &Args) -> Result<(InducedCycles, Induced
     Ok((main, alt))
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let c = a.constraint;
     if let Some(r) = &a.result {
         let out = a.out.clone().unwrap_or_else(|| PathBuf::from(r).join("induced"));

@@ -38,7 +38,7 @@ mod induced;
 mod values;
 
 /// What every command returns; main prints the error and exits non-zero.
-pub type CmdResult = Result<(), Box<dyn std::error::Error>>;
+pub(crate) type CmdResult = Result<(), Box<dyn std::error::Error>>;
 
 #[derive(Subcommand)]
 pub enum Command {

@@ -17,30 +17,30 @@ use super::thread_count;
 #[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
-    pub scenario: Option<String>,
+    pub(crate) scenario: Option<String>,
     /// Initial guess: a .par file (default: the scenario's init_file or means; for the
     /// built-in scenario, the built-in scenarios/ong2019/init/healthy.par).
     #[arg(long)]
-    pub init: Option<String>,
+    pub(crate) init: Option<String>,
     /// CMA-ES and protocol settings (declared in scenario/optimizer.rs); each wins over the
     /// scenario's `optimizer:` key of the same name.
     #[command(flatten)]
-    pub settings: scenario::OptimizerFlags,
+    pub(crate) settings: scenario::OptimizerFlags,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = super::values::threads)]
-    pub threads: Option<usize>,
+    pub(crate) threads: Option<usize>,
     /// Result folder (default: results/<scenario name>/<date-time>-s<seed>); must not exist.
     #[arg(long, conflicts_with = "resume")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
     /// Continue the optimization in this result folder from its last checkpoint.
     #[arg(long)]
-    pub resume: Option<PathBuf>,
+    pub(crate) resume: Option<PathBuf>,
     /// No progress bar; a line every 10 generations.
     #[arg(long)]
-    pub quiet: bool,
+    pub(crate) quiet: bool,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let quiet = a.quiet;
     let bar = if quiet { indicatif::ProgressBar::hidden() } else {
         indicatif::ProgressBar::new(0).with_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} generation  {msg}")

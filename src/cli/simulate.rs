@@ -21,37 +21,37 @@ use super::model_step;
 pub struct Args {
     /// Model file (default: the embedded models/ong2019.yaml).
     #[arg(long)]
-    pub model: Option<String>,
+    pub(crate) model: Option<String>,
     /// Simulated time in seconds.
     #[arg(long, default_value_t = 1.0, value_parser = super::values::duration)]
-    pub duration: f64,
+    pub(crate) duration: f64,
     /// Constant excitation for every muscle (default: a demo pattern).
     #[arg(long, conflicts_with = "excitation_csv", value_parser = super::values::excitation)]
-    pub excitation: Option<f64>,
+    pub(crate) excitation: Option<f64>,
     /// CSV with a `time` column and one column per muscle.
     #[arg(long)]
     pub(crate) excitation_csv: Option<String>,
     /// Initial state YAML (coordinates, speeds, activations by name).
     #[arg(long)]
-    pub init: Option<String>,
+    pub(crate) init: Option<String>,
     /// Comma-separated coordinates held at their initial value.
     #[arg(long, value_delimiter = ',')]
-    pub lock: Vec<String>,
+    pub(crate) lock: Vec<String>,
     /// Integration step (default: the model's).
     #[arg(long, value_parser = super::values::step)]
-    pub step: Option<f64>,
+    pub(crate) step: Option<f64>,
     /// Output row interval in seconds.
     #[arg(long, default_value_t = 0.001, value_parser = super::values::positive)]
     pub(crate) output_interval: f64,
     /// Output CSV.
     #[arg(long, default_value = "run.csv")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Replace an existing output file.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { model, duration, excitation, excitation_csv, init, lock, step, output_interval, out, force } = a;
     let model = model_arg(&model)?;
     let step = match step { Some(h) => h, None => model_step(&model)? };

@@ -11,16 +11,16 @@ use crate::analysis::static_opt::{self as so, Criterion};
 #[derive(clap::Args)]
 pub struct Args {
     /// An optimize folder (best.par, inputs/) or an evaluate folder (summary.yaml).
-    pub result: String,
+    pub(crate) result: String,
     /// Recruitment criterion: I, II, III, IV, physiological, opensim, or all (several: comma-separated).
     #[arg(long)]
-    pub criterion: String,
+    pub(crate) criterion: String,
     /// Output folder (default: RESULT/static_opt).
     #[arg(long)]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
     /// Replace the files of an existing output folder.
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
 }
 
 /// `--criterion`: a name, a comma-separated list, or `all`; in the order given, each once.
@@ -39,7 +39,7 @@ fn criteria(arg: &str) -> Result<Vec<Criterion>, InputError> {
     Ok(out)
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { result, criterion, out, force } = a;
     let list = criteria(&criterion)?;
     let out = out.unwrap_or_else(|| PathBuf::from(&result).join("static_opt"));

@@ -8,7 +8,7 @@ use super::thread_count;
 // negative numbers parse as values, so `--duration -1` is refused by name
 #[command(allow_negative_numbers = true)]
 pub struct Args {
-    pub sweep: String,
+    pub(crate) sweep: String,
     /// Print the plan (order, seeds, which results exist) and stop.
     #[arg(long)]
     pub(crate) dry_run: bool,
@@ -42,16 +42,16 @@ pub struct Args {
     #[arg(long, conflicts_with_all = ["dry_run", "summarise_only", "case"])]
     pub(crate) status: bool,
     #[arg(long, value_parser = super::values::threads)]
-    pub threads: Option<usize>,
+    pub(crate) threads: Option<usize>,
     #[arg(long)]
-    pub quiet: bool,
+    pub(crate) quiet: bool,
 }
 
 fn check_time(s: &str) -> Result<String, String> {
     crate::sweep::slurm::parse_time(s).map(|_| s.to_string())
 }
 
-pub fn run(a: Args) -> CmdResult {
+pub(crate) fn run(a: Args) -> CmdResult {
     let Args { sweep, dry_run, summarise_only, case, slurm, partition, time, cpus_per_task, account, status, threads, quiet } = a;
     let sw = crate::sweep::load(&sweep)?;
     if status {

@@ -90,7 +90,7 @@ impl GaitController {
     }
 
     /// Compile a controller block; free parameters are appended to `set` in file order.
-    pub fn compile(model: &Model, file: &str, spec: &GaitStateSpec, set: &mut ParamSet) -> Result<GaitController, InputError> {
+    pub(crate) fn compile(model: &Model, file: &str, spec: &GaitStateSpec, set: &mut ParamSet) -> Result<GaitController, InputError> {
         let symmetric = spec.symmetric.unwrap_or(true);
         let mut ctx = Ctx { model, file, set, auto_std: spec.auto_std_factor.unwrap_or(crate::param::DEFAULT_AUTO_STD_FACTOR),
             shared: HashMap::new(), channels: (0..2).map(Channel::LegLoad).collect(), clip: spec.reflex_defaults.unwrap_or_default() };

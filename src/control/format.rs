@@ -6,19 +6,19 @@ use crate::param::ParamValue;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
-pub type Value = Spanned<ParamValue>;
+pub(crate) type Value = Spanned<ParamValue>;
 
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
-pub struct GaitStateSpec {
+pub(crate) struct GaitStateSpec {
     /// Read the controller from another file (relative to this one); no other keys then.
-    pub include: Option<Spanned<String>>,
+    pub(crate) include: Option<Spanned<String>>,
     /// One parameter set for both legs (default true).
-    pub symmetric: Option<bool>,
+    pub(crate) symmetric: Option<bool>,
     /// std of `~mean<min,max>` declarations is max(auto_std_factor |mean|, 0.01); default 0.1.
     pub(crate) auto_std_factor: Option<f64>,
     /// Lower clamp of the summed excitation; default 0.01.
-    pub minimum_excitation: Option<f64>,
+    pub(crate) minimum_excitation: Option<f64>,
     /// Delay of the leg-load sensor used by the state machine (s); default 0.
     pub(crate) leg_load_sensor_delay: Option<f64>,
     /// Body whose centre of mass is the foot position; default `calcn`;
@@ -28,9 +28,9 @@ pub struct GaitStateSpec {
     pub(crate) upper_body: Option<Spanned<String>>,
     /// Shared values referenced as `$name` from any law (fixed or free).
     #[serde(default)]
-    pub parameters: IndexMap<Spanned<String>, Value>,
+    pub(crate) parameters: IndexMap<Spanned<String>, Value>,
     /// LandingPreparation/Swing -> EarlyStance when leg load exceeds this (body weights).
-    pub stance_load_threshold: Option<Value>,
+    pub(crate) stance_load_threshold: Option<Value>,
     /// PreSwing -> Swing when leg load drops to this; default = stance_load_threshold.
     pub(crate) swing_load_threshold: Option<Value>,
     /// EarlyStance -> MidStance when foot minus pelvis x drops below this x leg length.
@@ -40,15 +40,15 @@ pub struct GaitStateSpec {
     /// Swing -> LandingPreparation when foot minus pelvis x exceeds this x leg length.
     pub(crate) landing_threshold: Option<Value>,
     /// Clipping defaults for every law (SCONE's: L, F and P may go negative, V may not).
-    pub reflex_defaults: Option<ClipSpec>,
+    pub(crate) reflex_defaults: Option<ClipSpec>,
     #[serde(default)]
-    pub conditional: Vec<ConditionalSpec>,
+    pub(crate) conditional: Vec<ConditionalSpec>,
 }
 
 #[allow(non_snake_case)]
 #[derive(Debug, Deserialize, Default, Clone, Copy)]
 #[serde(deny_unknown_fields)]
-pub struct ClipSpec {
+pub(crate) struct ClipSpec {
     pub allow_neg_L: Option<bool>,
     pub(crate) allow_neg_V: Option<bool>,
     pub(crate) allow_neg_F: Option<bool>,
@@ -57,13 +57,13 @@ pub struct ClipSpec {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ConditionalSpec {
+pub(crate) struct ConditionalSpec {
     /// Space-separated states in which these laws act (SCONE or Ong names).
-    pub states: Spanned<String>,
+    pub(crate) states: Spanned<String>,
     /// Per-leg parameters for these laws when false; default the controller's `symmetric`
     /// (SCONE's child controllers inherit it unless they set their own).
-    pub symmetric: Option<bool>,
-    pub reflexes: Vec<ReflexSpec>,
+    pub(crate) symmetric: Option<bool>,
+    pub(crate) reflexes: Vec<ReflexSpec>,
 }
 
 /// A muscle reflex (source is a muscle, default the target) or a DOF reflex (source is a
@@ -73,16 +73,16 @@ pub struct ConditionalSpec {
 #[allow(non_snake_case)]
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ReflexSpec {
-    pub target: Spanned<String>,
-    pub source: Option<Spanned<String>>,
-    pub delay: Option<Value>,
+pub(crate) struct ReflexSpec {
+    pub(crate) target: Spanned<String>,
+    pub(crate) source: Option<Spanned<String>>,
+    pub(crate) delay: Option<Value>,
     #[serde(rename = "C0")]
     pub(crate) c0: Option<Value>,
     #[serde(rename = "KL")]
     pub(crate) kl: Option<Value>,
     #[serde(rename = "L0")]
-    pub l0: Option<Value>,
+    pub(crate) l0: Option<Value>,
     #[serde(rename = "KV")]
     pub(crate) kv: Option<Value>,
     #[serde(rename = "V0")]
@@ -94,7 +94,7 @@ pub struct ReflexSpec {
     #[serde(rename = "KP")]
     pub(crate) kp: Option<Value>,
     #[serde(rename = "P0")]
-    pub p0: Option<Value>,
+    pub(crate) p0: Option<Value>,
     pub allow_neg_L: Option<bool>,
     pub(crate) allow_neg_V: Option<bool>,
     pub(crate) allow_neg_F: Option<bool>,

@@ -13,7 +13,7 @@
 //! The leg state machine is `state_machine.rs`; the scenario block's format is `format.rs`.
 
 mod compile;
-pub mod format;
+pub(crate) mod format;
 mod laws;
 mod sensors;
 mod state_machine;
@@ -39,7 +39,7 @@ pub enum GaitState {
 /// What a sensor channel measures. Muscle quantities are normalised as in SCONE: fiber
 /// length by l_opt, fiber velocity by l_opt (1/s), tendon force by F_max.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Channel {
+pub(crate) enum Channel {
     FiberLength(usize),
     FiberVelocity(usize),
     Force(usize),
@@ -60,7 +60,7 @@ pub struct Thresholds<T> {
 #[derive(Debug, Clone)]
 pub struct Leg {
     /// Index into `State::grf` (0 right, 1 left).
-    pub side: usize,
+    pub(crate) side: usize,
     pub(crate) foot_body: usize,
     pub(crate) base_body: usize,
     /// SCONE's leg length: summed distances between body origins from foot to upper leg,
@@ -70,7 +70,7 @@ pub struct Leg {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum TermKind {
+pub(crate) enum TermKind {
     /// gain * [sensor - offset]
     Muscle,
     /// [gain * (offset - sensor)]
@@ -78,23 +78,23 @@ pub enum TermKind {
 }
 
 #[derive(Debug, Clone)]
-pub struct Term<T> {
+pub(crate) struct Term<T> {
     pub(crate) channel: usize,
     pub(crate) gain: T,
-    pub offset: T,
+    pub(crate) offset: T,
     pub(crate) allow_negative: bool,
-    pub kind: TermKind,
+    pub(crate) kind: TermKind,
 }
 
 #[derive(Debug, Clone)]
-pub struct Law<T> {
-    pub leg: usize,
+pub(crate) struct Law<T> {
+    pub(crate) leg: usize,
     /// Bit `s` set: active in GaitState `s`.
     pub(crate) mask: u8,
-    pub target: usize,
-    pub delay: T,
-    pub constant: T,
-    pub terms: Vec<Term<T>>,
+    pub(crate) target: usize,
+    pub(crate) delay: T,
+    pub(crate) constant: T,
+    pub(crate) terms: Vec<Term<T>>,
     /// Clamp of this law's own output before it is added to the muscle (SCONE's
     /// min_control_value / max_control_value; default unbounded).
     pub(crate) min_output: T,
@@ -105,7 +105,7 @@ pub struct Law<T> {
 #[derive(Debug, Clone)]
 pub struct GaitController {
     pub legs: Vec<Leg>,
-    pub laws: Vec<Law<ParamRef>>,
+    pub(crate) laws: Vec<Law<ParamRef>>,
     pub(crate) channels: Vec<Channel>,
     pub minimum_excitation: f64,
     pub(crate) leg_load_delay: f64,
@@ -120,23 +120,23 @@ pub struct GaitController {
 
 /// `foot_body` value for SCONE's OpenSim 3 legs (Model_Simbody::CreateLegs): the first
 /// child of the first child of the upper leg body, e.g. the talus under femur -> tibia.
-pub const GRANDCHILD_FOOT: &str = "upper_body_grandchild";
+pub(crate) const GRANDCHILD_FOOT: &str = "upper_body_grandchild";
 
 /// Excitation floor (OpenSim 3.3 clamps excitations to [0.01, 1]; docs/controller.md).
-pub const MINIMUM_EXCITATION: f64 = 0.01;
+pub(crate) const MINIMUM_EXCITATION: f64 = 0.01;
 /// Leg load (fraction of body weight) above which a leg is in stance, when the controller
 /// does not declare `stance_load_threshold` (Ong et al.'s declares a free one per leg).
-pub const STANCE_LOAD_THRESHOLD: f64 = 0.1;
+pub(crate) const STANCE_LOAD_THRESHOLD: f64 = 0.1;
 
 /// Longest neural delay (s): human reflex delays are 5 to 40 ms (Ong 2019's controller);
 /// the sensor histories are sized by the longest, so a typo must not size them.
-pub const MAX_DELAY: f64 = 1.0;
+pub(crate) const MAX_DELAY: f64 = 1.0;
 
 /// Numbers of one controller instance (one candidate of the optimizer).
 #[derive(Debug, Clone)]
 pub struct ControllerParams {
     pub(crate) thresholds: Vec<Thresholds<f64>>,
-    pub laws: Vec<Law<f64>>,
+    pub(crate) laws: Vec<Law<f64>>,
     /// Indices of the laws active in each pair of leg states (`state_pair`), but for the
     /// feed-forward laws folded into `start`.
     pub(super) active: Vec<Vec<u32>>,

@@ -28,7 +28,7 @@ pub struct ControllerState {
     /// Foot centre of mass minus reference body centre of mass, x (m).
     pub(crate) sagittal_pos: [f64; 2],
     /// Number of entries into EarlyStance after the initial state (foot strikes) per leg.
-    pub strikes: [u32; 2],
+    pub(crate) strikes: [u32; 2],
     pub(super) history: Vec<f64>,
     pub(super) capacity: usize,
     pub(super) samples: u64,
@@ -61,14 +61,14 @@ impl ControllerState {
     }
 
     /// Make the next `update` use the latest sample rather than take a new one.
-    pub fn reuse_latest_sample(&mut self) {
+    pub(crate) fn reuse_latest_sample(&mut self) {
         self.reuse_latest = true;
     }
 
     /// Channel value `delay` seconds before the latest sample, linearly interpolated
     /// between samples; before the first sample, the first sample.
     #[inline]
-    pub fn delayed(&self, channel: usize, delay: f64) -> f64 {
+    pub(crate) fn delayed(&self, channel: usize, delay: f64) -> f64 {
         self.samples_back(channel, delay / self.sample_dt)
     }
 

@@ -5,11 +5,8 @@ use crate::engine::{body_point, State};
 use crate::model::Model;
 
 impl GaitState {
-    pub const ALL: [GaitState; 5] =
-        [GaitState::EarlyStance, GaitState::MidStance, GaitState::PreSwing, GaitState::Swing, GaitState::LandingPreparation];
-
     /// Accepts SCONE's names, Ong et al.'s abbreviations and gaitsim's names.
-    pub fn parse(s: &str) -> Option<GaitState> {
+    pub(crate) fn parse(s: &str) -> Option<GaitState> {
         Some(match s {
             "EarlyStance" | "ES" | "early_stance" => GaitState::EarlyStance,
             "LateStance" | "MS" | "mid_stance" => GaitState::MidStance,

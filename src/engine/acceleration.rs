@@ -87,7 +87,7 @@ impl std::ops::AddAssign for Composite {
 /// rigidly with the planar twist (w_j, V_j): a point p moves at V_j + w_j perp(p). So
 /// M_ij = m V_i.V_j + (w_i V_j + w_j V_i).perp(h) + w_i w_j J over the composite of the
 /// deeper coordinate's subtree, and the force on coordinate i is V_i.F + w_i N over its own.
-pub fn mass_matrix(model: &Model, st: &mut State) -> MatN {
+pub(crate) fn mass_matrix(model: &Model, st: &mut State) -> MatN {
     let mut m = MatN::zeros();
     write_mass_matrix(model, st, &mut m);
     m
@@ -162,7 +162,7 @@ pub(crate) fn solve(model: &Model, st: &mut State, a: &mut MatN) {
 /// generalized forces apart, at the state's q and u, for analyses that attribute
 /// accelerations to their causes. Gravity is the force at zero speeds (the velocity terms
 /// vanish there); `st` keeps its kinematics at q, u.
-pub fn mass_matrix_and_forces(model: &Model, st: &mut State) -> (MatN, VecN, VecN) {
+pub(crate) fn mass_matrix_and_forces(model: &Model, st: &mut State) -> (MatN, VecN, VecN) {
     let u = std::mem::replace(&mut st.u, VecN::zeros());
     kinematics(model, st);
     st.rhs = VecN::zeros();

@@ -16,12 +16,12 @@ use nalgebra::{Matrix2, Vector2};
 
 mod acceleration;
 mod actuation;
-pub mod integrate;
+pub(crate) mod integrate;
 mod passive;
 mod position;
-pub mod semi_explicit_euler2;
+pub(crate) mod semi_explicit_euler2;
 
-pub use acceleration::{mass_matrix, mass_matrix_and_forces};
+pub(crate) use acceleration::{mass_matrix, mass_matrix_and_forces};
 pub use actuation::equilibrate_fibers;
 pub use integrate::{advance, fiber_change, prepare, step, step_rk4};
 pub use passive::{add_sphere_generalized_force, ligament_torque, sphere_contact};
@@ -31,16 +31,16 @@ pub(crate) use passive::{contact_forces, ligament_forces};
 
 #[derive(Debug, Clone, Default)]
 pub struct SegmentKin {
-    pub origin: Vector2<f64>,
+    pub(crate) origin: Vector2<f64>,
     pub(crate) angle: f64,
     pub(crate) rot: Matrix2<f64>,
     pub(crate) jx: VecN,
     pub(crate) jy: VecN,
     pub(crate) jt: VecN,
-    pub vel: Vector2<f64>,
+    pub(crate) vel: Vector2<f64>,
     pub omega: f64,
     /// Origin acceleration when all generalized accelerations are zero.
-    pub bias: Vector2<f64>,
+    pub(crate) bias: Vector2<f64>,
 }
 
 impl SegmentKin {
@@ -57,12 +57,12 @@ impl SegmentKin {
     }
     /// Column `j` of the Jacobian of a material point at world position `p`.
     #[inline]
-    pub fn point_jacobian(&self, p: &Vector2<f64>, j: usize) -> Vector2<f64> {
+    pub(crate) fn point_jacobian(&self, p: &Vector2<f64>, j: usize) -> Vector2<f64> {
         self.offset_jacobian(&(p - self.origin), j)
     }
     /// Column `j` of the Jacobian of the material point at world offset `r` from the origin.
     #[inline]
-    pub fn offset_jacobian(&self, r: &Vector2<f64>, j: usize) -> Vector2<f64> {
+    pub(crate) fn offset_jacobian(&self, r: &Vector2<f64>, j: usize) -> Vector2<f64> {
         Vector2::new(self.jx[j] - self.jt[j] * r.y, self.jy[j] + self.jt[j] * r.x)
     }
 }
@@ -81,7 +81,7 @@ pub struct State {
     pub diverged: bool,
     /// Why, when the integrator rather than the state gave up (semi_explicit_euler2's
     /// step limit); None for a non-finite or unbounded state.
-    pub diverged_reason: Option<&'static str>,
+    pub(crate) diverged_reason: Option<&'static str>,
     // --- outputs of the last evaluation ---
     pub seg: Vec<SegmentKin>,
     pub mtu_length: Vec<f64>,
@@ -94,7 +94,7 @@ pub struct State {
     /// Ground reaction per side: [right, left].
     pub grf: [Vector2<f64>; 2],
     pub sphere_force: Vec<Vector2<f64>>,
-    pub ligament_torque: VecN,
+    pub(crate) ligament_torque: VecN,
     pub(crate) muscle_torque: VecN,
     pub(crate) udot: VecN,
     rhs: VecN,
@@ -181,7 +181,7 @@ pub(crate) fn evaluate(model: &Model, st: &mut State, h: f64) {
 /// Kinematics and the contact stage alone at the current q and u: writes `seg`, `grf` and
 /// `sphere_force`, normal and friction forces at the state's velocities, as a contact force
 /// read after realizing Simbody's Dynamics stage gives them (no accelerations).
-pub fn ground_contact(model: &Model, st: &mut State) {
+pub(crate) fn ground_contact(model: &Model, st: &mut State) {
     kinematics(model, st);
     let mut unused = MatN::zeros();
     contact_forces(model, st, &mut unused, 0.0);

@@ -68,11 +68,11 @@ const HYSTERESIS_HIGH: f64 = 1.2;
 const ERR_ORDER: f64 = 2.0;
 /// Step attempts (accepted and rejected) within one call before the state counts as
 /// diverged: Simbody has no such limit, but a state this stiff would never finish.
-pub const MAX_ATTEMPTS: u32 = 10_000;
+pub(crate) const MAX_ATTEMPTS: u32 = 10_000;
 
 /// Why a rollout under this integrator counts as diverged.
-pub const TOO_MANY_STEPS: &str = "semi_explicit_euler2 needed more than 10000 step attempts in one control interval";
-pub const NO_PROGRESS: &str = "semi_explicit_euler2's step became too small to advance time";
+pub(crate) const TOO_MANY_STEPS: &str = "semi_explicit_euler2 needed more than 10000 step attempts in one control interval";
+pub(crate) const NO_PROGRESS: &str = "semi_explicit_euler2's step became too small to advance time";
 
 /// The integrator's memory and scratch, preallocated in `State::new`.
 #[derive(Debug, Clone)]
@@ -100,7 +100,7 @@ pub struct Se2 {
     ub: VecN,
     /// Accepted steps and rejected attempts so far.
     pub steps: u64,
-    pub rejected: u64,
+    pub(crate) rejected: u64,
 }
 
 impl Se2 {
@@ -136,7 +136,7 @@ fn relative_scale(x: f64) -> f64 {
 
 /// The evaluation that starts an interval: explicit accelerations, and the activation rates
 /// from the excitations in the state now (see the module text).
-pub(crate) fn prepare(model: &Model, st: &mut State) {
+pub fn prepare(model: &Model, st: &mut State) {
     evaluate(model, st, 0.0);
     record_activation_rates(model, st);
 }
@@ -149,7 +149,7 @@ fn record_activation_rates(model: &Model, st: &mut State) {
 
 /// Integrate from `st.time` to `st.time + dt` (a control interval), `dt` also the maximum
 /// step, from the evaluation `prepare` left in `st`.
-pub(crate) fn advance(model: &Model, st: &mut State, dt: f64) {
+pub fn advance(model: &Model, st: &mut State, dt: f64) {
     if st.diverged {
         return;
     }

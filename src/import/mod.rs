@@ -3,18 +3,17 @@
 //! formats, remembering the source line of every YAML line, so the rest of gaitsim compiles
 //! one format and errors still point into the file the user wrote.
 
-pub mod osim;
-pub mod ptree;
-pub mod scone;
+pub(crate) mod osim;
+pub(crate) mod ptree;
+pub(crate) mod scone;
 mod scone_controller;
 mod scone_measures;
-pub mod sto;
+pub(crate) mod sto;
 mod osim_forces;
 mod osim_joint;
 mod osim_muscles;
-pub mod xml;
-pub mod yaml_out;
+pub(crate) mod xml;
+pub(crate) mod yaml_out;
 
 pub use osim::osim_to_yaml;
 pub use scone::scone_to_yaml;
-pub use osim_muscles::{THELEN_DEFAULTS_V3, THELEN_DEFAULTS_V4};

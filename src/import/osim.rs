@@ -12,7 +12,7 @@ use roxmltree::{Document, Node};
 
 /// OpenSim 3.x (document version 3xxxx) or 4.x (4xxxx).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Version {
+pub(crate) enum Version {
     V3,
     V4,
 }
@@ -28,33 +28,33 @@ pub(super) enum Func {
 
 #[derive(Debug, Clone)]
 pub(super) struct Coord {
-    pub name: String,
-    pub default: f64,
-    pub range: [f64; 2],
-    pub locked: bool,
-    pub line: u64,
+    pub(crate) name: String,
+    pub(crate) default: f64,
+    pub(crate) range: [f64; 2],
+    pub(crate) locked: bool,
+    pub(crate) line: u64,
 }
 
 #[derive(Debug, Clone)]
 pub(super) struct Axis {
-    pub name: String,
-    pub coordinate: Option<String>,
-    pub axis: [f64; 3],
-    pub func: Func,
-    pub line: u64,
+    pub(crate) name: String,
+    pub(crate) coordinate: Option<String>,
+    pub(crate) axis: [f64; 3],
+    pub(crate) func: Func,
+    pub(crate) line: u64,
 }
 
 #[derive(Debug, Clone)]
 pub(super) struct Joint {
-    pub name: String,
-    pub tag: String,
-    pub parent: String,
-    pub child: String,
-    pub parent_pos: [f64; 3],
-    pub child_pos: [f64; 3],
-    pub coords: Vec<Coord>,
-    pub axes: Vec<Axis>,
-    pub line: u64,
+    pub(crate) name: String,
+    pub(crate) tag: String,
+    pub(crate) parent: String,
+    pub(crate) child: String,
+    pub(crate) parent_pos: [f64; 3],
+    pub(crate) child_pos: [f64; 3],
+    pub(crate) coords: Vec<Coord>,
+    pub(crate) axes: Vec<Axis>,
+    pub(crate) line: u64,
 }
 
 struct Body {

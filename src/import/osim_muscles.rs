@@ -15,7 +15,7 @@ use roxmltree::Node;
 /// (`constructProperty_Flen(1.4); //was 1.8`, `FmaxTendonStrain(0.04); // was 0.033`);
 /// activation 0.015/0.050 s; v_max 10 l_opt/s from Muscle; minimum activation 0.01 from the
 /// internal MuscleFirstOrderActivationDynamicModel (not a file property in 3.3).
-pub const THELEN_DEFAULTS_V3: &[(&str, f64)] = &[
+pub(crate) const THELEN_DEFAULTS_V3: &[(&str, f64)] = &[
     ("max_contraction_velocity", 10.0),
     ("activation_time_constant", 0.015),
     ("deactivation_time_constant", 0.05),
@@ -30,7 +30,7 @@ pub const THELEN_DEFAULTS_V3: &[(&str, f64)] = &[
 ];
 /// OpenSim 4.x: the same values (tag 4.6, Thelen2003Muscle.cpp lines 177-193), where
 /// minimum_activation became a property (default 0.01).
-pub const THELEN_DEFAULTS_V4: &[(&str, f64)] = THELEN_DEFAULTS_V3;
+pub(crate) const THELEN_DEFAULTS_V4: &[(&str, f64)] = THELEN_DEFAULTS_V3;
 
 /// OpenSim property -> our key (Thelen2003Muscle).
 const THELEN_MAP: &[(&str, &str)] = &[

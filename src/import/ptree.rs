@@ -7,20 +7,20 @@ use crate::error::InputError;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone)]
-pub struct PNode {
-    pub key: String,
+pub(crate) struct PNode {
+    pub(crate) key: String,
     /// Empty for blocks.
-    pub value: String,
+    pub(crate) value: String,
     pub(crate) children: Vec<PNode>,
-    pub file: PathBuf,
-    pub line: u64,
+    pub(crate) file: PathBuf,
+    pub(crate) line: u64,
 }
 
 impl PNode {
-    pub fn get(&self, key: &str) -> Option<&PNode> {
+    pub(crate) fn get(&self, key: &str) -> Option<&PNode> {
         self.children.iter().find(|c| c.key == key)
     }
-    pub fn err(&self, msg: impl Into<String>) -> InputError {
+    pub(crate) fn err(&self, msg: impl Into<String>) -> InputError {
         InputError::new(&self.file.display().to_string(), Some(self.line), &self.key, msg)
     }
 }
@@ -33,7 +33,7 @@ const MAX_INCLUDE_DEPTH: usize = 8;
 const MAX_NESTING: usize = 256;
 
 /// Parse a file and its includes.
-pub fn parse_file(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String>) -> Result<Vec<PNode>, InputError> {
+pub(crate) fn parse_file(path: &Path, read: &dyn Fn(&Path) -> std::io::Result<String>) -> Result<Vec<PNode>, InputError> {
     parse_file_depth(path, read, 0)
 }
 
@@ -227,7 +227,7 @@ impl Parser<'_> {
 
 /// SCONE reads numbers with strtod: the numeric prefix counts and the rest is ignored
 /// (`-4.903325*1` is -4.903325). Returns None if there is no numeric prefix.
-pub fn strtod_prefix(s: &str) -> Option<f64> {
+pub(crate) fn strtod_prefix(s: &str) -> Option<f64> {
     let s = s.trim();
     let mut best = None;
     for end in (1..=s.len()).rev() {

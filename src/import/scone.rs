@@ -109,7 +109,7 @@ fn unsupported(n: &PNode, block: &str) -> InputError {
 }
 
 /// A SCONE parameter: a plain number, `mean~std<min,max>`, or an init_mean/init_std/min/max block.
-pub fn param(n: &PNode) -> R<String> {
+pub(crate) fn param(n: &PNode) -> R<String> {
     if n.children.is_empty() {
         if let Ok(v) = n.value.trim().parse::<f64>() {
             return Ok(num(v));
@@ -270,4 +270,4 @@ const SCONE_ACCURACY: f64 = 0.001;
 
 /// The fixed step of our semi-implicit Euler for SCONE's fixed-step SemiExplicitEuler, and of
 /// `--integrator semi_implicit_euler` on a .scone file (docs/scone.md).
-pub const SEMI_EXPLICIT_STEP: f64 = 0.001;
+pub(crate) const SEMI_EXPLICIT_STEP: f64 = 0.001;

@@ -9,12 +9,12 @@ use std::collections::BTreeMap;
 type R<T> = Result<T, InputError>;
 
 /// One state: column name -> (value, line).
-pub struct StoState {
-    pub values: BTreeMap<String, (f64, u64)>,
+pub(crate) struct StoState {
+    pub(crate) values: BTreeMap<String, (f64, u64)>,
     pub(crate) in_degrees: bool,
 }
 
-pub fn read_first_row(text: &str, file: &str) -> R<StoState> {
+pub(crate) fn read_first_row(text: &str, file: &str) -> R<StoState> {
     let mut lines = text.lines().enumerate().map(|(i, l)| (i as u64 + 1, l));
     let mut in_degrees = false;
     let mut header_end = false;

@@ -14,13 +14,13 @@ pub struct Yaml {
 
 impl Yaml {
     /// Write lines that come from line `src` of the main source file (files[0]).
-    pub fn line(&mut self, src: Option<u64>, s: impl AsRef<str>) {
+    pub(crate) fn line(&mut self, src: Option<u64>, s: impl AsRef<str>) {
         let at = src.map(|l| (0, l));
         self.push(at, s.as_ref());
     }
 
     /// Write lines that come from line `line` of `file`.
-    pub fn line_in(&mut self, file: &str, line: u64, s: impl AsRef<str>) {
+    pub(crate) fn line_in(&mut self, file: &str, line: u64, s: impl AsRef<str>) {
         let fi = match self.files.iter().position(|f| f == file) {
             Some(i) => i,
             None => {
@@ -44,7 +44,7 @@ impl Yaml {
 
     /// Map an error raised while compiling this YAML (reported against `yaml_file`) back to
     /// the file and line the YAML line came from.
-    pub fn remap(&self, mut e: InputError, yaml_file: &str) -> InputError {
+    pub(crate) fn remap(&self, mut e: InputError, yaml_file: &str) -> InputError {
         if e.file != yaml_file {
             return e;
         }
@@ -59,17 +59,17 @@ impl Yaml {
 }
 
 /// A number as YAML: shortest text that reads back to the same f64.
-pub fn num(v: f64) -> String {
+pub(crate) fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
-pub fn nums(v: &[f64]) -> String {
+pub(crate) fn nums(v: &[f64]) -> String {
     let parts: Vec<String> = v.iter().map(|x| num(*x)).collect();
     format!("[{}]", parts.join(", "))
 }
 
 /// A string as a double-quoted YAML scalar.
-pub fn quoted(s: &str) -> String {
+pub(crate) fn quoted(s: &str) -> String {
     let mut out = String::from("\"");
     for ch in s.chars() {
         match ch {

@@ -8,7 +8,7 @@ use std::io::Write;
 /// shortest round-trip form (`push_num`), so a value read back is the value written.
 /// Writing a row allocates nothing once the text buffer has room (the rollout loop writes
 /// through it).
-pub struct CsvRows<W: Write> {
+pub(crate) struct CsvRows<W: Write> {
     csv: csv::Writer<W>,
     /// One number's text, reused.
     number: String,
@@ -16,7 +16,7 @@ pub struct CsvRows<W: Write> {
 
 impl<W: Write> CsvRows<W> {
     /// Rows into `out`, starting with the `header` line.
-    pub fn new<S: AsRef<str>>(out: W, header: &[S]) -> std::io::Result<CsvRows<W>> {
+    pub(crate) fn new<S: AsRef<str>>(out: W, header: &[S]) -> std::io::Result<CsvRows<W>> {
         let mut csv = csv::WriterBuilder::new().has_headers(false).from_writer(out);
         csv.write_record(header.iter().map(|h| h.as_ref())).map_err(io_error)?;
         Ok(CsvRows { csv, number: String::with_capacity(32) })
@@ -24,26 +24,26 @@ impl<W: Write> CsvRows<W> {
 
     /// The next field of the row.
     #[inline]
-    pub fn number(&mut self, x: f64) -> csv::Result<()> {
+    pub(crate) fn number(&mut self, x: f64) -> csv::Result<()> {
         self.number.clear();
         let _ = write!(self.number, "{x}");
         self.csv.write_field(self.number.as_bytes())
     }
 
     /// Ends the row (an error if it has not the header's columns).
-    pub fn end_row(&mut self) -> csv::Result<()> {
+    pub(crate) fn end_row(&mut self) -> csv::Result<()> {
         self.csv.write_record(None::<&[u8]>)
     }
 
     /// Everything written handed on to `out`, which is returned.
-    pub fn finish(self) -> std::io::Result<W> {
+    pub(crate) fn finish(self) -> std::io::Result<W> {
         self.csv.into_inner().map_err(|e| e.into_error())
     }
 }
 
 /// A csv error as the I/O error it carries (a failed write names its cause as any other
 /// write's does), or as an error of its own (a row of the wrong length).
-pub fn io_error(e: csv::Error) -> std::io::Error {
+pub(crate) fn io_error(e: csv::Error) -> std::io::Error {
     if !e.is_io_error() {
         return std::io::Error::other(e);
     }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 /// Write `contents` to `path` atomically: readers see the old file or the new one, never
 /// half of one. A failed write leaves no temporary file behind.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+pub(crate) fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     let tmp = temporary_for(path)?;
     let written = (|| {
         let mut f = std::fs::File::create(&tmp)?;
@@ -27,20 +27,20 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
 
 /// A file written in pieces and put in place atomically by `finish`: until then it is a
 /// temporary file next to `path`, removed if the writer is dropped unfinished.
-pub struct AtomicFile {
+pub(crate) struct AtomicFile {
     path: PathBuf,
     tmp: PathBuf,
     file: Option<std::io::BufWriter<std::fs::File>>,
 }
 
 impl AtomicFile {
-    pub fn create(path: &Path) -> std::io::Result<AtomicFile> {
+    pub(crate) fn create(path: &Path) -> std::io::Result<AtomicFile> {
         let tmp = temporary_for(path)?;
         let f = std::fs::File::create(&tmp).map_err(|e| with_path(e, &tmp))?;
         Ok(AtomicFile { path: path.to_path_buf(), tmp, file: Some(std::io::BufWriter::new(f)) })
     }
 
-    pub fn finish(mut self) -> std::io::Result<()> {
+    pub(crate) fn finish(mut self) -> std::io::Result<()> {
         let f = self.file.take().ok_or_else(|| std::io::Error::other("finished twice"))?;
         let done = f.into_inner().map_err(|e| e.into_error()).and_then(|f| f.sync_all()).and_then(|()| {
             fault_point();
@@ -84,8 +84,8 @@ fn temporary_for(path: &Path) -> std::io::Result<PathBuf> {
 }
 
 /// Temporary files of `write_atomic` are `.<name>.tmp<pid>`.
-pub const TMP_PREFIX: &str = ".";
-pub const TMP_INFIX: &str = ".tmp";
+pub(crate) const TMP_PREFIX: &str = ".";
+pub(crate) const TMP_INFIX: &str = ".tmp";
 
 /// Whether `name` is a temporary file of `write_atomic` (left by a process that was killed).
 pub fn is_temporary(name: &str) -> bool {
@@ -94,7 +94,7 @@ pub fn is_temporary(name: &str) -> bool {
 }
 
 /// Remove the temporary files killed writers left in `dir` (not recursive).
-pub fn remove_temporaries(dir: &Path) -> std::io::Result<usize> {
+pub(crate) fn remove_temporaries(dir: &Path) -> std::io::Result<usize> {
     let mut n = 0;
     for e in std::fs::read_dir(dir)?.flatten() {
         if e.file_name().to_str().is_some_and(is_temporary) && e.path().is_file() {
@@ -107,13 +107,13 @@ pub fn remove_temporaries(dir: &Path) -> std::io::Result<usize> {
 
 /// Append `contents` to the file at `path` in one write (an append-only log such as
 /// history.csv: its reader drops what lies past the last checkpoint).
-pub fn append(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+pub(crate) fn append(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     let mut f = std::fs::OpenOptions::new().append(true).open(path).map_err(|e| with_path(e, path))?;
     f.write_all(contents).map_err(|e| with_path(e, path))
 }
 
 /// What a command would replace at its output path.
-pub enum Replacing<'a> {
+pub(crate) enum Replacing<'a> {
     /// The file itself.
     File,
     /// Any of these files inside the folder; `what` names them in messages ("an analysis").
@@ -125,7 +125,7 @@ pub enum Replacing<'a> {
 /// The one overwrite guard of every command (nothing is overwritten unasked): an error
 /// naming `flag` when `path` holds what the command would replace and `force` is not
 /// given; with `force`, a line on stderr says what is replaced.
-pub fn guard_overwrite(path: &Path, replacing: Replacing, force: bool, flag: &str) -> Result<(), InputError> {
+pub(crate) fn guard_overwrite(path: &Path, replacing: Replacing, force: bool, flag: &str) -> Result<(), InputError> {
     let err = |m: String| InputError::new("command line", None, flag, m);
     let shown = path.display();
     let found = match replacing {
@@ -147,7 +147,7 @@ pub fn guard_overwrite(path: &Path, replacing: Replacing, force: bool, flag: &st
 }
 
 /// An OS error with the path it concerns (the bare error does not say which file).
-pub fn with_path(e: std::io::Error, path: &Path) -> std::io::Error {
+pub(crate) fn with_path(e: std::io::Error, path: &Path) -> std::io::Error {
     std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))
 }
 
@@ -166,7 +166,7 @@ fn fault_point() {
 /// Largest input text file read (model, scenario, state, parameters, CSV): far above any
 /// real one (the largest, a 30 s trajectory, is tens of MB), low enough that `/dev/zero`
 /// is refused at once.
-pub const MAX_INPUT_BYTES: u64 = 512 << 20;
+pub(crate) const MAX_INPUT_BYTES: u64 = 512 << 20;
 
 /// Why an input file could not be read as text.
 #[derive(Debug)]
@@ -181,7 +181,7 @@ pub enum ReadError {
 
 impl ReadError {
     /// What is wrong with `path`, for an error message that names it.
-    pub fn describe(&self, path: &Path) -> String {
+    pub(crate) fn describe(&self, path: &Path) -> String {
         let p = path.display();
         match self {
             ReadError::NotFound => format!("{p} not found"),
@@ -192,14 +192,14 @@ impl ReadError {
         }
     }
     /// The line where the problem is, if it has one.
-    pub fn line(&self) -> Option<u64> {
+    pub(crate) fn line(&self) -> Option<u64> {
         match self { ReadError::NotUtf8 { line } => Some(*line), _ => None }
     }
     /// As an `InputError` on the file itself.
     pub fn on(&self, path: &Path) -> InputError {
         InputError::new(&path.display().to_string(), self.line(), "-", self.describe(path))
     }
-    pub fn into_io(self) -> std::io::Error {
+    pub(crate) fn into_io(self) -> std::io::Error {
         use std::io::ErrorKind;
         match self {
             ReadError::Other(e) => e,
@@ -213,7 +213,7 @@ impl ReadError {
 
 /// Read an input text file: refused if it is a directory, larger than `MAX_INPUT_BYTES`
 /// (a device such as /dev/zero never ends) or not UTF-8 (with the line where it stops).
-pub fn read_text(path: &Path) -> Result<String, ReadError> {
+pub(crate) fn read_text(path: &Path) -> Result<String, ReadError> {
     use std::io::Read;
     let f = std::fs::File::open(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => ReadError::NotFound,
@@ -234,22 +234,22 @@ pub fn read_text(path: &Path) -> Result<String, ReadError> {
 }
 
 /// `read_text` with the error on the file itself (file, line when it has one).
-pub fn read_input(path: &Path) -> Result<String, InputError> {
+pub(crate) fn read_input(path: &Path) -> Result<String, InputError> {
     read_text(path).map_err(|e| e.on(path))
 }
 
 /// A numeric CSV table: header names and rows of numbers.
-pub struct Table {
-    pub columns: Vec<String>,
-    pub rows: Vec<Vec<f64>>,
+pub(crate) struct Table {
+    pub(crate) columns: Vec<String>,
+    pub(crate) rows: Vec<Vec<f64>>,
 }
 
-pub fn read_numeric_csv(path: &str) -> Result<Table, InputError> {
+pub(crate) fn read_numeric_csv(path: &str) -> Result<Table, InputError> {
     parse_numeric_csv(path, &read_input(Path::new(path))?)
 }
 
 /// A numeric CSV table from its text; `path` names it in errors.
-pub fn parse_numeric_csv(path: &str, text: &str) -> Result<Table, InputError> {
+pub(crate) fn parse_numeric_csv(path: &str, text: &str) -> Result<Table, InputError> {
     let mut rdr = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .comment(Some(b'#'))
@@ -289,7 +289,7 @@ pub fn parse_numeric_csv(path: &str, text: &str) -> Result<Table, InputError> {
 
 /// A 64-bit FNV-1a digest of `data` as 16 hex digits: enough to tell whether the inputs of
 /// a cached result changed (not a security measure).
-pub fn digest(data: &[u8]) -> String {
+pub(crate) fn digest(data: &[u8]) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in data {
         h ^= *b as u64;
@@ -300,12 +300,12 @@ pub fn digest(data: &[u8]) -> String {
 
 /// Format a float compactly for CSV output (shortest representation that round-trips).
 #[inline]
-pub fn push_num(out: &mut String, x: f64) {
+pub(crate) fn push_num(out: &mut String, x: f64) {
     use std::fmt::Write as _;
     let _ = write!(out, "{}", x);
 }
 
-pub mod csv_rows;
+pub(crate) mod csv_rows;
 pub mod par;
 
 /// A file stem made a plain name for folders (`scenario::check_name`'s letters, digits and
@@ -313,12 +313,12 @@ pub mod par;
 /// `Unimpaired_model%5.scone`, and the name becomes results/<name>/; `%` is a pattern
 /// character in Slurm's file names and shells and URLs treat others specially. `.` and `..`
 /// are left as they are, for `check_name` to refuse.
-pub fn plain_name(stem: &str) -> String {
+pub(crate) fn plain_name(stem: &str) -> String {
     stem.chars().map(|c| if c.is_alphanumeric() || "._-+".contains(c) { c } else { '_' }).collect()
 }
 
 /// Lexical normalisation (`a/b/../c` -> `a/c`), no file-system access.
-pub fn normalize_path(p: &Path) -> PathBuf {
+pub(crate) fn normalize_path(p: &Path) -> PathBuf {
     let mut out = PathBuf::new();
     for c in p.components() {
         match c {

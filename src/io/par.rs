@@ -13,7 +13,7 @@ pub struct ParEntry {
     pub best: f64,
     pub mean: Option<f64>,
     pub std: Option<f64>,
-    pub line: u64,
+    pub(crate) line: u64,
 }
 
 pub fn parse_par(path: &str, text: &str) -> Result<Vec<ParEntry>, InputError> {
@@ -247,7 +247,7 @@ impl Seed {
 /// parameter are skipped (`values_from_par`). A resulting std of 0 or
 /// less is an error naming the line (SCONE would lock the parameter; gaitsim declares
 /// fixed values in the scenario instead).
-pub fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
+pub(crate) fn seed_from_par(path: &str, entries: &[ParEntry], set: &ParamSet, opt: &SeedOptions) -> Result<(Seed, ParCoverage), InputError> {
     let (best, coverage) = values_from_par(path, entries, set)?;
     let mut seed = Seed { mean: best, std: set.stds() };
     for (e, i) in assign(path, entries, set)?.0 {

@@ -24,7 +24,7 @@ pub fn load_model(path: &str) -> R<Model> {
 }
 
 /// Whether `path` names an OpenSim model file.
-pub fn is_osim(path: &str) -> bool {
+pub(crate) fn is_osim(path: &str) -> bool {
     path.to_ascii_lowercase().ends_with(".osim")
 }
 
@@ -39,7 +39,7 @@ pub fn compile_model_any(text: &str, path: &str) -> R<Model> {
 }
 
 /// The model compiled into the binary, so `gaitsim simulate` works with no files at hand.
-pub const EMBEDDED_ONG2019: &str = include_str!("../../models/ong2019.yaml");
+pub(crate) const EMBEDDED_ONG2019: &str = include_str!("../../models/ong2019.yaml");
 
 pub fn embedded_default_model() -> Model {
     compile_model_str(EMBEDDED_ONG2019, "models/ong2019.yaml (embedded)")
@@ -168,7 +168,7 @@ fn apply_params(file: &str, base: &mut MuscleParams, p: &MuscleParamsFile, prefi
 
 /// Validate and compile a parsed model file: the body tree into rigid segments, then mass
 /// properties, muscles, contact, ligaments and the head point.
-pub fn compile(mf: &ModelFile, file: &str) -> R<Model> {
+pub(crate) fn compile(mf: &ModelFile, file: &str) -> R<Model> {
     let (muscle_model, integrator, step, integration_accuracy) = methods(mf, file)?;
     if mf.gravity.value.iter().any(|g| !g.is_finite()) {
         return Err(InputError::new(file, line(&mf.gravity), "gravity", "must be finite"));

@@ -3,32 +3,32 @@
 //! (`Arc<Model>`); everything that changes during a rollout lives in [`crate::engine::State`].
 
 pub mod compile;
-pub mod format;
+pub(crate) mod format;
 
 use nalgebra::{SMatrix, SVector, Vector2};
-pub use crate::spline::Spline;
+pub(crate) use crate::spline::Spline;
 
 /// Rotation by angle `a` (rad), counter-clockwise.
 #[inline]
-pub fn rot(a: f64) -> nalgebra::Matrix2<f64> {
+pub(crate) fn rot(a: f64) -> nalgebra::Matrix2<f64> {
     let (s, c) = a.sin_cos();
     nalgebra::Matrix2::new(c, -s, s, c)
 }
 
 /// Upper bound on generalized coordinates; fixed-size vectors keep the step loop on the stack.
-pub const MAX_DOF: usize = 12;
+pub(crate) const MAX_DOF: usize = 12;
 
 /// Accuracy bounds of `semi_explicit_euler2` (model `integration.accuracy`, scenario
 /// `simulation.accuracy`, `--accuracy`). Simbody takes any positive number; below 1e-8 this
 /// first-order method needs microsecond steps, and above 1 the error test passes every step.
-pub const MIN_ACCURACY: f64 = 1e-8;
-pub const MAX_ACCURACY: f64 = 1.0;
+pub(crate) const MIN_ACCURACY: f64 = 1e-8;
+pub(crate) const MAX_ACCURACY: f64 = 1.0;
 /// Simbody's default accuracy (IntegratorRep::setAccuracyAndTolerancesFromUserRequests),
 /// also SCONE's default integration_accuracy (ModelOpenSim3.cpp).
-pub const DEFAULT_ACCURACY: f64 = 1e-3;
+pub(crate) const DEFAULT_ACCURACY: f64 = 1e-3;
 
 /// `v` as an accuracy: within [`MIN_ACCURACY`, `MAX_ACCURACY`], or the message saying so.
-pub fn check_accuracy(v: f64) -> Result<f64, String> {
+pub(crate) fn check_accuracy(v: f64) -> Result<f64, String> {
     if (MIN_ACCURACY..=MAX_ACCURACY).contains(&v) {
         Ok(v)
     } else {
@@ -36,7 +36,7 @@ pub fn check_accuracy(v: f64) -> Result<f64, String> {
     }
 }
 pub type VecN = SVector<f64, MAX_DOF>;
-pub type MatN = SMatrix<f64, MAX_DOF, MAX_DOF>;
+pub(crate) type MatN = SMatrix<f64, MAX_DOF, MAX_DOF>;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MuscleModel {
@@ -59,8 +59,8 @@ pub enum Integrator {
 
 impl Integrator {
     /// The names used in model, scenario and command-line input.
-    pub const NAMES: &'static str = "semi_implicit_euler, rk4 or semi_explicit_euler2";
-    pub fn from_name(name: &str) -> Option<Integrator> {
+    pub(crate) const NAMES: &'static str = "semi_implicit_euler, rk4 or semi_explicit_euler2";
+    pub(crate) fn from_name(name: &str) -> Option<Integrator> {
         match name {
             "semi_implicit_euler" => Some(Integrator::SemiImplicitEuler),
             "rk4" => Some(Integrator::Rk4),
@@ -90,7 +90,7 @@ pub struct Coordinate {
 // Built once per model and shared; the size of the spline variant does not matter.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
-pub enum Mobilizer {
+pub(crate) enum Mobilizer {
     /// Planar root: rotation, x, y, all in ground.
     Planar { rotation: usize, tx: usize, ty: usize },
     /// Revolute about z, located at `offset` (+ optional translation splines of its own
@@ -112,7 +112,7 @@ pub enum Mobilizer {
 pub struct Segment {
     pub name: String,
     /// None = ground.
-    pub parent: Option<usize>,
+    pub(crate) parent: Option<usize>,
     pub(crate) mobilizer: Mobilizer,
     pub mass: f64,
     /// Centre of mass in the segment frame.
@@ -120,30 +120,30 @@ pub struct Segment {
     /// About the centre of mass.
     pub inertia: f64,
     /// Coordinates that move this segment (its ancestors' and its own).
-    pub dependencies: Vec<usize>,
+    pub(crate) dependencies: Vec<usize>,
 }
 
 /// An original body of the model file, placed rigidly in a segment (welded bodies share one).
 #[derive(Debug, Clone)]
 pub struct BodyFrame {
     pub name: String,
-    pub segment: usize,
-    pub origin: Vector2<f64>,
+    pub(crate) segment: usize,
+    pub(crate) origin: Vector2<f64>,
     pub(crate) angle: f64,
     /// `rot(angle)`, computed once.
     pub(crate) frame_rot: nalgebra::Matrix2<f64>,
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// Out-of-plane position of the body origin (planar motion keeps it constant).
     pub(crate) z: f64,
     /// Centre of mass in the body's own frame.
-    pub com: Vector2<f64>,
+    pub(crate) com: Vector2<f64>,
     /// Parent body in the model file's joint tree (None for the root).
-    pub parent: Option<usize>,
+    pub(crate) parent: Option<usize>,
 }
 
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
-pub enum PathPointKind {
+pub(crate) enum PathPointKind {
     Fixed,
     Conditional { coordinate: usize, range: [f64; 2] },
     /// `range`: the coordinate's range, to which OpenSim clamps the point's location.
@@ -151,17 +151,17 @@ pub enum PathPointKind {
 }
 
 #[derive(Debug, Clone)]
-pub struct PathPoint {
-    pub segment: usize,
+pub(crate) struct PathPoint {
+    pub(crate) segment: usize,
     /// Body frame inside the segment (moving points are given in body coordinates).
     pub(crate) frame_origin: Vector2<f64>,
     /// Rotation of that body frame in the segment (constant, so computed once).
     pub(crate) frame_rot: nalgebra::Matrix2<f64>,
     /// Position in the segment frame (fixed and conditional points).
-    pub pos: Vector2<f64>,
+    pub(crate) pos: Vector2<f64>,
     /// Out-of-plane coordinate; path segments are measured in 3-D like OpenSim's.
     pub(crate) z: f64,
-    pub kind: PathPointKind,
+    pub(crate) kind: PathPointKind,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -185,7 +185,7 @@ pub struct MuscleParams {
 /// Quotients and reciprocals of a muscle's parameters, cached so that the step loop multiplies
 /// instead of dividing (a division costs several multiplications).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct DerivedParams {
+pub(crate) struct DerivedParams {
     /// Thelen tendon: strain where the exponential toe region ends, and the slope of the
     /// linear region beyond it (OpenSim's Thelen2003Muscle constants), cached.
     pub(crate) tendon_toe_strain: f64,
@@ -229,7 +229,7 @@ pub struct Muscle {
     pub tendon_slack_length: f64,
     pub pennation_angle: f64,
     pub params: MuscleParams,
-    pub path: Vec<PathPoint>,
+    pub(crate) path: Vec<PathPoint>,
     /// Coordinates whose motion changes this muscle's length.
     pub crossed: Vec<usize>,
     /// Cached by `refresh_derived` from the fields above: reciprocals for the step loop, the
@@ -258,8 +258,8 @@ impl Muscle {
 #[derive(Debug, Clone, Copy)]
 pub struct ContactMaterial {
     pub dissipation: f64,
-    pub static_friction: f64,
-    pub dynamic_friction: f64,
+    pub(crate) static_friction: f64,
+    pub(crate) dynamic_friction: f64,
     pub(crate) viscous_friction: f64,
     pub transition_velocity: f64,
 }
@@ -280,7 +280,7 @@ pub struct ContactSphere {
 
 /// How a ligament's torque grows beyond its range.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum LigamentLaw {
+pub(crate) enum LigamentLaw {
     /// -k x - c u beyond the limit.
     Linear,
     /// -k x (1 + c x_dot): damping proportional to the elastic torque (Hyfydy joint limits).
@@ -293,16 +293,16 @@ pub enum LigamentLaw {
 #[derive(Debug, Clone)]
 pub struct Ligament {
     pub coordinate: usize,
-    pub range: [f64; 2],
+    pub(crate) range: [f64; 2],
     /// Upper-limit stiffness for CoordinateLimit, the only stiffness otherwise (N m/rad).
-    pub stiffness: f64,
-    pub damping: f64,
-    pub law: LigamentLaw,
+    pub(crate) stiffness: f64,
+    pub(crate) damping: f64,
+    pub(crate) law: LigamentLaw,
 }
 
 #[derive(Debug, Clone)]
 pub struct Model {
-    pub name: String,
+    pub(crate) name: String,
     pub gravity: Vector2<f64>,
     pub muscle_model: MuscleModel,
     pub(crate) rigid_tendon: bool,
@@ -340,12 +340,12 @@ pub struct AppliedDeficit {
     pub property: &'static str,
     pub factor: f64,
     /// Where it was declared: file and line.
-    pub file: String,
+    pub(crate) file: String,
     pub line: u64,
 }
 
 #[derive(Debug, Clone, Default)]
-pub struct CoordinateTree {
+pub(crate) struct CoordinateTree {
     pub(crate) segment: Vec<usize>,
     pub(crate) parent: Vec<Option<usize>>,
     /// Per coordinate, its ancestors from the parent to the root.
@@ -392,7 +392,7 @@ impl Model {
     }
     /// The first child (in model order) of the first child of body `b`: SCONE's foot of an
     /// OpenSim 3 leg below the upper-leg body (Model_Simbody::CreateLegs).
-    pub fn first_grandchild(&self, b: usize) -> Option<usize> {
+    pub(crate) fn first_grandchild(&self, b: usize) -> Option<usize> {
         let first_child = |p: usize| self.bodies.iter().position(|x| x.parent == Some(p));
         first_child(b).and_then(first_child)
     }
@@ -410,7 +410,7 @@ impl Model {
 }
 
 /// Side of a name by OpenSim's `_r` / `_l` suffix convention.
-pub fn side_of(name: &str) -> i8 {
+pub(crate) fn side_of(name: &str) -> i8 {
     if name.ends_with("_r") {
         1
     } else if name.ends_with("_l") {

@@ -12,7 +12,7 @@ use std::collections::HashMap;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct CotSpec {
-    pub weight: Option<Spanned<f64>>,
+    pub(crate) weight: Option<Spanned<f64>>,
     /// Basal rate coefficient (W/kg of body mass); OpenSim default 1.2.
     pub(crate) basal_rate: Option<Spanned<f64>>,
     /// Fraction of slow-twitch fibers by muscle name without side; default 0.5.

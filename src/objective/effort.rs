@@ -9,8 +9,8 @@ use serde_saphyr::Spanned;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct EffortSpec {
-    pub weight: Spanned<f64>,
+pub(crate) struct EffortSpec {
+    pub(crate) weight: Spanned<f64>,
     /// Mean over time of the sum over muscles of activation^exponent (SCONE's effort); default 3.
     pub(crate) exponent: Option<Spanned<f64>>,
     /// `activation` (default: sum of activation^exponent) or `total_force` (SCONE's
@@ -28,7 +28,7 @@ const EXPONENT: f64 = 3.0;
 #[derive(Debug, Clone)]
 pub struct Effort {
     /// 0 by default: Ong's objective has no effort term.
-    pub weight: f64,
+    pub(crate) weight: f64,
     exponent: f64,
     /// SCONE's TotalForce instead of activation^exponent.
     total_force: bool,

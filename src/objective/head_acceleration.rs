@@ -9,13 +9,13 @@ use serde_saphyr::Spanned;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct HeadSpec {
-    pub weight: Option<Spanned<f64>>,
+pub(crate) struct HeadSpec {
+    pub(crate) weight: Option<Spanned<f64>>,
     /// Allowed |a_x| and |a_y| in units of g (Ong 2019: 0.25 and 0.5).
     pub(crate) limit_x: Option<Spanned<f64>>,
     pub(crate) limit_y: Option<Spanned<f64>>,
     /// `g` (default) or `m/s2` (SCONE's BodyMeasure), for the limits and the penalty.
-    pub unit: Option<Spanned<String>>,
+    pub(crate) unit: Option<Spanned<String>>,
     /// Time average instead of the integral (SCONE's RangePenalty mode average); default false.
     pub(crate) average: Option<bool>,
 }
@@ -29,7 +29,7 @@ const LIMIT: [f64; 2] = [0.25, 0.5];
 /// limits.
 #[derive(Debug, Clone)]
 pub struct HeadAcceleration {
-    pub weight: f64,
+    pub(crate) weight: f64,
     /// In `unit`s.
     limit: [f64; 2],
     /// m/s^2 per unit of the limits and penalty (g, or 1 for m/s^2).

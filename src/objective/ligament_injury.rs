@@ -9,12 +9,12 @@ use serde_saphyr::Spanned;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct InjurySpec {
-    pub weight: Spanned<f64>,
+pub(crate) struct InjurySpec {
+    pub(crate) weight: Spanned<f64>,
     /// Time average instead of the integral (SCONE's DofLimitMeasure); default false.
     pub(crate) average: Option<bool>,
     /// Only the ligaments of these coordinates; default all.
-    pub coordinates: Option<Vec<Spanned<String>>>,
+    pub(crate) coordinates: Option<Vec<Spanned<String>>>,
 }
 
 /// Ong et al. 2019's weight (eq. 6).
@@ -23,7 +23,7 @@ const WEIGHT: f64 = 0.1;
 /// J_inj: the integral (or time average) of the squared ligament torques.
 #[derive(Debug, Clone)]
 pub struct LigamentInjury {
-    pub weight: f64,
+    pub(crate) weight: f64,
     average: bool,
     /// Per coordinate: whether its ligament torque counts.
     coordinates: Vec<bool>,

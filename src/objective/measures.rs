@@ -19,82 +19,82 @@ use std::collections::HashMap;
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct MeasureSpec {
+pub(crate) struct MeasureSpec {
     /// SCONE's measure name, as reported.
-    pub name: Spanned<String>,
+    pub(crate) name: Spanned<String>,
     /// Default 1. A composite's weight multiplies its children's.
-    pub weight: Option<f64>,
-    pub gait: Option<GaitSpec>,
-    pub effort: Option<EffortMeasureSpec>,
-    pub dof_limit: Option<DofLimitSpec>,
-    pub body: Option<BodyMeasureSpec>,
+    pub(crate) weight: Option<f64>,
+    pub(crate) gait: Option<GaitSpec>,
+    pub(crate) effort: Option<EffortMeasureSpec>,
+    pub(crate) dof_limit: Option<DofLimitSpec>,
+    pub(crate) body: Option<BodyMeasureSpec>,
     /// A CompositeMeasure: the weighted sum of these (nested ones flatten into this part).
-    pub measures: Option<Vec<MeasureSpec>>,
+    pub(crate) measures: Option<Vec<MeasureSpec>>,
 }
 
 /// SCONE's GaitMeasure; its termination_height is the simulation's `fall_height`.
 #[derive(Debug, Deserialize, Clone, Default)]
 #[serde(deny_unknown_fields)]
-pub struct GaitSpec {
+pub(crate) struct GaitSpec {
     /// m/s; defaults 0 and 299792458 (SCONE's).
-    pub min_velocity: Option<f64>,
-    pub max_velocity: Option<f64>,
+    pub(crate) min_velocity: Option<f64>,
+    pub(crate) max_velocity: Option<f64>,
     /// Leg load (body weights) at which a leg is in contact; default 0.1.
-    pub load_threshold: Option<f64>,
+    pub(crate) load_threshold: Option<f64>,
     /// s; a new contact sooner than this after the last step is not a step; default 0.1.
-    pub min_step_duration: Option<f64>,
+    pub(crate) min_step_duration: Option<f64>,
     /// Steps left out of the score at the start; default 2.
-    pub initiation_steps: Option<u32>,
+    pub(crate) initiation_steps: Option<u32>,
     /// Floor of the velocity normaliser (m/s); default 0.1.
-    pub min_norm_velocity: Option<f64>,
+    pub(crate) min_norm_velocity: Option<f64>,
 }
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct EffortMeasureSpec {
+pub(crate) struct EffortMeasureSpec {
     /// `total_force` (1 + the summed muscle forces, N) or `uchida2016` (metabolic power, W).
-    pub measure: Spanned<String>,
+    pub(crate) measure: Spanned<String>,
     /// The integral over body mass and max(min_distance, |centre-of-mass displacement|)
     /// instead of the time average; default false.
-    pub cost_of_transport: Option<bool>,
+    pub(crate) cost_of_transport: Option<bool>,
     /// m; default 1.
-    pub min_distance: Option<f64>,
+    pub(crate) min_distance: Option<f64>,
     /// uchida2016 only: Pa (SCONE's default 0.25e6) and slow-twitch fractions by muscle.
-    pub specific_tension: Option<f64>,
+    pub(crate) specific_tension: Option<f64>,
     #[serde(default)]
-    pub slow_twitch: HashMap<Spanned<String>, f64>,
+    pub(crate) slow_twitch: HashMap<Spanned<String>, f64>,
 }
 
 /// SCONE's DofLimitMeasure on the coordinate's limit (ligament) moment.
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct DofLimitSpec {
-    pub coordinate: Spanned<String>,
+pub(crate) struct DofLimitSpec {
+    pub(crate) coordinate: Spanned<String>,
     /// Factors of the squared and absolute limit moment; default 0.
-    pub squared_force_penalty: Option<f64>,
-    pub abs_force_penalty: Option<f64>,
+    pub(crate) squared_force_penalty: Option<f64>,
+    pub(crate) abs_force_penalty: Option<f64>,
 }
 
 /// SCONE's BodyMeasure with an acceleration range: the time average of the penalty of the
 /// point's acceleration along `direction` outside [min, max] (m/s^2).
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct BodyMeasureSpec {
-    pub body: Spanned<String>,
+pub(crate) struct BodyMeasureSpec {
+    pub(crate) body: Spanned<String>,
     /// Point in the body's frame (m); default its origin.
-    pub offset: Option<[f64; 2]>,
-    pub direction: [f64; 2],
-    pub min: f64,
-    pub max: f64,
-    pub squared_penalty: Option<f64>,
-    pub abs_penalty: Option<f64>,
+    pub(crate) offset: Option<[f64; 2]>,
+    pub(crate) direction: [f64; 2],
+    pub(crate) min: f64,
+    pub(crate) max: f64,
+    pub(crate) squared_penalty: Option<f64>,
+    pub(crate) abs_penalty: Option<f64>,
 }
 
 /// One SCONE measure: its name, weight and the weighted items it sums.
 #[derive(Debug, Clone)]
 pub struct Measure {
     pub name: String,
-    pub weight: f64,
+    pub(crate) weight: f64,
     pub(crate) items: Vec<(f64, Kind)>,
 }
 
@@ -119,8 +119,8 @@ pub(crate) struct Gait {
 
 /// What a uchida2016 effort measure sets in the objective's metabolic model.
 pub(crate) struct Metabolics {
-    pub specific_tension: f64,
-    pub slow_twitch: Vec<f64>,
+    pub(crate) specific_tension: f64,
+    pub(crate) slow_twitch: Vec<f64>,
 }
 
 type R<T> = Result<T, InputError>;
@@ -291,7 +291,7 @@ pub(crate) struct Steps {
 
 /// The measures' running samples over one rollout; allocated once (`Samples::new`).
 #[derive(Debug, Clone, Default)]
-pub struct Samples {
+pub(crate) struct Samples {
     stats: Vec<Statistic>,
     steps: Vec<Steps>,
     com0: Vector2<f64>,
@@ -310,7 +310,7 @@ fn gait_distance(model: &Model, st: &State, com: &Vector2<f64>, feet: &[usize; 2
 
 impl Samples {
     /// Empty samples for `measures`, at the rollout's initial state `st`.
-    pub fn new(model: &Model, measures: &[Measure], st: &State, duration: f64) -> Samples {
+    pub(crate) fn new(model: &Model, measures: &[Measure], st: &State, duration: f64) -> Samples {
         let items: Vec<&Kind> = measures.iter().flat_map(|m| m.items.iter().map(|i| &i.1)).collect();
         let com0 = center_of_mass(model, st);
         let steps = items.iter().filter_map(|k| match k {
@@ -384,9 +384,9 @@ fn step(s: &mut Steps, model: &Model, st: &State, g: &Gait, t: f64, distance: f6
 /// steps' length over their time, with the time left after a fall).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct GaitOutcome {
-    pub result: f64,
+    pub(crate) result: f64,
     pub step_count: usize,
-    pub step_velocity: f64,
+    pub(crate) step_velocity: f64,
 }
 
 /// GaitMeasure::ComputeResult after the rollout ended at `end` (s) of `duration`, `fell`

@@ -14,10 +14,10 @@ mod scoring;
 mod speed;
 
 pub use cost_of_transport::{recruited_slow_fraction, umberger_power, CostOfTransport, CotSpec, MIN_COT_SPEED, MUSCLE_DENSITY, SPECIFIC_TENSION};
-pub use effort::{Effort, EffortSpec};
-pub use head_acceleration::{HeadAcceleration, HeadSpec};
-pub use ligament_injury::{InjurySpec, LigamentInjury};
-pub use measures::{GaitOutcome, Measure, MeasureSpec, Samples};
+pub(crate) use effort::Effort;
+pub(crate) use head_acceleration::HeadAcceleration;
+pub(crate) use ligament_injury::LigamentInjury;
+pub(crate) use measures::{GaitOutcome, Measure, MeasureSpec, Samples};
 pub use speed::{out_of_range, scone_speed_term, speed_term, Speed, SpeedSpec};
 
 use crate::engine::State;
@@ -31,7 +31,7 @@ use serde_saphyr::Spanned;
 /// What each term of J declares, once, in its own file. Its scenario keyword is its file's
 /// name (`Term::key`), and its struct has a `pub weight: f64` (set by `compile`, the
 /// scenario's or the term's default).
-pub trait Declaration: Sized {
+pub(crate) trait Declaration: Sized {
     /// The term's scenario block, `objective.<key>`.
     type Spec;
     /// Its short name on the progress and evaluate lines, and the digits the progress line
@@ -62,7 +62,7 @@ macro_rules! terms {
         /// measures alone.
         #[derive(Debug, Deserialize, Default, Clone)]
         #[serde(deny_unknown_fields)]
-        pub struct ObjectiveSpec {
+        pub(crate) struct ObjectiveSpec {
             $(pub(crate) $file: Option<<$file::$ty as Declaration>::Spec>,)*
             /// SCONE's measures (`.scone` files): J is their weighted sum, and no other
             /// term may be given.
@@ -76,12 +76,12 @@ macro_rules! terms {
         }
 
         /// Every term's scenario keyword, in output order (history.csv's columns).
-        pub const KEYS: [&str; TERM_COUNT] = [$(stringify!($file),)*];
-        pub const TERM_COUNT: usize = [$(stringify!($file),)*].len();
+        pub(crate) const KEYS: [&str; TERM_COUNT] = [$(stringify!($file),)*];
+        pub(crate) const TERM_COUNT: usize = [$(stringify!($file),)*].len();
 
         $(impl $file::$ty {
             /// The term's scenario keyword, its file's name.
-            pub const KEY: &'static str = stringify!($file);
+            pub(crate) const KEY: &'static str = stringify!($file);
         })*
 
         impl ObjectiveSpec {
@@ -99,16 +99,16 @@ macro_rules! terms {
             pub fn key(&self) -> &'static str {
                 match self { $(Term::$variant(_) => stringify!($file),)* }
             }
-            pub fn label(&self) -> &'static str {
+            pub(crate) fn label(&self) -> &'static str {
                 match self { $(Term::$variant(_) => <$file::$ty as Declaration>::LABEL,)* }
             }
-            pub fn digits(&self) -> usize {
+            pub(crate) fn digits(&self) -> usize {
                 match self { $(Term::$variant(_) => <$file::$ty as Declaration>::DIGITS,)* }
             }
             fn optional(&self) -> bool {
                 match self { $(Term::$variant(_) => <$file::$ty as Declaration>::OPTIONAL,)* }
             }
-            pub fn weight(&self) -> f64 {
+            pub(crate) fn weight(&self) -> f64 {
                 match self { $(Term::$variant(t) => t.weight,)* }
             }
             fn set_weight(&mut self, weight: f64) {
@@ -164,7 +164,7 @@ pub struct Objective {
 
 impl Objective {
     /// Ong 2019 defaults for every absent term; or SCONE's measures alone.
-    pub fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
+    pub(crate) fn compile(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<Objective, InputError> {
         let Some(list) = &spec.measures else { return Ok(Objective { terms: Term::compile_all(model, file, spec)?, measures: Vec::new() }) };
         if spec.any_term() {
             return Err(InputError::new(file, list.first().map(|m| m.name.referenced.line()), "objective.measures",
@@ -202,7 +202,7 @@ impl Objective {
     }
 
     /// A term's unit as reported; "1" for those that carry SCONE's measures.
-    pub fn unit(&self, term: &Term) -> &'static str {
+    pub(crate) fn unit(&self, term: &Term) -> &'static str {
         if !self.measures.is_empty() && SCONE_CARRIERS.contains(&term.key()) { "1" } else { term.unit() }
     }
 }
@@ -211,25 +211,25 @@ impl Objective {
 
 /// Accumulators over a rollout.
 #[derive(Debug, Clone, Default)]
-pub struct Measures {
+pub(crate) struct Measures {
     /// Each term's integral of its rate (`Objective::terms` order).
     integrals: [f64; TERM_COUNT],
     /// (time, centre-of-mass x) at the start and at every foot strike.
-    pub strikes: Vec<(f64, f64)>,
+    pub(crate) strikes: Vec<(f64, f64)>,
     /// The last sample's rates, to take back the part of its interval that outlasts the
     /// rollout.
     last: [f64; TERM_COUNT],
     /// SCONE's measures' samples (empty without them).
-    pub scone: Samples,
+    pub(crate) scone: Samples,
 }
 
 impl Measures {
-    pub fn new(capacity: usize) -> Measures {
+    pub(crate) fn new(capacity: usize) -> Measures {
         Measures { strikes: Vec::with_capacity(capacity), ..Default::default() }
     }
 
     /// `new`, with room for SCONE's measures of `obj` from the initial state `st`.
-    pub fn for_rollout(model: &Model, obj: &Objective, st: &State, duration: f64, capacity: usize) -> Measures {
+    pub(crate) fn for_rollout(model: &Model, obj: &Objective, st: &State, duration: f64, capacity: usize) -> Measures {
         let mut m = Measures::new(capacity);
         if !obj.measures.is_empty() {
             m.scone = Samples::new(model, &obj.measures, st, duration);
@@ -239,7 +239,7 @@ impl Measures {
 
     /// Add one sample standing for an interval `dt` from the evaluated state `st`
     /// (excitations set).
-    pub fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
+    pub(crate) fn accumulate(&mut self, model: &Model, obj: &Objective, st: &State, dt: f64) {
         for ((term, integral), last) in obj.terms.iter().zip(&mut self.integrals).zip(&mut self.last) {
             let rate = term.rate(model, st);
             *integral += rate * dt;
@@ -263,34 +263,34 @@ impl Measures {
 
 /// How a rollout ended, as its objective scores it.
 #[derive(Debug, Clone, Copy)]
-pub struct Ending {
+pub(crate) struct Ending {
     /// (time, centre-of-mass x) at the last state reached.
-    pub end: (f64, f64),
+    pub(crate) end: (f64, f64),
     /// The time walked (fall or end) and the scenario duration (s).
-    pub duration: f64,
-    pub t_des: f64,
-    pub fell: bool,
+    pub(crate) duration: f64,
+    pub(crate) t_des: f64,
+    pub(crate) fell: bool,
     /// The state became non-finite or unbounded.
-    pub diverged: bool,
+    pub(crate) diverged: bool,
 }
 
 /// What every term's final value may read of the walk.
-pub struct Walk<'a> {
-    pub total_mass: f64,
+pub(crate) struct Walk<'a> {
+    pub(crate) total_mass: f64,
     /// The time walked (fall or end) and the scenario duration (s).
-    pub duration: f64,
-    pub t_des: f64,
+    pub(crate) duration: f64,
+    pub(crate) t_des: f64,
     /// Forward displacement of the centre of mass (m).
-    pub distance: f64,
+    pub(crate) distance: f64,
     /// (time, centre-of-mass x) at the start and at every foot strike, and at the last
     /// state reached.
-    pub strikes: &'a [(f64, f64)],
-    pub end: (f64, f64),
+    pub(crate) strikes: &'a [(f64, f64)],
+    pub(crate) end: (f64, f64),
 }
 
 impl Walk<'_> {
     /// The time average of an integral (0 for a rollout that did not walk).
-    pub fn average(&self, integral: f64) -> f64 {
+    pub(crate) fn average(&self, integral: f64) -> f64 {
         if self.duration > 0.0 { integral / self.duration } else { 0.0 }
     }
 }
@@ -313,7 +313,7 @@ pub struct Terms {
 
 impl Objective {
     /// Combine the accumulated measures into the terms and J (`scoring.rs`).
-    pub fn terms(&self, model: &Model, m: &Measures, ending: &Ending) -> Terms {
+    pub(crate) fn terms(&self, model: &Model, m: &Measures, ending: &Ending) -> Terms {
         let end = ending.end;
         let distance = end.1 - m.strikes.first().map(|s| s.1).unwrap_or(end.1);
         let walk = Walk { total_mass: model.total_mass, duration: ending.duration, t_des: ending.t_des, distance, strikes: &m.strikes, end };

@@ -9,7 +9,7 @@ use super::{Objective, TERM_COUNT};
 impl Objective {
     /// J of a rollout that tells nothing about the gait: ten times a fall at the start, so
     /// it ranks below every rollout that ran.
-    pub fn worst(&self) -> f64 {
+    pub(crate) fn worst(&self) -> f64 {
         self.speed().weight.max(1.0) * 10.0
     }
 

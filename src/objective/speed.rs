@@ -10,13 +10,13 @@ use serde_saphyr::Spanned;
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedSpec {
-    pub weight: Option<Spanned<f64>>,
+    pub(crate) weight: Option<Spanned<f64>>,
     /// m/s; absent = unbounded.
-    pub min: Option<Spanned<f64>>,
-    pub max: Option<Spanned<f64>>,
+    pub(crate) min: Option<Spanned<f64>>,
+    pub(crate) max: Option<Spanned<f64>>,
     /// SCONE's GaitMeasure penalty per step: clamp(1 - violation / v_n, -1, 1) with
     /// v_n = max(min(|min|, |max|), 0.1), instead of max(0, 1 - violation); default false.
-    pub scone: Option<bool>,
+    pub(crate) scone: Option<bool>,
 }
 
 /// Ong et al. 2019's weight (eq. 6).

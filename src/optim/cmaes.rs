@@ -11,7 +11,7 @@ use rand_distr::{Distribution, StandardNormal};
 
 #[derive(Debug, Clone)]
 pub struct CmaParams {
-    pub n: usize,
+    pub(crate) n: usize,
     pub lambda: usize,
     pub mu: usize,
     pub weights: Vec<f64>,
@@ -79,7 +79,7 @@ impl CmaParams {
 #[derive(Debug, Clone)]
 pub struct Cmaes {
     pub p: CmaParams,
-    pub seed: u64,
+    pub(crate) seed: u64,
     pub generation: u64,
     pub mean: DVector<f64>,
     pub sigma: f64,
@@ -98,11 +98,11 @@ pub struct Cmaes {
 
 /// Most free parameters a run takes: the paper's controller has 90; the covariance of
 /// 10 000 is 800 MB, beyond which a checkpoint is taken to be damaged.
-pub const MAX_DIMENSION: usize = 10_000;
+pub(crate) const MAX_DIMENSION: usize = 10_000;
 
 /// Largest condition number of the covariance a run goes on with (pycma's tolconditioncov):
 /// beyond it the eigen decomposition loses the narrow directions to round-off.
-pub const MAX_CONDITION: f64 = 1e14;
+pub(crate) const MAX_CONDITION: f64 = 1e14;
 
 /// A candidate: the point to evaluate, clipped to the bounds.
 #[derive(Debug, Clone)]
@@ -111,7 +111,7 @@ pub struct Candidate {
 }
 
 /// splitmix64's output function: decorrelates nearby integers into well-mixed seeds.
-pub fn splitmix_finalise(mut z: u64) -> u64 {
+pub(crate) fn splitmix_finalise(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^ (z >> 31)
@@ -169,7 +169,7 @@ impl Cmaes {
     }
 
     /// The standard-normal vector of candidate `k` of the current generation.
-    pub fn draw(&self, k: usize) -> DVector<f64> {
+    pub(crate) fn draw(&self, k: usize) -> DVector<f64> {
         let s = mix(self.seed ^ mix(self.generation.wrapping_mul(0x1000_0000_01b3) ^ mix(k as u64 + 1)));
         let mut rng = StdRng::seed_from_u64(s);
         DVector::from_iterator(self.p.n, (0..self.p.n).map(|_| StandardNormal.sample(&mut rng)))
@@ -178,7 +178,7 @@ impl Cmaes {
     /// Whether the distribution can be sampled and updated: a finite positive step size, a
     /// finite mean and covariance, and the covariance's condition within `MAX_CONDITION`
     /// (a matrix that is not positive definite has eigenvalues clamped near 0, so it fails too).
-    pub fn sound(&self) -> bool {
+    pub(crate) fn sound(&self) -> bool {
         let (d_min, d_max) = (self.d.min(), self.d.max());
         self.sigma.is_finite() && self.sigma > 0.0 && (self.sigma * d_max).is_finite()
             && self.mean.iter().chain(self.cov.iter()).all(|v| v.is_finite())

@@ -8,7 +8,7 @@ use crate::objective::KEYS;
 use crate::rollout::RolloutSummary;
 
 /// history.csv's header: the protocol's columns, then every term of J (`objective::KEYS`).
-pub fn header() -> String {
+pub(crate) fn header() -> String {
     format!("set,run,generation,evaluations,best,median,sigma,best_duration_s,best_speed_m_s,{}", KEYS.join(","))
 }
 
@@ -51,7 +51,7 @@ impl Rows {
 
 /// history.csv's records, header first, each with its line (a row cut short by a stop is
 /// a short record; a byte that cannot be read ends the file there).
-pub fn records(text: &str) -> impl Iterator<Item = (u64, csv::StringRecord)> + '_ {
+pub(crate) fn records(text: &str) -> impl Iterator<Item = (u64, csv::StringRecord)> + '_ {
     let reader = csv::ReaderBuilder::new().has_headers(false).flexible(true).from_reader(text.as_bytes());
     reader.into_records().map_while(Result::ok).map(|r| (r.position().map(|p| p.line()).unwrap_or(0), r))
 }
@@ -70,7 +70,7 @@ pub(crate) fn run_bests(text: &str) -> impl Iterator<Item = (usize, usize, f64)>
 }
 
 /// (set, generation) of the last row that parses: how far an optimization got.
-pub fn last_position(text: &str) -> Option<(usize, u64)> {
+pub(crate) fn last_position(text: &str) -> Option<(usize, u64)> {
     records(text).skip(1).filter_map(|(_, r)| position(&r)).last()
 }
 

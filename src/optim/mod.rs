@@ -3,7 +3,7 @@
 
 pub mod checkpoint;
 pub mod cmaes;
-pub mod history;
+pub(crate) mod history;
 pub mod parallel;
 pub mod protocol;
 pub mod stop;

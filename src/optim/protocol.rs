@@ -20,7 +20,7 @@ use std::time::Instant;
 pub use crate::scenario::{Settings, SettingsError};
 
 /// A refusal of a setting from the scenario's `optimizer:` block, at the key's line.
-pub fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
+pub(crate) fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
     let scenario_file = sc.file.display().to_string();
     let (file, line) = sc.optimizer.blame(e.key).unwrap_or((&scenario_file, None));
     InputError::new(file, line, format!("optimizer.{}", e.key), e.message.clone())
@@ -30,7 +30,7 @@ pub fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
 #[derive(Debug, Clone)]
 pub struct Score {
     pub cost: f64,
-    pub summary: Option<RolloutSummary>,
+    pub(crate) summary: Option<RolloutSummary>,
 }
 
 /// Evaluate one parameter vector. A panic or a non-finite cost scores as
@@ -122,7 +122,7 @@ impl Progress {
     }
 
     /// The run that found the best solution (its mean and width go into best.par).
-    pub fn best_cma(&self) -> &Cmaes {
+    pub(crate) fn best_cma(&self) -> &Cmaes {
         &self.runs[self.best_run.min(self.runs.len() - 1)]
     }
 
@@ -152,9 +152,9 @@ impl Progress {
 
 pub struct Outcome {
     pub progress: Progress,
-    pub best: Option<RolloutSummary>,
-    pub wall: f64,
-    pub rollouts: u64,
+    pub(crate) best: Option<RolloutSummary>,
+    pub(crate) wall: f64,
+    pub(crate) rollouts: u64,
 }
 
 /// What the protocol reports after every generation (the library prints nothing; callers
@@ -167,7 +167,7 @@ pub struct GenerationReport<'a> {
     pub length: u64,
     pub best_f: f64,
     /// The best rollout found in this call (None right after a resume).
-    pub best: Option<&'a RolloutSummary>,
+    pub(crate) best: Option<&'a RolloutSummary>,
     pub(crate) rollouts_per_s: f64,
 }
 
@@ -328,7 +328,7 @@ fn write_results(sc: &Scenario, dir: &Path, progress: &Progress, rows: &mut Rows
 
 /// Copy every input file of a scenario under `dir/inputs/`, keeping their relative layout,
 /// so the copied scenario loads from there as it is.
-pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
+pub(crate) fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
     let abs: Vec<PathBuf> = sc.sources.iter().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())).collect();
     let norm: Vec<PathBuf> = abs.iter().map(|p| crate::io::normalize_path(p)).collect();
     let mut root = norm[0].parent().map(Path::to_path_buf).unwrap_or_default();
@@ -349,7 +349,7 @@ pub fn copy_inputs(sc: &Scenario, dir: &Path) -> std::io::Result<PathBuf> {
     Ok(inputs.join(norm[0].strip_prefix(&root).unwrap_or(&norm[0])))
 }
 
-pub fn terms_line(obj: &Objective, t: &Terms) -> String {
+pub(crate) fn terms_line(obj: &Objective, t: &Terms) -> String {
     let terms: Vec<String> = obj.reported().map(|(i, x)| format!("{} {:.5}", x.key(), t.values[i])).collect();
     format!("J {:.4} from {} (unweighted terms)", t.total, terms.join(", "))
 }

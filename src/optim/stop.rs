@@ -9,7 +9,7 @@ use std::sync::{Arc, LazyLock};
 static REQUESTED: LazyLock<Arc<AtomicBool>> = LazyLock::new(|| Arc::new(AtomicBool::new(false)));
 
 /// True once a stop was requested (by a signal or `request`).
-pub fn requested() -> bool {
+pub(crate) fn requested() -> bool {
     REQUESTED.load(Ordering::Relaxed)
 }
 
@@ -31,7 +31,7 @@ pub fn clear() {
 /// convention sh, make and Python follow too).
 /// Installs once per process: a second call would read our own SIGINT handler as the
 /// inherited disposition, and a doubled conditional shutdown would end at the first Ctrl-C.
-pub fn on_signals() -> std::io::Result<()> {
+pub(crate) fn on_signals() -> std::io::Result<()> {
     use signal_hook::consts::{SIGINT, SIGTERM, SIGUSR1};
     static INSTALLED: AtomicBool = AtomicBool::new(false);
     if INSTALLED.swap(true, Ordering::SeqCst) {
@@ -64,11 +64,11 @@ fn ignored_at_start(signal: libc::c_int) -> bool {
 #[derive(Debug)]
 pub struct Stopped {
     /// What stopped: "the optimization", "case NAME".
-    pub what: String,
-    pub set: u64,
-    pub generation: u64,
+    pub(crate) what: String,
+    pub(crate) set: u64,
+    pub(crate) generation: u64,
     /// How to continue it.
-    pub resume: String,
+    pub(crate) resume: String,
 }
 
 impl Stopped {

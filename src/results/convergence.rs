@@ -76,7 +76,7 @@ pub fn convergence_of(series: &[RunSeries]) -> Vec<RunConvergence> {
 
 /// convergence.png and convergence.svg of the history.csv in `dir`, written atomically;
 /// returns the runs' convergence for summary.yaml.
-pub fn write_convergence(dir: &Path, title: &str) -> std::io::Result<Vec<RunConvergence>> {
+pub(crate) fn write_convergence(dir: &Path, title: &str) -> std::io::Result<Vec<RunConvergence>> {
     let path = dir.join("history.csv");
     let text = crate::io::read_input(&path).map_err(|e| std::io::Error::other(e.to_string()))?;
     let series = series_from_history(&path.display().to_string(), &text).map_err(|e| std::io::Error::other(e.to_string()))?;

@@ -6,7 +6,7 @@
 pub mod convergence;
 pub mod run;
 pub mod spread;
-pub mod summary;
+pub(crate) mod summary;
 
 pub use summary::Summary;
 
@@ -70,7 +70,7 @@ pub fn optimize_into(sc: &Scenario, st: &Settings, dir: &std::path::Path, progre
 }
 
 /// UTC date-time `YYYYMMDD-HHMMSS` from the system clock (civil-from-days, H. Hinnant).
-pub fn timestamp() -> String {
+pub(crate) fn timestamp() -> String {
     let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0) as i64;
     let (days, rem) = (secs.div_euclid(86400), secs.rem_euclid(86400));
     let z = days + 719468;
@@ -182,7 +182,7 @@ pub fn behaviour_digest(files: &[Vec<u8>]) -> String {
 /// The scenario and parameter vector of a result folder, for replaying it frame by frame
 /// (`analysis::frames`): an optimize folder's best.par in the scenario it ran, or an
 /// evaluate folder's summary.yaml (its scenario file and parameter file; none: the means).
-pub fn load_result(dir: &str) -> Result<(Scenario, Vec<f64>), Box<dyn std::error::Error>> {
+pub(crate) fn load_result(dir: &str) -> Result<(Scenario, Vec<f64>), Box<dyn std::error::Error>> {
     let d = std::path::Path::new(dir);
     if d.join("best.par").exists() {
         let par = d.join("best.par");

@@ -10,20 +10,20 @@ use crate::scenario::{self, OptimizerSpec, Scenario};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-pub const SETTINGS_FILE: &str = "settings.yaml";
-pub const INIT_FILE: &str = "init.par";
+pub(crate) const SETTINGS_FILE: &str = "settings.yaml";
+pub(crate) const INIT_FILE: &str = "init.par";
 
 /// The settings an optimization started with, and the scenario copy it runs. Threads are
 /// not recorded: results are the same at any thread count.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Recorded {
-    pub gaitsim: String,
+pub(crate) struct Recorded {
+    pub(crate) gaitsim: String,
     /// The scenario copy the optimization runs, relative to the folder.
-    pub scenario: String,
+    pub(crate) scenario: String,
     /// Digest of the scenario's files when it started (`io::digest`).
     pub(crate) inputs_digest: String,
-    pub settings: Settings,
+    pub(crate) settings: Settings,
 }
 
 impl Recorded {
@@ -40,7 +40,7 @@ impl Recorded {
 }
 
 /// The lock file of an optimization folder (see `FolderLock`).
-pub const LOCK_FILE: &str = ".gaitsim-lock";
+pub(crate) const LOCK_FILE: &str = ".gaitsim-lock";
 
 /// An advisory lock (flock) on an optimization folder, held by the one process that writes
 /// it, from its start or resume to its end. A second process on the same folder (a sweep's
@@ -48,12 +48,12 @@ pub const LOCK_FILE: &str = ".gaitsim-lock";
 /// its checkpoints with the first one's. The operating system releases the lock when the
 /// process ends, however it ends, so a kill leaves no stale lock; the empty file stays.
 #[derive(Debug)]
-pub struct FolderLock {
+pub(crate) struct FolderLock {
     _file: std::fs::File,
 }
 
 /// Take `dir`'s lock (the folder must exist); `flag` names the option that chose `dir`.
-pub fn lock_folder(dir: &Path, flag: &str) -> Result<FolderLock, InputError> {
+pub(crate) fn lock_folder(dir: &Path, flag: &str) -> Result<FolderLock, InputError> {
     let path = dir.join(LOCK_FILE);
     let fail = |msg: String| InputError::new(&dir.display().to_string(), None, flag, msg);
     let file = std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(&path)
@@ -94,7 +94,7 @@ fn unstarted_only(dir: &Path) -> bool {
 /// start. Writes inputs/ (the scenario's files, or the built-in ones), init.par (the
 /// starting distribution) and, last, settings.yaml. The folder stays locked while the
 /// returned lock lives.
-pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<(Progress, FolderLock), Box<dyn std::error::Error>> {
+pub(crate) fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bool) -> Result<(Progress, FolderLock), Box<dyn std::error::Error>> {
     let refuse = || InputError::new("command line", None, "--out", format!(
         "{} exists and is not empty; pass --resume {} to continue it, or another --out", dir.display(), dir.display()));
     // holds more than an interrupted start (checked before taking the lock, so that a
@@ -142,7 +142,7 @@ pub fn start(sc: &Scenario, st: &Settings, seed: &Seed, dir: &Path, embedded: bo
 }
 
 /// Digest of every file a scenario was built from.
-pub fn sources_digest(sc: &Scenario) -> std::io::Result<String> {
+pub(crate) fn sources_digest(sc: &Scenario) -> std::io::Result<String> {
     let mut data = Vec::new();
     for p in &sc.sources {
         let bytes = match scenario::Embedded::get(p) {
@@ -156,19 +156,19 @@ pub fn sources_digest(sc: &Scenario) -> std::io::Result<String> {
 }
 
 /// What `resume` continues: the recorded scenario and settings, and the progress.
-pub struct Resumed {
-    pub scenario: Scenario,
-    pub settings: Settings,
-    pub progress: Progress,
+pub(crate) struct Resumed {
+    pub(crate) scenario: Scenario,
+    pub(crate) settings: Settings,
+    pub(crate) progress: Progress,
     /// Held until the resumed optimization ends.
-    pub lock: FolderLock,
+    pub(crate) lock: FolderLock,
 }
 
 /// Continue the optimization in `dir` with the settings it started with. `given` (a
 /// scenario named now) must have the same content as the recorded copy, and `over` (flags,
 /// a sweep's settings) may not differ from the record. No checkpoint yet: start again from
 /// the recorded init.par.
-pub fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, threads: usize, quiet: bool) -> Result<Resumed, InputError> {
+pub(crate) fn resume(dir: &Path, given: Option<&Scenario>, over: &OptimizerSpec, threads: usize, quiet: bool) -> Result<Resumed, InputError> {
     let sfile = dir.join(SETTINGS_FILE);
     let label = sfile.display().to_string();
     if !sfile.exists() && (unstarted_only(dir) || only_temporaries(dir)) {

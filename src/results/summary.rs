@@ -9,11 +9,11 @@ use serde::{Deserialize, Serialize};
 /// before units were recorded (results/ of 2026-11) lack `unit`, or give `1` as a number.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(default)]
-pub struct TermSummary {
-    pub value: f64,
-    pub weight: f64,
+pub(crate) struct TermSummary {
+    pub(crate) value: f64,
+    pub(crate) weight: f64,
     #[serde(deserialize_with = "text_or_number")]
-    pub unit: String,
+    pub(crate) unit: String,
 }
 
 fn text_or_number<'de, D: serde::Deserializer<'de>>(d: D) -> Result<String, D::Error> {
@@ -37,49 +37,49 @@ pub struct ObjectiveSummary {
     pub total: f64,
     /// Every reported term (`Objective::reported`), in order.
     #[serde(flatten)]
-    pub terms: IndexMap<String, TermSummary>,
+    pub(crate) terms: IndexMap<String, TermSummary>,
     #[serde(rename = "metabolic_energy_J")]
     pub(crate) metabolic_energy: f64,
     pub(crate) step_speeds_m_s: Vec<f64>,
     /// SCONE's measures (a `.scone` objective): each one's weighted result by its SCONE
     /// name, as `sconecmd` prints them; they sum to J.
     #[serde(default, skip_serializing_if = "IndexMap::is_empty")]
-    pub measures: IndexMap<String, f64>,
+    pub(crate) measures: IndexMap<String, f64>,
     /// The first GaitMeasure's steps (SCONE's step_count) and their mean velocity.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub gait_measure: Option<GaitMeasureSummary>,
+    pub(crate) gait_measure: Option<GaitMeasureSummary>,
 }
 
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(default)]
-pub struct GaitMeasureSummary {
-    pub step_count: usize,
-    pub step_velocity_m_s: f64,
+pub(crate) struct GaitMeasureSummary {
+    pub(crate) step_count: usize,
+    pub(crate) step_velocity_m_s: f64,
 }
 
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Summary {
     /// gaitsim version and commit that wrote it.
-    pub gaitsim: String,
+    pub(crate) gaitsim: String,
     pub scenario: String,
     pub(crate) scenario_file: String,
-    pub model: String,
+    pub(crate) model: String,
     /// The parameter file evaluated: relative to this summary, or absolute for an
     /// evaluation cached by `analyze` (none: the declared means).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub parameters: Option<String>,
+    pub(crate) parameters: Option<String>,
     /// Digest of the parameter file and the scenario's files, so a cached evaluation is
     /// reused only for the same inputs (`io::digest`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(crate) inputs_digest: Option<String>,
-    pub duration_s: f64,
-    pub fell: bool,
-    pub fall_time_s: Option<f64>,
-    pub diverged: bool,
-    pub distance_m: f64,
-    pub speed_m_s: f64,
-    pub steps: u32,
+    pub(crate) duration_s: f64,
+    pub(crate) fell: bool,
+    pub(crate) fall_time_s: Option<f64>,
+    pub(crate) diverged: bool,
+    pub(crate) distance_m: f64,
+    pub(crate) speed_m_s: f64,
+    pub(crate) steps: u32,
     pub(crate) initial_com_height_m: f64,
     pub(crate) integration_step_s: f64,
     /// Controller update and objective sampling intervals (absent in summaries written
@@ -164,7 +164,7 @@ impl Summary {
     }
 
     /// The unweighted value of a reported term, by its key.
-    pub fn term(&self, key: &str) -> Option<f64> {
+    pub(crate) fn term(&self, key: &str) -> Option<f64> {
         self.objective.terms.get(key).map(|t| t.value)
     }
 }

@@ -13,24 +13,24 @@ const MAX_BASE_DEPTH: usize = 4;
 
 /// A section and the file it came from (for relative paths and error messages).
 pub(super) struct Sourced<T> {
-    pub value: T,
-    pub file: PathBuf,
+    pub(crate) value: T,
+    pub(crate) file: PathBuf,
 }
 
 /// The sections of a scenario after resolving its chain of `base:` files.
 #[derive(Default)]
 pub(super) struct Sections {
-    pub model: Option<Sourced<Spanned<String>>>,
-    pub deficits: Option<Sourced<Vec<super::DeficitSpec>>>,
-    pub initial_state: Option<Sourced<super::InitialStateSpec>>,
-    pub simulation: Option<Sourced<super::SimulationSpec>>,
-    pub controller: Option<Sourced<GaitStateSpec>>,
-    pub objective: Option<Sourced<ObjectiveSpec>>,
-    pub optimizer: Option<Sourced<super::optimizer::OptimizerBlock>>,
+    pub(crate) model: Option<Sourced<Spanned<String>>>,
+    pub(crate) deficits: Option<Sourced<Vec<super::DeficitSpec>>>,
+    pub(crate) initial_state: Option<Sourced<super::InitialStateSpec>>,
+    pub(crate) simulation: Option<Sourced<super::SimulationSpec>>,
+    pub(crate) controller: Option<Sourced<GaitStateSpec>>,
+    pub(crate) objective: Option<Sourced<ObjectiveSpec>>,
+    pub(crate) optimizer: Option<Sourced<super::optimizer::OptimizerBlock>>,
     /// The scenario's own name (never inherited from a base).
-    pub name: Option<Spanned<String>>,
+    pub(crate) name: Option<Spanned<String>>,
     /// The files read, base first.
-    pub files: Vec<PathBuf>,
+    pub(crate) files: Vec<PathBuf>,
 }
 
 /// Read a scenario and its chain of bases; later (derived) files win section by section.

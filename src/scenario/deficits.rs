@@ -8,14 +8,14 @@ use serde_saphyr::Spanned;
 /// Scale factors on one muscle's parameters (1 = unchanged).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct DeficitSpec {
+pub(crate) struct DeficitSpec {
     /// Muscle name without side (with `side`), or a full name such as `soleus_r`.
-    pub muscle: Spanned<String>,
+    pub(crate) muscle: Spanned<String>,
     /// `both` (default), `right` or `left` (`r`, `l` too).
-    pub side: Option<Spanned<String>>,
-    pub max_isometric_force: Option<Spanned<f64>>,
-    pub optimal_fiber_length: Option<Spanned<f64>>,
-    pub tendon_slack_length: Option<Spanned<f64>>,
+    pub(crate) side: Option<Spanned<String>>,
+    pub(crate) max_isometric_force: Option<Spanned<f64>>,
+    pub(crate) optimal_fiber_length: Option<Spanned<f64>>,
+    pub(crate) tendon_slack_length: Option<Spanned<f64>>,
 }
 
 /// The muscles one deficit names (one side, both sides, or a full name).
@@ -40,7 +40,7 @@ fn deficit_muscles(model: &Model, file: &str, i: usize, d: &DeficitSpec) -> Resu
 /// The physical range of each factor (docs/scenarios.md, "Deficits"): weakness to any
 /// positive fraction, strength at most ten times; a fiber from a tenth to twice its optimal
 /// length (Ong's severe contracture is 0.55); a tendon from half to twice its slack length.
-pub const FACTOR_RANGES: [(&str, f64, f64); 3] =
+pub(crate) const FACTOR_RANGES: [(&str, f64, f64); 3] =
     [("max_isometric_force", 0.0, 10.0), ("optimal_fiber_length", 0.1, 2.0), ("tendon_slack_length", 0.5, 2.0)];
 
 /// The factors a deficit gives, each checked against its range, with its line.
@@ -67,7 +67,7 @@ fn checked_factors(file: &str, i: usize, d: &DeficitSpec) -> Result<Vec<(&'stati
 /// Apply deficits to a model: factors on F_max, l_opt and l_slack, recorded in
 /// `model.deficits`. A muscle's property named twice is an error: the factors would
 /// multiply, which no one writing two entries means.
-pub fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -> Result<(), InputError> {
+pub(crate) fn apply_deficits(model: &mut Model, file: &str, deficits: &[DeficitSpec]) -> Result<(), InputError> {
     for (i, d) in deficits.iter().enumerate() {
         let line = Some(d.muscle.referenced.line());
         let names = deficit_muscles(model, file, i, d)?;

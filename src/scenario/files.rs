@@ -35,7 +35,7 @@ pub fn embedded_files() -> &'static [(&'static str, &'static str)] {
 }
 
 impl Embedded {
-    pub fn get(path: &Path) -> Option<&'static str> {
+    pub(crate) fn get(path: &Path) -> Option<&'static str> {
         let p = crate::io::normalize_path(path);
         EMBEDDED_FILES.iter().find(|(k, _)| Path::new(k) == p).map(|(_, v)| *v)
     }

@@ -17,38 +17,38 @@ const MAX_GROUND_LOAD: f64 = 3.0;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct InitialStateSpec {
+pub(crate) struct InitialStateSpec {
     /// STATE.yaml (coordinates, speeds, activations), relative to the scenario file.
-    pub file: Option<Spanned<String>>,
+    pub(crate) file: Option<Spanned<String>>,
     /// Free offset added to every state variable not excluded (SCONE's
     /// initial_state_offset); parameter `<coordinate>.offset` or `<coordinate>_u.offset`.
-    pub offset: Option<Spanned<ParamValue>>,
+    pub(crate) offset: Option<Spanned<ParamValue>>,
     /// Offset for speeds, if different from `offset`.
     pub(crate) speed_offset: Option<Spanned<ParamValue>>,
     /// `;`-separated patterns with `*` (SCONE's initial_state_offset_exclude); speeds are
     /// named `<coordinate>_u`.
-    pub offset_exclude: Option<Spanned<String>>,
+    pub(crate) offset_exclude: Option<Spanned<String>>,
     /// Set pelvis_ty so the ground carries this fraction of body weight (SCONE's
     /// initial_load); absent: keep the file's height.
-    pub ground_load: Option<Spanned<f64>>,
+    pub(crate) ground_load: Option<Spanned<f64>>,
     /// Initialise as SCONE does (ground load search and activations from the controller's
     /// first output); default false. `.scone` files set it.
-    pub scone: Option<bool>,
+    pub(crate) scone: Option<bool>,
 }
 
 /// An initial state variable: coordinate value or speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum StateVar {
+pub(crate) enum StateVar {
     Position(usize),
     Speed(usize),
 }
 
 #[derive(Debug, Clone)]
 pub struct InitialState {
-    pub q: Vec<f64>,
-    pub u: Vec<f64>,
-    pub activation: Vec<f64>,
-    pub offsets: Vec<(StateVar, ParamRef)>,
+    pub(crate) q: Vec<f64>,
+    pub(crate) u: Vec<f64>,
+    pub(crate) activation: Vec<f64>,
+    pub(crate) offsets: Vec<(StateVar, ParamRef)>,
     pub ground_load: Option<f64>,
     /// SCONE's initialisation: ground load found as ModelOpenSim3::FixTkState does, and
     /// activations from the controller's first output (start.rs).

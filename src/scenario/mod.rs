@@ -16,11 +16,11 @@ mod simulation;
 pub mod start;
 
 pub use base::{is_scone, scone_yaml};
-pub use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};
+pub(crate) use deficits::{apply_deficits, DeficitSpec, FACTOR_RANGES as DEFICIT_FACTOR_RANGES};
 pub use files::{embedded_files, Disk, Embedded, Files, Overlay, EMBEDDED_INIT_PAR, EMBEDDED_SCENARIO};
-pub use initial_state::{InitialState, InitialStateSpec, StateVar};
+pub(crate) use initial_state::{InitialState, InitialStateSpec, StateVar};
 pub use optimizer::{reference_table, OptimizerBlock, OptimizerFlags, OptimizerSpec, Settings, SettingsError, MAX_LAMBDA, MAX_RUNS};
-pub use simulation::{Simulation, SimulationSpec, MAX_DURATION, MAX_STEP, MIN_STEP};
+pub(crate) use simulation::{Simulation, SimulationSpec, MAX_DURATION, MAX_STEP, MIN_STEP};
 
 use crate::control::format::GaitStateSpec;
 use crate::control::GaitController;
@@ -35,30 +35,30 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// Longest scenario name: it becomes a folder name under results/.
-pub const MAX_NAME_LEN: usize = 100;
+pub(crate) const MAX_NAME_LEN: usize = 100;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ScenarioFile {
+pub(crate) struct ScenarioFile {
     /// Another scenario file (relative to this one) whose sections this file inherits; each
     /// top-level section written here replaces the base's section as a whole.
-    pub base: Option<Spanned<String>>,
-    pub name: Option<Spanned<String>>,
+    pub(crate) base: Option<Spanned<String>>,
+    pub(crate) name: Option<Spanned<String>>,
     /// Model file, relative to the scenario file.
-    pub model: Option<Spanned<String>>,
-    pub deficits: Option<Vec<DeficitSpec>>,
-    pub initial_state: Option<InitialStateSpec>,
-    pub simulation: Option<SimulationSpec>,
-    pub controller: Option<GaitStateSpec>,
-    pub objective: Option<ObjectiveSpec>,
-    pub optimizer: Option<OptimizerBlock>,
+    pub(crate) model: Option<Spanned<String>>,
+    pub(crate) deficits: Option<Vec<DeficitSpec>>,
+    pub(crate) initial_state: Option<InitialStateSpec>,
+    pub(crate) simulation: Option<SimulationSpec>,
+    pub(crate) controller: Option<GaitStateSpec>,
+    pub(crate) objective: Option<ObjectiveSpec>,
+    pub(crate) optimizer: Option<OptimizerBlock>,
 }
 
 /// A compiled scenario: immutable, shared by all rollouts.
 #[derive(Debug, Clone)]
 pub struct Scenario {
     pub name: String,
-    pub file: PathBuf,
+    pub(crate) file: PathBuf,
     pub model: Arc<Model>,
     pub params: ParamSet,
     pub controller: GaitController,
@@ -78,7 +78,7 @@ pub fn rel(base: &Path, p: &str) -> PathBuf {
 }
 
 /// `*` matches any run of characters.
-pub fn glob_match(pattern: &str, s: &str) -> bool {
+pub(crate) fn glob_match(pattern: &str, s: &str) -> bool {
     match pattern.split_once('*') {
         None => pattern == s,
         Some((head, tail)) => {
@@ -94,7 +94,7 @@ pub fn load(path: &str) -> Result<Scenario, InputError> {
 }
 
 /// The built-in default scenario (Ong 2019 healthy, self-selected speed).
-pub fn load_embedded() -> Result<Scenario, InputError> {
+pub(crate) fn load_embedded() -> Result<Scenario, InputError> {
     load_from(EMBEDDED_SCENARIO, &Embedded)
 }
 
@@ -114,7 +114,7 @@ fn read_with(fs: &dyn Files, path: &Path) -> Result<String, InputError> {
 }
 
 /// The scenario's name: one plain folder name (it names the result folder under results/).
-pub fn check_name(file: &str, line: Option<u64>, n: &str) -> Result<String, InputError> {
+pub(crate) fn check_name(file: &str, line: Option<u64>, n: &str) -> Result<String, InputError> {
     let bad = n.is_empty() || n.len() > MAX_NAME_LEN || n == "." || n == ".."
         || !n.chars().all(|c| c.is_alphanumeric() || "._-+".contains(c));
     if bad {

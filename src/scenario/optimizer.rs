@@ -22,12 +22,12 @@ use serde_saphyr::Spanned;
 /// 1500 generations, a few sets), low enough that a typo is refused rather than allocated.
 pub const MAX_RUNS: usize = 1000;
 pub const MAX_LAMBDA: usize = 10_000;
-pub const MAX_GENERATIONS: usize = 10_000_000;
-pub const MAX_SETS: usize = 10_000;
+pub(crate) const MAX_GENERATIONS: usize = 10_000_000;
+pub(crate) const MAX_SETS: usize = 10_000;
 
 /// How a setting's value is bounded; one check serves the file's key and the flag.
 #[derive(Debug, Clone, Copy)]
-pub enum Limit {
+pub(crate) enum Limit {
     /// A whole number within [lo, hi].
     Count(usize, usize),
     /// A number within [0, 1).
@@ -55,7 +55,7 @@ impl Limit {
 
 /// A setting's value type: how a flag's text reads as one, how its limit is checked and how
 /// it is shown (the resume check compares shown values, as settings.yaml records them).
-pub trait SettingValue: Sized + Copy + PartialEq + Send + Sync + 'static {
+pub(crate) trait SettingValue: Sized + Copy + PartialEq + Send + Sync + 'static {
     /// The value if within `limit`, else why not ("must be within [1, 1000], not 0").
     fn check(self, limit: Limit) -> Result<Self, String>;
     /// A flag's text as a value, before its limit is checked.
@@ -160,7 +160,7 @@ choice_setting!(InitStd, InitMean, RestartStd);
 
 /// A recorded setting as the resume check shows it: a value, or `default` for a setting
 /// recorded as unset (lambda and mu, whose defaults depend on the parameter count).
-pub trait Recorded {
+pub(crate) trait Recorded {
     fn shown(&self) -> String;
 }
 
@@ -178,14 +178,14 @@ impl<T: SettingValue> Recorded for Option<T> {
 
 /// One row of the reference table.
 #[derive(Debug, Clone)]
-pub struct Setting {
-    pub key: &'static str,
-    pub doc: String,
-    pub limit: Limit,
+pub(crate) struct Setting {
+    pub(crate) key: &'static str,
+    pub(crate) doc: String,
+    pub(crate) limit: Limit,
     /// The values a choice takes (None: not a choice; `limit` bounds it).
-    pub choices: Option<String>,
+    pub(crate) choices: Option<String>,
     /// None: decided from the problem (lambda and mu, CMA-ES tutorial Table 1).
-    pub default: Option<String>,
+    pub(crate) default: Option<String>,
 }
 
 /// Protocol settings as an optimization runs them and its folder records them
@@ -222,9 +222,9 @@ pub struct Settings {
 /// line, sweep file) or the scenario's `optimizer:` block set it, and why.
 #[derive(Debug, Clone)]
 pub struct SettingsError {
-    pub key: &'static str,
+    pub(crate) key: &'static str,
     pub(crate) overridden: bool,
-    pub message: String,
+    pub(crate) message: String,
 }
 
 /// A declared default: `none` leaves the recorded field unset.
@@ -259,7 +259,7 @@ macro_rules! optimizer_settings {
             /// Initial guess (.par, relative to the scenario file) when no `--init` is given.
             pub(crate) init_file: Option<String>,
             /// Where the block was written: file, and the line of each key given.
-            pub origin: Option<(String, Vec<(&'static str, u64)>)>,
+            pub(crate) origin: Option<(String, Vec<(&'static str, u64)>)>,
         }
 
         /// The command-line flags, one per setting (`--max-generations`); a flag wins over
@@ -271,7 +271,7 @@ macro_rules! optimizer_settings {
 
         impl OptimizerFlags {
             /// The flags as overriding settings.
-            pub fn spec(&self) -> OptimizerSpec {
+            pub(crate) fn spec(&self) -> OptimizerSpec {
                 OptimizerSpec { $( $key: self.$key, )+ ..Default::default() }
             }
         }
@@ -315,7 +315,7 @@ macro_rules! optimizer_settings {
 
             /// The first setting `over` gives that differs from this record: key, given
             /// value, recorded value.
-            pub fn changed(&self, over: &OptimizerSpec) -> Option<(&'static str, String, String)> {
+            pub(crate) fn changed(&self, over: &OptimizerSpec) -> Option<(&'static str, String, String)> {
                 $( if let Some(g) = over.$key {
                     let (given, recorded) = (g.show(), Recorded::shown(&self.$($at).+));
                     if given != recorded {
@@ -326,13 +326,14 @@ macro_rules! optimizer_settings {
             }
 
             /// The recorded field each declared setting sets (`seeding.std`), in declaration order.
-            pub fn declared_fields() -> Vec<(&'static str, String)> {
+            #[cfg(test)]
+            pub(crate) fn declared_fields() -> Vec<(&'static str, String)> {
                 vec![ $( (stringify!($key), stringify!($($at).+).replace(' ', "")), )+ ]
             }
         }
 
         /// Every setting: key, doc, limit, default, in declaration order.
-        pub fn settings() -> Vec<Setting> {
+        pub(crate) fn settings() -> Vec<Setting> {
             vec![ $( Setting {
                 key: stringify!($key),
                 doc: [$($doc),+].iter().map(|l| l.trim()).collect::<Vec<_>>().join(" "),
@@ -384,7 +385,7 @@ optimizer_settings! {
 impl OptimizerSpec {
     /// The file and line that set `key`, for a refusal that depends on other settings
     /// (None: the block was not read from a file).
-    pub fn blame(&self, key: &str) -> Option<(&str, Option<u64>)> {
+    pub(crate) fn blame(&self, key: &str) -> Option<(&str, Option<u64>)> {
         let (f, lines) = self.origin.as_ref()?;
         Some((f.as_str(), lines.iter().find(|(k, _)| *k == key).map(|(_, l)| *l)))
     }
@@ -392,7 +393,7 @@ impl OptimizerSpec {
 
 impl OptimizerBlock {
     /// Check every key and return the plain settings; `file` names the block's file.
-    pub fn validate(self, file: &str) -> Result<OptimizerSpec, InputError> {
+    pub(crate) fn validate(self, file: &str) -> Result<OptimizerSpec, InputError> {
         let spec = self.checked(file)?;
         if let (Some(l), Some(m), Some((_, Some(line)))) = (spec.lambda, spec.mu, spec.blame("mu"))
             && m > l {

@@ -10,10 +10,10 @@ use serde_saphyr::Spanned;
 /// Step bounds (s). Above 20 ms no model of ours is stable; below 10 us a 30 s rollout is
 /// 3 million steps and the delay lines grow past what any study needs (the step study of
 /// docs/engine.md converges at 0.1 ms).
-pub const MIN_STEP: f64 = 1e-5;
-pub const MAX_STEP: f64 = 0.02;
+pub(crate) const MIN_STEP: f64 = 1e-5;
+pub(crate) const MAX_STEP: f64 = 0.02;
 /// Longest simulated duration (s): 100 times the paper's 30 s trials.
-pub const MAX_DURATION: f64 = 3000.0;
+pub(crate) const MAX_DURATION: f64 = 3000.0;
 /// Default fall height: the model has fallen when its centre of mass is below this
 /// fraction of its initial height: low enough that a deep crouch still walks, high enough
 /// that a fall ends the rollout before the trunk lies on the ground (docs/objective.md).
@@ -21,17 +21,17 @@ const DEFAULT_FALL_HEIGHT: f64 = 0.8;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SimulationSpec {
-    pub duration: Spanned<f64>,
-    pub integrator: Option<Spanned<String>>,
-    pub step: Option<Spanned<f64>>,
+pub(crate) struct SimulationSpec {
+    pub(crate) duration: Spanned<f64>,
+    pub(crate) integrator: Option<Spanned<String>>,
+    pub(crate) step: Option<Spanned<f64>>,
     /// semi_explicit_euler2's accuracy (Simbody's; default 1e-3). With that integrator
     /// `step` is its maximum step and the interval of each call (docs/engine.md).
-    pub accuracy: Option<Spanned<f64>>,
+    pub(crate) accuracy: Option<Spanned<f64>>,
     /// Controller update interval (SCONE's fixed_control_step_size); default: every step.
-    pub control_step: Option<Spanned<f64>>,
+    pub(crate) control_step: Option<Spanned<f64>>,
     /// Objective sampling interval (SCONE's fixed_measure_step_size); default: the control interval.
-    pub measure_step: Option<Spanned<f64>>,
+    pub(crate) measure_step: Option<Spanned<f64>>,
     /// The model has fallen when its centre of mass is below this fraction of its initial height.
     pub(crate) fall_height: Option<Spanned<f64>>,
 }
@@ -119,7 +119,7 @@ fn steps_per(interval: &Option<Spanned<f64>>, step: f64, path: &str, field: &str
 /// semi_explicit_euler2 takes the control interval as its step (its maximum step, as
 /// SCONE's max_integration_step_size) and another integrator keeps the scenario's step
 /// (so `--integrator semi_implicit_euler` on a .scone file is the fixed 1 ms of before).
-pub fn override_integration(sim: &mut Simulation, model: &mut Model, integrator: Option<Integrator>, step: Option<f64>,
+pub(crate) fn override_integration(sim: &mut Simulation, model: &mut Model, integrator: Option<Integrator>, step: Option<f64>,
     accuracy: Option<f64>) -> Result<(), InputError> {
     let cl = |field: &str, m: String| InputError::new("command line", None, field, m);
     let integrator = integrator.unwrap_or(model.integrator);

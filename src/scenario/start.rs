@@ -17,18 +17,18 @@ use std::collections::HashMap;
 /// STATE.yaml: coordinate values, speeds and activations by name.
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
-pub struct InitFile {
+pub(crate) struct InitFile {
     #[serde(default)]
-    pub coordinates: HashMap<Spanned<String>, f64>,
+    pub(crate) coordinates: HashMap<Spanned<String>, f64>,
     #[serde(default)]
-    pub speeds: HashMap<Spanned<String>, f64>,
+    pub(crate) speeds: HashMap<Spanned<String>, f64>,
     #[serde(default)]
     pub(crate) activations: HashMap<Spanned<String>, f64>,
 }
 
 /// The state in a state file: STATE.yaml (`InitFile`) or an OpenSim storage file (`.sto`),
 /// fibers in equilibrium.
-pub fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
+pub(crate) fn load_init(model: &Model, path: &str) -> Result<State, InputError> {
     let text = crate::io::read_input(std::path::Path::new(path))?;
     load_init_str(model, path, &text)
 }
@@ -87,7 +87,7 @@ fn load_init_sto(model: &Model, path: &str, text: &str) -> Result<State, InputEr
 }
 
 /// The model's default state, standing on the ground (`place_on_ground`).
-pub fn grounded_state(model: &Model) -> State {
+pub(crate) fn grounded_state(model: &Model) -> State {
     let mut st = State::new(model);
     place_on_ground(model, &mut st);
     st
@@ -158,7 +158,7 @@ const GROUND_LOAD_SEARCH_DEPTH: f64 = 0.5;
 
 /// Set pelvis_ty so the ground carries `load` x body weight (bisection; the force grows
 /// monotonically as the model is lowered).
-pub fn set_ground_load(model: &Model, st: &mut State, load: f64) {
+pub(crate) fn set_ground_load(model: &Model, st: &mut State, load: f64) {
     let Some(ty) = model.coordinate_index("pelvis_ty") else { return };
     place_on_ground(model, st);
     let target = load * model.total_mass * model.gravity.norm();
@@ -193,7 +193,7 @@ pub fn static_ground_force(model: &Model, st: &mut State) -> f64 {
 /// contact force is at most the target, down until it exceeds it, then bisect until it is
 /// within 10 % (SCONE's fix_accuracy); if that fails, keep the height. The force compared is
 /// `scone_total_contact_force`, as in SCONE (ModelOpenSim3.cpp FixTkState).
-pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
+pub(crate) fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
     const STEP: f64 = 0.1;
     const RANGE: f64 = 10.0;
     const ACCURACY: f64 = 0.1;
@@ -230,7 +230,7 @@ pub fn set_ground_load_scone(model: &Model, st: &mut State, load: f64) {
 /// over the legs (scone-core Model.cpp GetTotalContactForce, Leg.cpp GetContactForce,
 /// ContactForceOpenSim3.cpp UpdateForceValues). A sliding foot adds its friction here, so
 /// this is more than the vertical load whenever a foot moves along the ground.
-pub fn scone_total_contact_force(model: &Model, st: &mut State) -> f64 {
+pub(crate) fn scone_total_contact_force(model: &Model, st: &mut State) -> f64 {
     engine::ground_contact(model, st);
     st.grf.iter().map(|f| f.norm()).sum()
 }

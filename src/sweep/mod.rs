@@ -14,49 +14,49 @@ use serde_saphyr::Spanned;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-pub mod slurm;
+pub(crate) mod slurm;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SweepFile {
-    pub name: Option<String>,
+pub(crate) struct SweepFile {
+    pub(crate) name: Option<String>,
     /// Result folder of the sweep, relative to the sweep file; one sub-folder per case.
-    pub out: Spanned<String>,
+    pub(crate) out: Spanned<String>,
     /// Protocol settings for every case (override the scenarios' `optimizer:` blocks).
-    pub optimize: Option<scenario::OptimizerBlock>,
+    pub(crate) optimize: Option<scenario::OptimizerBlock>,
     /// Cases optimized at the same time; a case gets threads / (cases running or ready)
     /// worker threads, all of them while it runs alone.
-    pub parallel: Option<Spanned<usize>>,
-    pub cases: Vec<CaseSpec>,
+    pub(crate) parallel: Option<Spanned<usize>>,
+    pub(crate) cases: Vec<CaseSpec>,
 }
 
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
-pub struct CaseSpec {
-    pub name: Spanned<String>,
+pub(crate) struct CaseSpec {
+    pub(crate) name: Spanned<String>,
     /// Scenario file, relative to the sweep file.
-    pub scenario: Spanned<String>,
+    pub(crate) scenario: Spanned<String>,
     /// Initial guess: another case's best solution ...
-    pub seed_from: Option<Spanned<String>>,
+    pub(crate) seed_from: Option<Spanned<String>>,
     /// ... or a .par file (relative to the sweep file); neither: the scenario's means.
-    pub init: Option<Spanned<String>>,
+    pub(crate) init: Option<Spanned<String>>,
 }
 
-pub struct Case {
-    pub name: String,
-    pub scenario: PathBuf,
-    pub seed_from: Option<usize>,
-    pub init: Option<PathBuf>,
+pub(crate) struct Case {
+    pub(crate) name: String,
+    pub(crate) scenario: PathBuf,
+    pub(crate) seed_from: Option<usize>,
+    pub(crate) init: Option<PathBuf>,
 }
 
 pub struct Sweep {
-    pub name: String,
-    pub file: PathBuf,
-    pub out: PathBuf,
+    pub(crate) name: String,
+    pub(crate) file: PathBuf,
+    pub(crate) out: PathBuf,
     pub optimize: OptimizerSpec,
-    pub parallel: usize,
+    pub(crate) parallel: usize,
     /// In dependency order.
-    pub cases: Vec<Case>,
+    pub(crate) cases: Vec<Case>,
 }
 
 
@@ -123,7 +123,7 @@ pub fn load(path: &str) -> Result<Sweep, InputError> {
 
 /// State of a case's result folder: done (its checkpoint says finished), interrupted
 /// (started: it has recorded settings or a checkpoint) or todo.
-pub fn status(dir: &Path) -> &'static str {
+pub(crate) fn status(dir: &Path) -> &'static str {
     use crate::optim::checkpoint;
     if checkpoint::finished(dir) {
         "done"
@@ -134,7 +134,7 @@ pub fn status(dir: &Path) -> &'static str {
     }
 }
 
-pub fn plan(sw: &Sweep) -> Vec<String> {
+pub(crate) fn plan(sw: &Sweep) -> Vec<String> {
     sw.cases.iter().map(|c| {
         let dir = sw.out.join(&c.name);
         let seed = match (&c.seed_from, &c.init) {
@@ -200,7 +200,7 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
 /// A stop request (`optim::stop`) ends the running cases after their checkpoints and
 /// starts no new one; the error is then `optim::stop::Stopped`. `say` hears every progress line
 /// (the library prints nothing).
-pub fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
+pub(crate) fn run(sw: &Sweep, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
     let state: Vec<CaseState> = sw.cases.iter().map(|c| if status(&sw.out.join(&c.name)) == "done" { CaseState::Done } else { CaseState::Todo }).collect();
     for (c, st) in sw.cases.iter().zip(&state) {
         if *st == CaseState::Done {
@@ -249,7 +249,7 @@ fn stopped_case(sw: &Sweep, name: &str, say: &dyn Fn(String)) -> Stopped {
 /// Run one case alone (what a cluster job runs): skipped when its result exists, resumed
 /// when it was interrupted, refused while its seed case has no result. Writes the same
 /// folder as `run`.
-pub fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
+pub(crate) fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn Fn(String) + Sync)) -> Result<(), Box<dyn std::error::Error>> {
     let k = sw.cases.iter().position(|c| c.name == name).ok_or_else(|| InputError::new("command line", None, "--case",
         format!("`{name}` is not a case of {} ({})", sw.file.display(), sw.cases.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", "))))?;
     if status(&sw.out.join(name)) == "done" {
@@ -272,7 +272,7 @@ pub fn run_one(sw: &Sweep, name: &str, threads: usize, quiet: bool, say: &(dyn F
 }
 
 /// (set, generation) of the last row of a result folder's history.csv: how far the case got.
-pub fn last_generation(dir: &Path) -> Option<(u64, u64)> {
+pub(crate) fn last_generation(dir: &Path) -> Option<(u64, u64)> {
     let text = std::fs::read_to_string(dir.join("history.csv")).ok()?;
     let (set, generation) = crate::optim::history::last_position(&text)?;
     Some((set as u64, generation))
@@ -368,7 +368,7 @@ fn spread_cells(sp: Option<&crate::analysis::spread::Spread>) -> Vec<String> {
 
 /// Analyse every finished case and write sweep_summary.csv and the Z-score figure.
 /// Cases that cannot be analysed are reported through `say` and left out of the figure.
-pub fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std::error::Error>> {
+pub(crate) fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
     let mut header: Vec<String> = vec!["case".into(), "scenario".into(), "status".into(), "J".into(), "walked_s".into(), "fell".into()];
     header.extend(spread_header());

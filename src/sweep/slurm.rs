@@ -12,21 +12,21 @@ use std::process::Command;
 
 /// sbatch options from gaitsim's command line; None leaves the cluster's default.
 #[derive(Debug, Clone, Default)]
-pub struct Options {
-    pub partition: Option<String>,
+pub(crate) struct Options {
+    pub(crate) partition: Option<String>,
     /// Slurm time format, checked by [`parse_time`].
-    pub time: Option<String>,
-    pub cpus_per_task: Option<usize>,
-    pub account: Option<String>,
+    pub(crate) time: Option<String>,
+    pub(crate) cpus_per_task: Option<usize>,
+    pub(crate) account: Option<String>,
 }
 
 /// Seconds before the time limit at which Slurm warns the job (`--signal=B:USR1@N`), so it
 /// stops after a checkpoint and requeues itself. Slurm may send the signal up to 60 s early,
 /// and a generation of the paper's protocol takes seconds, so two minutes leave room.
-pub const SIGNAL_MARGIN_S: u64 = 120;
+pub(crate) const SIGNAL_MARGIN_S: u64 = 120;
 
 /// Seconds of a Slurm time limit: `M`, `M:S`, `H:M:S`, `D-H`, `D-H:M` or `D-H:M:S`.
-pub fn parse_time(s: &str) -> Result<u64, String> {
+pub(crate) fn parse_time(s: &str) -> Result<u64, String> {
     let bad = || format!("`{s}` is not a Slurm time limit (HH:MM:SS or D-HH:MM:SS)");
     let num = |t: &str| -> Result<u64, String> {
         if t.is_empty() || !t.bytes().all(|b| b.is_ascii_digit()) { Err(bad()) } else { t.parse().map_err(|_| bad()) }
@@ -49,7 +49,7 @@ pub fn parse_time(s: &str) -> Result<u64, String> {
 }
 
 /// A partition or account name goes into a script: Slurm's names need nothing but these.
-pub fn parse_name(s: &str) -> Result<String, String> {
+pub(crate) fn parse_name(s: &str) -> Result<String, String> {
     if !s.is_empty() && s.bytes().all(|b| b.is_ascii_alphanumeric() || b"_.-,".contains(&b)) {
         Ok(s.to_string())
     } else {
@@ -70,13 +70,13 @@ fn shell_quote(p: &Path) -> String {
 }
 
 /// The folder of a sweep's scripts, logs and submission record.
-pub fn slurm_dir(sw: &Sweep) -> PathBuf {
+pub(crate) fn slurm_dir(sw: &Sweep) -> PathBuf {
     sw.out.join("slurm")
 }
 
 /// The batch script of one case. `exe` is this gaitsim binary and `sweep_file` the sweep,
 /// both absolute (they must be on a file system the compute nodes share).
-pub fn script(sw: &Sweep, case: &str, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> String {
+pub(crate) fn script(sw: &Sweep, case: &str, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> String {
     let log = workdir.join(slurm_dir(sw)).join(format!("{case}-%j.log"));
     let mut s = format!("#!/bin/bash\n# gaitsim sweep `{}`, case `{case}`, written by `gaitsim sweep --slurm`.\n", sw.name);
     let mut opt = |line: String| { s.push_str("#SBATCH "); s.push_str(&line); s.push('\n'); };
@@ -130,7 +130,7 @@ fn record_job(sw: &Sweep, case: &str, id: &str) -> std::io::Result<()> {
 }
 
 /// Run a Slurm client command; a clear error when it is missing or refuses.
-pub fn slurm(cmd: &str, args: &[&str]) -> Result<String, String> {
+pub(crate) fn slurm(cmd: &str, args: &[&str]) -> Result<String, String> {
     let out = Command::new(cmd).args(args).output().map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => format!("`{cmd}` not found: is Slurm installed here, and SLURM_CONF set if the cluster needs it?"),
         _ => format!("`{cmd}` could not start: {e}"),
@@ -152,7 +152,7 @@ fn queue() -> Result<HashMap<String, (String, String)>, String> {
 
 /// What a submission does with each case, in dependency order.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Step {
+pub(crate) enum Step {
     /// Its result is finished.
     Done,
     /// A job of an earlier submission is still queued or running (job id, state).
@@ -162,7 +162,7 @@ pub enum Step {
 }
 
 /// The plan of a submission, from the folders, jobs.tsv and the queue.
-pub fn plan(sw: &Sweep, queued: &HashMap<String, (String, String)>) -> Vec<Step> {
+pub(crate) fn plan(sw: &Sweep, queued: &HashMap<String, (String, String)>) -> Vec<Step> {
     let jobs = read_jobs(sw);
     let mut steps: Vec<Step> = Vec::new();
     for c in &sw.cases {
@@ -179,7 +179,7 @@ pub fn plan(sw: &Sweep, queued: &HashMap<String, (String, String)>) -> Vec<Step>
 }
 
 /// The dry run: every script that would be submitted, then the dependency graph.
-pub fn dry_run(sw: &Sweep, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> String {
+pub(crate) fn dry_run(sw: &Sweep, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> String {
     let queued = queue().unwrap_or_default();
     let steps = plan(sw, &queued);
     let mut out = String::new();
@@ -203,7 +203,7 @@ pub fn dry_run(sw: &Sweep, opts: &Options, exe: &Path, sweep_file: &Path, workdi
 
 /// Submit every case that is neither done nor queued, in dependency order. Returns one line
 /// per case saying what happened.
-pub fn submit(sw: &Sweep, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> Result<Vec<String>, String> {
+pub(crate) fn submit(sw: &Sweep, opts: &Options, exe: &Path, sweep_file: &Path, workdir: &Path) -> Result<Vec<String>, String> {
     let queued = queue()?;
     let steps = plan(sw, &queued);
     std::fs::create_dir_all(slurm_dir(sw)).map_err(|e| format!("{}: {e}", slurm_dir(sw).display()))?;
@@ -256,7 +256,7 @@ fn accounting(ids: &[&str]) -> HashMap<String, String> {
 
 /// One line per case: done, running (job, generation), queued, blocked or failed, from the
 /// folders, jobs.tsv, squeue and sacct.
-pub fn status_lines(sw: &Sweep) -> Result<Vec<String>, String> {
+pub(crate) fn status_lines(sw: &Sweep) -> Result<Vec<String>, String> {
     let jobs = read_jobs(sw);
     // a sweep never submitted (run on a workstation) has no jobs to ask the scheduler about
     let queued = if jobs.is_empty() { HashMap::new() } else { queue()? };

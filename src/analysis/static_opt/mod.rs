@@ -13,7 +13,7 @@ mod output;
 mod score;
 mod solve;
 
-pub use output::{report_json, table_rows, write_outputs, TABLE_COLUMNS};
+pub(crate) use output::{table_rows, write_outputs, TABLE_COLUMNS};
 pub use score::{analysed_frames, onoff_agreement, on_off, pearson, reserve_summary, run_criterion, score_muscle, solve_frames,
     CriterionResult, FrameData, MuscleScore, ReserveSummary};
 pub use solve::{solve_frame, FrameSolution};
@@ -24,16 +24,16 @@ use crate::muscle;
 
 /// Specific tension for criterion III's PCSA, A = F0 / sigma: the one the metabolic model
 /// uses (OpenSim's default, 0.25 MPa).
-pub const SPECIFIC_TENSION_PA: f64 = crate::objective::SPECIFIC_TENSION;
+pub(crate) const SPECIFIC_TENSION_PA: f64 = crate::objective::SPECIFIC_TENSION;
 /// Weight of each reserve's squared moment, per (N m)^2, in the units of the normalised
 /// criterion (whose muscle terms are of order one): a reserve costs about a million times
 /// more than a muscle making the same moment, so it only acts where the muscles cannot.
-pub const RESERVE_WEIGHT: f64 = 1e3;
+pub(crate) const RESERVE_WEIGHT: f64 = 1e3;
 /// Criterion IV's reserves enter its LP linearly: weight per N m of |reserve|.
-pub const RESERVE_WEIGHT_LINEAR: f64 = 1e3;
+pub(crate) const RESERVE_WEIGHT_LINEAR: f64 = 1e3;
 /// A signal is "on" above this fraction of its range over the analysed frames, counted
 /// from its own minimum (the excitation's floor is the minimum activation, not zero).
-pub const ONOFF_FRACTION: f64 = 0.2;
+pub(crate) const ONOFF_FRACTION: f64 = 0.2;
 /// Criterion IV's second stage keeps max F/F0 within this relative margin of the minimum.
 const MIN_MAX_MARGIN: f64 = 1e-6;
 
@@ -50,7 +50,7 @@ pub enum Criterion {
 
 impl Criterion {
     pub const ALL: [Criterion; 6] = [Criterion::I, Criterion::II, Criterion::III, Criterion::IV, Criterion::Physiological, Criterion::OpenSim];
-    pub const NAMES: &'static str = "I, II, III, IV, physiological, opensim or all";
+    pub(crate) const NAMES: &'static str = "I, II, III, IV, physiological, opensim or all";
 
     pub fn name(self) -> &'static str {
         match self {
@@ -64,11 +64,11 @@ impl Criterion {
     }
 
     /// Case-insensitive, by name.
-    pub fn from_name(s: &str) -> Option<Criterion> {
+    pub(crate) fn from_name(s: &str) -> Option<Criterion> {
         Criterion::ALL.into_iter().find(|c| c.name().eq_ignore_ascii_case(s.trim()))
     }
 
-    pub fn formula(self) -> &'static str {
+    pub(crate) fn formula(self) -> &'static str {
         match self {
             Criterion::I => "min sum F^2",
             Criterion::II => "min sum (F/F0)^2",
@@ -149,7 +149,7 @@ impl MuscleAtFrame {
         if self.active_force > 1e-6 * self.max_isometric_force { ((f - self.passive_force) / self.active_force).max(0.0) } else { 0.0 }
     }
     /// Criterion physiological's Fmax: the force at full activation (at least 1e-6 F0).
-    pub fn full_activation_force(&self) -> f64 {
+    pub(crate) fn full_activation_force(&self) -> f64 {
         self.force_at(1.0).max(1e-6 * self.max_isometric_force)
     }
 }

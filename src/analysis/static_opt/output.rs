@@ -9,7 +9,7 @@ use serde_json::{json, Value};
 use std::path::Path;
 
 /// Header of static_opt.csv, the printed table's columns.
-pub const TABLE_COLUMNS: [&str; 7] = ["criterion", "muscle", "force_rmse_N", "force_r", "activation_r", "onoff_agreement", "max_reserve_Nm"];
+pub(crate) const TABLE_COLUMNS: [&str; 7] = ["criterion", "muscle", "force_rmse_N", "force_r", "activation_r", "onoff_agreement", "max_reserve_Nm"];
 
 /// A number for a table or CSV cell: NaN (an undefined correlation) as "nan".
 fn cell(x: f64, digits: usize) -> String {
@@ -22,7 +22,7 @@ fn cell_e(x: f64) -> String {
 }
 
 /// static_opt.csv's rows (and the printed table's): criterion, muscle and the scores.
-pub fn table_rows(model: &Model, results: &[CriterionResult]) -> Vec<[String; 7]> {
+pub(crate) fn table_rows(model: &Model, results: &[CriterionResult]) -> Vec<[String; 7]> {
     let mut rows = Vec::new();
     for r in results {
         for (m, s) in model.muscles.iter().zip(&r.scores) {
@@ -94,7 +94,7 @@ fn force_figure(dir: &Path, model: &Model, frames: &[FrameData], r: &CriterionRe
 
 /// static_opt.json: settings, the inverse-dynamics check and, per criterion, the reserves
 /// and every muscle's scores.
-pub fn report_json(source: &str, model: &Model, frames: &[FrameData], results: &[CriterionResult]) -> Value {
+pub(crate) fn report_json(source: &str, model: &Model, frames: &[FrameData], results: &[CriterionResult]) -> Value {
     let id_error = frames.iter().fold(0.0f64, |a, f| a.max(f.id_error));
     let residual = frames.iter().fold(0.0f64, |a, f| a.max(f.residual));
     let criteria: Vec<Value> = results.iter().map(|r| {
@@ -124,7 +124,7 @@ pub fn report_json(source: &str, model: &Model, frames: &[FrameData], results: &
 
 /// Write every output into `dir` (which must exist): forces_<criterion>.csv and figures,
 /// static_opt.csv and static_opt.json. Returns the names written.
-pub fn write_outputs(dir: &Path, source: &str, model: &Model, frames: &[FrameData], results: &[CriterionResult], right_cycles: &[Cycle])
+pub(crate) fn write_outputs(dir: &Path, source: &str, model: &Model, frames: &[FrameData], results: &[CriterionResult], right_cycles: &[Cycle])
     -> Result<Vec<String>, Box<dyn std::error::Error>> {
     let mut written = Vec::new();
     let path = |name: &str| dir.join(name);

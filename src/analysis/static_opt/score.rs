@@ -80,15 +80,15 @@ pub fn solve_frames(model: &Model, frames: &[FrameData], c: Criterion, step: f64
 /// Agreement of one muscle's static-optimization result with the simulation.
 #[derive(Debug, Clone, Copy)]
 pub struct MuscleScore {
-    pub force_rmse: f64,
+    pub(crate) force_rmse: f64,
     /// Pearson correlation (NaN where a signal is constant, e.g. a muscle never recruited).
-    pub force_r: f64,
+    pub(crate) force_r: f64,
     /// Pearson correlation of the SO activation with the simulated excitation (the EMG analogue).
-    pub activation_r: f64,
+    pub(crate) activation_r: f64,
     /// ... and with the simulated activation.
-    pub true_activation_r: f64,
+    pub(crate) true_activation_r: f64,
     /// Fraction of frames where SO activation and excitation are both on or both off.
-    pub onoff_agreement: f64,
+    pub(crate) onoff_agreement: f64,
 }
 
 /// Pearson correlation, NaN when either signal has no variance.
@@ -133,16 +133,16 @@ pub fn score_muscle(frames: &[FrameData], sols: &[FrameSolution], m: usize) -> M
 #[derive(Debug, Clone)]
 pub struct ReserveSummary {
     /// Largest |reserve| (N m), its time and coordinate name.
-    pub max: f64,
-    pub time: f64,
-    pub coordinate: String,
+    pub(crate) max: f64,
+    pub(crate) time: f64,
+    pub(crate) coordinate: String,
     /// Mean over frames of each frame's largest |reserve| (N m).
-    pub mean_of_frame_max: f64,
+    pub(crate) mean_of_frame_max: f64,
     /// Largest |reserve| per coordinate (N m).
-    pub per_coordinate: Vec<(String, f64)>,
+    pub(crate) per_coordinate: Vec<(String, f64)>,
     /// Frames whose largest reserve is above 1 N m, and frames the solver did not converge on.
-    pub frames_above_1nm: usize,
-    pub unsolved_frames: usize,
+    pub(crate) frames_above_1nm: usize,
+    pub(crate) unsolved_frames: usize,
 }
 
 pub fn reserve_summary(model: &Model, frames: &[FrameData], sols: &[FrameSolution]) -> ReserveSummary {
@@ -171,11 +171,11 @@ pub fn reserve_summary(model: &Model, frames: &[FrameData], sols: &[FrameSolutio
 
 /// One criterion's results over the analysed frames.
 pub struct CriterionResult {
-    pub criterion: Criterion,
-    pub solutions: Vec<FrameSolution>,
-    pub scores: Vec<MuscleScore>,
-    pub reserves: ReserveSummary,
-    pub seconds: f64,
+    pub(crate) criterion: Criterion,
+    pub(crate) solutions: Vec<FrameSolution>,
+    pub(crate) scores: Vec<MuscleScore>,
+    pub(crate) reserves: ReserveSummary,
+    pub(crate) seconds: f64,
 }
 
 pub fn run_criterion(model: &Model, frames: &[FrameData], c: Criterion, step: f64) -> CriterionResult {

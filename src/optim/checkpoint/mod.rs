@@ -19,9 +19,9 @@ use serde_saphyr::FlowSeq;
 use std::path::Path;
 
 /// The checkpoint a result folder holds.
-pub const FILE: &str = "checkpoint.yaml";
+pub(crate) const FILE: &str = "checkpoint.yaml";
 /// The text checkpoint of builds before checkpoint.yaml (read, never written).
-pub const LEGACY_FILE: &str = "checkpoint.txt";
+pub(crate) const LEGACY_FILE: &str = "checkpoint.txt";
 /// checkpoint.yaml's `gaitsim_checkpoint` (checkpoint.txt's first line was version 1).
 const VERSION: u32 = 2;
 
@@ -345,7 +345,7 @@ fn check_settings(at: &At, r: &RunFile, c: &Cmaes, st: &Settings, first_generati
 
 /// The progress a result folder's checkpoint holds: checkpoint.yaml, else the checkpoint.txt
 /// of an earlier build; None when it has neither (no generation was checkpointed).
-pub fn read(dir: &Path, names: &[String], settings: Option<&Settings>) -> Result<Option<Progress>, InputError> {
+pub(crate) fn read(dir: &Path, names: &[String], settings: Option<&Settings>) -> Result<Option<Progress>, InputError> {
     let (yaml, text) = (dir.join(FILE), dir.join(LEGACY_FILE));
     if yaml.exists() {
         let label = yaml.display().to_string();
@@ -360,7 +360,7 @@ pub fn read(dir: &Path, names: &[String], settings: Option<&Settings>) -> Result
 
 /// Write `progress` as `dir`'s checkpoint (atomically), then remove a checkpoint.txt of an
 /// earlier build: `read` prefers checkpoint.yaml, so a stop between the two is harmless.
-pub fn write(dir: &Path, progress: &Progress, names: &[String]) -> std::io::Result<()> {
+pub(crate) fn write(dir: &Path, progress: &Progress, names: &[String]) -> std::io::Result<()> {
     crate::io::write_atomic(&dir.join(FILE), progress.to_yaml(names).as_bytes())?;
     match std::fs::remove_file(dir.join(LEGACY_FILE)) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
@@ -369,7 +369,7 @@ pub fn write(dir: &Path, progress: &Progress, names: &[String]) -> std::io::Resu
 }
 
 /// Whether `dir` holds a checkpoint (either format).
-pub fn exists(dir: &Path) -> bool {
+pub(crate) fn exists(dir: &Path) -> bool {
     dir.join(FILE).exists() || dir.join(LEGACY_FILE).exists()
 }
 
