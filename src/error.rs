@@ -3,11 +3,17 @@
 
 use std::fmt;
 
+/// A refused input, named by file, line and field so the file can be fixed without reading
+/// code; it prints as file:line: field `name`: message.
 #[derive(Debug, Clone)]
 pub struct InputError {
+    /// The file (or `command line`) holding the bad value.
     pub file: String,
+    /// 1-based line of the value, when known.
     pub line: Option<u64>,
+    /// The key at fault (dotted, e.g. `contact.material.dissipation`) or flag; `-` when none.
     pub field: String,
+    /// What is wrong, in plain words.
     pub message: String,
     /// The input differs from what a resumed optimization recorded at its start (a flag, a
     /// sweep's settings, the scenario), as opposed to being wrong in itself.
@@ -15,6 +21,7 @@ pub struct InputError {
 }
 
 impl InputError {
+    /// An error at `file`:`line` in `field` (not marked as changed since an optimization started).
     pub fn new(file: &str, line: Option<u64>, field: impl Into<String>, message: impl Into<String>) -> Self {
         InputError { file: file.to_string(), line, field: field.into(), message: message.into(), changed_since_start: false }
     }

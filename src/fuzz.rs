@@ -74,9 +74,13 @@ fn default_scenario() -> &'static Scenario {
 /// What a reader made of one input.
 #[derive(Debug)]
 pub enum Outcome {
+    /// Refused with an error (the expected end for malformed input).
     Refused(InputError),
     /// Accepted and stepped; whether the steps diverged (a fall, allowed).
-    Accepted { diverged: bool },
+    Accepted {
+        /// True when the steps diverged (a fall, which passes).
+        diverged: bool,
+    },
 }
 
 /// The input as text, or its refusal naming `file`.

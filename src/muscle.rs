@@ -20,6 +20,8 @@ pub fn min_fiber_length(m: &Muscle) -> f64 {
     m.min_fiber_length
 }
 
+/// Cosine of the pennation angle at `fiber_length` (m) under the constant-width model,
+/// floored at 0.01.
 #[inline]
 pub fn cos_pennation(m: &Muscle, fiber_length: f64) -> f64 {
     let s = fiber_width(m) / fiber_length;
@@ -182,6 +184,7 @@ pub fn m2012_velocity(p: &MuscleParams, a: f64, fal: f64, fce: f64) -> f64 {
 /// State of one musculotendon unit evaluated at given activation, fiber and MTU lengths.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct FiberEval {
+    /// Tendon force (N).
     pub tendon_force: f64,
     /// Fiber lengthening velocity (m/s) that satisfies equilibrium.
     pub fiber_velocity: f64,

@@ -146,12 +146,18 @@ impl ParamRef {
     }
 }
 
+/// One free parameter of the optimization, declared `mean~std<min,max>` (SCONE's syntax).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeParam {
+    /// Name, as SCONE names it in `.par` files (e.g. `hip_flexion_r.offset`).
     pub name: String,
+    /// Initial mean.
     pub mean: f64,
+    /// Initial std of the CMA-ES search (> 0).
     pub std: f64,
+    /// Lower bound, to which CMA-ES candidates are clamped (-inf when undeclared).
     pub min: f64,
+    /// Upper bound, to which CMA-ES candidates are clamped (+inf when undeclared).
     pub max: f64,
 }
 
@@ -171,18 +177,22 @@ pub(crate) enum Alias {
 /// symmetric controller) is one parameter, as in SCONE.
 #[derive(Debug, Clone, Default)]
 pub struct ParamSet {
+    /// The parameters, in declaration order (the order of the optimizer's vector).
     pub params: Vec<FreeParam>,
     index: HashMap<String, usize>,
     aliases: HashMap<String, Alias>,
 }
 
 impl ParamSet {
+    /// Number of free parameters.
     pub fn len(&self) -> usize {
         self.params.len()
     }
+    /// True when the scenario declares no free parameter.
     pub fn is_empty(&self) -> bool {
         self.params.is_empty()
     }
+    /// Position of the parameter named `name` in the vector.
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.index.get(name).copied()
     }
@@ -191,9 +201,11 @@ impl ParamSet {
         self.params.iter().map(|p| p.name.clone()).collect()
     }
 
+    /// Declared means, in order.
     pub fn means(&self) -> Vec<f64> {
         self.params.iter().map(|p| p.mean).collect()
     }
+    /// Declared stds, in order.
     pub fn stds(&self) -> Vec<f64> {
         self.params.iter().map(|p| p.std).collect()
     }

@@ -28,10 +28,15 @@ use crate::param::ParamRef;
 /// Gait states in SCONE's bit order (the `S01011` masks of parameter names).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum GaitState {
+    /// Loaded after foot strike (SCONE's EarlyStance, Ong et al.'s ES).
     EarlyStance = 0,
+    /// Still loaded, foot behind the pelvis past `late_stance` (SCONE's LateStance, MS).
     MidStance = 1,
+    /// Unloading after the other leg has landed in front (SCONE's Liftoff, PS).
     PreSwing = 2,
+    /// Foot off the ground (SCONE's Swing, S).
     Swing = 3,
+    /// Swinging foot ahead of the pelvis past `landing`, before contact (SCONE's Landing, LP).
     LandingPreparation = 4,
 }
 
@@ -48,15 +53,29 @@ pub(crate) enum Channel {
     LegLoad(usize),
 }
 
+/// Transition thresholds of one leg's state machine (SCONE's GaitStateController `*_threshold`
+/// keys): `ParamRef`s as compiled, `f64` once resolved for a parameter vector.
 #[derive(Debug, Clone, Copy)]
 pub struct Thresholds<T> {
+    /// Leg load (body weights) above which Swing or LandingPreparation becomes EarlyStance
+    /// (stance_load_threshold; default 0.1).
     pub stance_load: T,
+    /// Leg load (body weights) at or below which PreSwing becomes Swing (swing_load_threshold;
+    /// default the stance threshold).
     pub swing_load: T,
+    /// EarlyStance -> MidStance when foot minus pelvis x falls below this x leg length
+    /// (late_stance_threshold; default 0).
     pub late_stance: T,
+    /// MidStance -> PreSwing when foot minus pelvis x falls below this x leg length
+    /// (liftoff_threshold; default -1, which never triggers).
     pub liftoff: T,
+    /// Swing -> LandingPreparation when foot minus pelvis x exceeds this x leg length
+    /// (landing_threshold; default 0).
     pub landing: T,
 }
 
+/// One leg as the controller sees it: the bodies its state machine reads, its length and its
+/// thresholds (SCONE's Leg, named `leg1_r` and `leg0_l`).
 #[derive(Debug, Clone)]
 pub struct Leg {
     /// Index into `State::grf` (0 right, 1 left).
@@ -104,9 +123,11 @@ pub(crate) struct Law<T> {
 /// The compiled controller, shared by all rollouts of a scenario.
 #[derive(Debug, Clone)]
 pub struct GaitController {
+    /// The two legs, right (0) then left (1).
     pub legs: Vec<Leg>,
     pub(crate) laws: Vec<Law<ParamRef>>,
     pub(crate) channels: Vec<Channel>,
+    /// Floor of every summed excitation (controller key `minimum_excitation`; default 0.01).
     pub minimum_excitation: f64,
     pub(crate) leg_load_delay: f64,
     /// Upper bound of every delay (s), sizing the sensor histories.

@@ -29,6 +29,8 @@ pub use position::{kinematics, muscle_geometry};
 pub(crate) use actuation::muscle_forces;
 pub(crate) use passive::{contact_forces, ligament_forces};
 
+/// Position, orientation, Jacobians and velocities of one rigid segment in ground, as
+/// `kinematics` leaves them.
 #[derive(Debug, Clone, Default)]
 pub struct SegmentKin {
     pub(crate) origin: Vector2<f64>,
@@ -38,6 +40,7 @@ pub struct SegmentKin {
     pub(crate) jy: VecN,
     pub(crate) jt: VecN,
     pub(crate) vel: Vector2<f64>,
+    /// Angular velocity (rad/s, counter-clockwise).
     pub omega: f64,
     /// Origin acceleration when all generalized accelerations are zero.
     pub(crate) bias: Vector2<f64>,
@@ -70,29 +73,41 @@ impl SegmentKin {
 /// Per-rollout state and preallocated workspace (MuJoCo's `mjData`).
 #[derive(Debug, Clone)]
 pub struct State {
+    /// Simulated time (s).
     pub time: f64,
+    /// Generalized coordinates in model order (rad, or m for translations; OpenSim's Q).
     pub q: VecN,
+    /// Generalized speeds, dq/dt (rad/s or m/s; OpenSim's U).
     pub u: VecN,
+    /// Activation per muscle, within [minimum_activation, 1].
     pub activation: Vec<f64>,
+    /// Fiber length per muscle (m), the state of a compliant tendon.
     pub fiber_length: Vec<f64>,
     /// Set by the controller before each step, clamped to [minimum_activation, 1].
     pub excitation: Vec<f64>,
+    /// Coordinates held at their value with zero speed (`simulate --lock`).
     pub locked: [bool; MAX_DOF],
+    /// Set once q, u, a fiber or an activation turns non-finite, a speed exceeds 1e4, the mass
+    /// matrix is singular or the integrator gives up; a rollout then ends as a fall.
     pub diverged: bool,
     /// Why, when the integrator rather than the state gave up (semi_explicit_euler2's
     /// step limit); None for a non-finite or unbounded state.
     pub(crate) diverged_reason: Option<&'static str>,
     // --- outputs of the last evaluation ---
+    /// Per-segment kinematics.
     pub seg: Vec<SegmentKin>,
+    /// Musculotendon path length per muscle (m).
     pub mtu_length: Vec<f64>,
     pub(crate) mtu_speed: Vec<f64>,
     /// d(mtu length)/dq; the moment arm is its negative.
     pub dl_dq: Vec<VecN>,
+    /// Per-muscle equilibrium: tendon force, fiber velocity and its slopes.
     pub fiber: Vec<FiberEval>,
     /// Scratch of `muscle_forces`: each fiber's pennation and tendon strain.
     pennated: Vec<crate::muscle::Pennated>,
     /// Ground reaction per side: [right, left].
     pub grf: [Vector2<f64>; 2],
+    /// Contact force on each sphere in ground (N): x friction, y normal (Hunt-Crossley).
     pub sphere_force: Vec<Vector2<f64>>,
     pub(crate) ligament_torque: VecN,
     pub(crate) muscle_torque: VecN,

@@ -171,11 +171,18 @@ pub(crate) const MAX_INPUT_BYTES: u64 = 512 << 20;
 /// Why an input file could not be read as text.
 #[derive(Debug)]
 pub enum ReadError {
+    /// No file at the path.
     NotFound,
+    /// The path is a directory.
     IsDirectory,
+    /// Larger than `MAX_INPUT_BYTES` (512 MiB), or endless such as `/dev/zero`.
     TooLarge,
     /// Not UTF-8 from this line (1-based) on.
-    NotUtf8 { line: u64 },
+    NotUtf8 {
+        /// First line that is not UTF-8 (1-based).
+        line: u64,
+    },
+    /// Any other I/O failure (permissions, a device error).
     Other(std::io::Error),
 }
 

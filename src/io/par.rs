@@ -7,15 +7,22 @@ use crate::io::write_atomic;
 use crate::param::{Alias, ParamSet};
 use std::path::Path;
 
+/// One line of a SCONE `.par` file: `name best [mean [std]]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParEntry {
+    /// Parameter name as SCONE writes it (e.g. `hip_flexion_r.offset`).
     pub name: String,
+    /// Best value found (first column).
     pub best: f64,
+    /// Distribution mean at the end of the optimization (second column), if present.
     pub mean: Option<f64>,
+    /// Distribution std at the end of the optimization (third column), if present.
     pub std: Option<f64>,
     pub(crate) line: u64,
 }
 
+/// Parse `.par` text; `path` names the file in errors. Blank and `#` lines are skipped; a
+/// name given twice, a non-number or a non-finite value is refused with its line.
 pub fn parse_par(path: &str, text: &str) -> Result<Vec<ParEntry>, InputError> {
     let mut out: Vec<ParEntry> = Vec::new();
     for (i, raw) in text.lines().enumerate() {
@@ -46,6 +53,7 @@ pub fn parse_par(path: &str, text: &str) -> Result<Vec<ParEntry>, InputError> {
     Ok(out)
 }
 
+/// Read and parse the `.par` file at `path`.
 pub fn read_par(path: &str) -> Result<Vec<ParEntry>, InputError> {
     let text = crate::io::read_input(std::path::Path::new(path))?;
     parse_par(path, &text)
@@ -176,6 +184,7 @@ pub fn format_par(set: &ParamSet, best: &[f64], mean: &[f64], std: &[f64]) -> St
     s
 }
 
+/// Write `best`, `mean` and `std` of every parameter of `set` as a `.par` file, atomically.
 pub fn write_par(path: &Path, set: &ParamSet, best: &[f64], mean: &[f64], std: &[f64]) -> std::io::Result<()> {
     write_atomic(path, format_par(set, best, mean, std).as_bytes())
 }
@@ -185,7 +194,9 @@ pub fn write_par(path: &Path, set: &ParamSet, best: &[f64], mean: &[f64], std: &
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitMean {
+    /// The `best` column.
     Best,
+    /// The `mean` column (SCONE's default).
     Mean,
 }
 
@@ -195,7 +206,9 @@ pub enum InitMean {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum InitStd {
+    /// The std declared in the scenario.
     Scenario,
+    /// The file's std column, scaled by `std_factor` and shifted by `std_offset`.
     File,
 }
 
@@ -204,7 +217,9 @@ pub enum InitStd {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum RestartStd {
+    /// The std declared in the scenario.
     Scenario,
+    /// The std the previous set's best run ended with (the default).
     Previous,
 }
 
@@ -212,10 +227,13 @@ pub enum RestartStd {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SeedOptions {
+    /// Which column becomes the initial mean (SCONE's use_init_file_best_as_mean).
     pub mean: InitMean,
+    /// Where the initial std comes from (SCONE's use_init_file_std).
     pub std: InitStd,
     /// File std x factor + offset (SCONE's init_file_std_factor, init_file_std_offset).
     pub std_factor: f64,
+    /// Added to the scaled file std (SCONE's init_file_std_offset).
     pub std_offset: f64,
 }
 
@@ -229,7 +247,9 @@ impl Default for SeedOptions {
 /// The starting distribution of an optimization: a mean and a per-parameter std.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Seed {
+    /// Initial mean per free parameter.
     pub mean: Vec<f64>,
+    /// Initial std per free parameter.
     pub std: Vec<f64>,
 }
 

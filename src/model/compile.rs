@@ -41,11 +41,13 @@ pub fn compile_model_any(text: &str, path: &str) -> R<Model> {
 /// The model compiled into the binary, so `gaitsim simulate` works with no files at hand.
 pub(crate) const EMBEDDED_ONG2019: &str = include_str!("../../models/ong2019.yaml");
 
+/// The embedded Ong et al. 2019 model (models/ong2019.yaml), compiled.
 pub fn embedded_default_model() -> Model {
     compile_model_str(EMBEDDED_ONG2019, "models/ong2019.yaml (embedded)")
         .expect("embedded model is validated by the test suite")
 }
 
+/// Compile model YAML `text`; `file` names it in errors.
 pub fn compile_model_str(text: &str, file: &str) -> R<Model> {
     let mf: ModelFile = serde_saphyr::from_str(text).map_err(|e| yaml_error(file, text, &e))?;
     compile(&mf, file)

@@ -35,15 +35,20 @@ pub(crate) fn check_accuracy(v: f64) -> Result<f64, String> {
         Err(format!("accuracy {v} must be within [{MIN_ACCURACY}, {MAX_ACCURACY}]"))
     }
 }
+/// Generalized coordinates, speeds or forces, `MAX_DOF` long; entries past `Model::ndof` stay zero.
 pub type VecN = SVector<f64, MAX_DOF>;
 pub(crate) type MatN = SMatrix<f64, MAX_DOF, MAX_DOF>;
 
+/// Musculotendon model used for every muscle (model key `muscle_model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MuscleModel {
+    /// OpenSim's Thelen2003Muscle.
     Thelen2003,
+    /// Hyfydy's polynomial approximation of the Millard 2012 curves, with fiber damping.
     M2012Fast,
 }
 
+/// Time integration method (model key `integration.method`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Integrator {
     /// Semi-implicit Euler with linearly implicit contact, ligament and fiber terms.
@@ -78,10 +83,14 @@ impl Integrator {
     }
 }
 
+/// A generalized coordinate (OpenSim's Coordinate).
 #[derive(Debug, Clone)]
 pub struct Coordinate {
+    /// OpenSim name, e.g. `hip_flexion_r` or `pelvis_tx`.
     pub name: String,
+    /// Default value (rad, or m for translations), where `State::new` starts.
     pub default: f64,
+    /// Range [min, max] (rad or m); moving path points are clamped to it, as in OpenSim.
     pub range: [f64; 2],
     /// true for angles (output in degrees in .mot files later, limits in rad here)
     pub(crate) rotational: bool,
@@ -108,12 +117,16 @@ pub(crate) enum Mobilizer {
     },
 }
 
+/// A rigid segment: one model body, or several welded together, moved by one joint
+/// (Simbody's mobilized body).
 #[derive(Debug, Clone)]
 pub struct Segment {
+    /// Name of the joint's child body that starts the segment.
     pub name: String,
     /// None = ground.
     pub(crate) parent: Option<usize>,
     pub(crate) mobilizer: Mobilizer,
+    /// Mass of the welded bodies (kg).
     pub mass: f64,
     /// Centre of mass in the segment frame.
     pub com: Vector2<f64>,
@@ -126,6 +139,7 @@ pub struct Segment {
 /// An original body of the model file, placed rigidly in a segment (welded bodies share one).
 #[derive(Debug, Clone)]
 pub struct BodyFrame {
+    /// Body name as in the model file, e.g. `calcn_r`.
     pub name: String,
     pub(crate) segment: usize,
     pub(crate) origin: Vector2<f64>,
@@ -164,19 +178,30 @@ pub(crate) struct PathPoint {
     pub(crate) kind: PathPointKind,
 }
 
+/// Hill-curve parameters of one muscle (from `muscle_defaults` or its own entry); the
+/// defaults are OpenSim's Thelen2003Muscle or Hyfydy's m2012fast.
 #[derive(Debug, Clone, Copy)]
 pub struct MuscleParams {
     pub(crate) max_contraction_velocity: f64,
     pub(crate) activation_time_constant: f64,
     pub(crate) deactivation_time_constant: f64,
+    /// Floor of activation (OpenSim's minimum_activation; default 0.01).
     pub minimum_activation: f64,
+    /// Tendon strain at F_max (OpenSim's FmaxTendonStrain; 0.033 thelen2003, 0.049 m2012fast).
     pub tendon_strain_at_max_force: f64,
+    /// Fiber strain at which passive force reaches F_max (OpenSim's FmaxMuscleStrain; 0.6).
     pub passive_strain_at_max_force: f64,
     pub(crate) passive_shape: f64,
+    /// Width of the Gaussian active force-length curve (OpenSim's KshapeActive; 0.45), thelen2003 only.
     pub active_shape: f64,
+    /// Force-velocity shape factor (OpenSim's Af; 0.25), thelen2003 only.
     pub force_velocity_af: f64,
+    /// Largest lengthening force, in isometric forces (OpenSim's Flen; 1.8; above 1), thelen2003 only.
     pub force_velocity_flen: f64,
+    /// Fraction of `force_velocity_flen` above which the inverse force-velocity curve is
+    /// extrapolated linearly (OpenSim's fv_linear_extrap_threshold; 0.95).
     pub force_velocity_extrapolation: f64,
+    /// Fiber damping, normalised (F_max per v_max l_opt); m2012fast only, default 0.1, at least 1e-3 in use.
     pub fiber_damping: f64,
     /// Constants computed from the parameters above (`cache_derived`).
     pub(crate) derived: DerivedParams,
@@ -221,13 +246,20 @@ impl MuscleParams {
 /// Largest pennation the fixed-width model allows (OpenSim: acos(0.1)).
 pub(crate) const MAX_PENNATION_SIN: f64 = 0.994_987_437_106_62; // sin(acos(0.1))
 
+/// A musculotendon unit (OpenSim's Muscle with its GeometryPath).
 #[derive(Debug, Clone)]
 pub struct Muscle {
+    /// OpenSim name, e.g. `glut_max_r`.
     pub name: String,
+    /// F_max (N).
     pub max_isometric_force: f64,
+    /// l_opt (m).
     pub optimal_fiber_length: f64,
+    /// Tendon slack length (m).
     pub tendon_slack_length: f64,
+    /// Pennation angle at l_opt (rad); the fiber keeps its width as it changes length.
     pub pennation_angle: f64,
+    /// Curve parameters.
     pub params: MuscleParams,
     pub(crate) path: Vec<PathPoint>,
     /// Coordinates whose motion changes this muscle's length.
@@ -255,24 +287,33 @@ impl Muscle {
     }
 }
 
+/// Hunt-Crossley contact and friction properties (OpenSim's HuntCrossleyForce).
 #[derive(Debug, Clone, Copy)]
 pub struct ContactMaterial {
+    /// Dissipation c (s/m) in F = k d^1.5 (1 + 1.5 c d_dot).
     pub dissipation: f64,
     pub(crate) static_friction: f64,
     pub(crate) dynamic_friction: f64,
     pub(crate) viscous_friction: f64,
+    /// Slip speed (m/s) at which friction peaks at the static coefficient (OpenSim's transition_velocity).
     pub transition_velocity: f64,
 }
 
+/// A contact sphere on a segment, pressed into the ground plane (OpenSim's ContactSphere
+/// against a ContactHalfSpace).
 #[derive(Debug, Clone)]
 pub struct ContactSphere {
+    /// OpenSim name, e.g. `r_heel`.
     pub name: String,
+    /// Index into `Model::segments`.
     pub segment: usize,
     /// Centre in the segment frame.
     pub pos: Vector2<f64>,
+    /// Radius (m).
     pub radius: f64,
     /// k in F = k d^1.5 (1 + 1.5 c d_dot).
     pub stiffness: f64,
+    /// Contact and friction properties.
     pub material: ContactMaterial,
     /// +1 right, -1 left, 0 neither (from the body name suffix).
     pub side: i8,
@@ -290,8 +331,11 @@ pub(crate) enum LigamentLaw {
     CoordinateLimit { lower_stiffness: f64, transition: f64 },
 }
 
+/// A passive torque on one coordinate beyond its range (OpenSim's CoordinateLimitForce, or a
+/// linear or proportional limit spring).
 #[derive(Debug, Clone)]
 pub struct Ligament {
+    /// Index into `Model::coordinates`.
     pub coordinate: usize,
     pub(crate) range: [f64; 2],
     /// Upper-limit stiffness for CoordinateLimit, the only stiffness otherwise (N m/rad).
@@ -300,13 +344,18 @@ pub struct Ligament {
     pub(crate) law: LigamentLaw,
 }
 
+/// The compiled model, immutable and shared by all rollouts (MuJoCo's `mjModel`).
 #[derive(Debug, Clone)]
 pub struct Model {
     pub(crate) name: String,
+    /// Gravitational acceleration in ground (m/s^2), e.g. [0, -9.80665].
     pub gravity: Vector2<f64>,
+    /// Musculotendon model of every muscle.
     pub muscle_model: MuscleModel,
     pub(crate) rigid_tendon: bool,
+    /// Time integration method.
     pub integrator: Integrator,
+    /// Integration step (s): the fixed step, or SemiExplicitEuler2's largest step and the interval of each call.
     pub step: f64,
     /// SemiExplicitEuler2's accuracy (Simbody's Integrator::setAccuracy; Simbody's default
     /// 1e-3); unused by the fixed-step integrators.
@@ -315,14 +364,21 @@ pub struct Model {
     /// `locked_coordinates`): Simbody keeps each as a generalized coordinate held by a
     /// constraint, so SemiExplicitEuler2's RMS error norm over q and u counts them, with zero error.
     pub(crate) locked_coordinates: usize,
+    /// Generalized coordinates, in state order.
     pub coordinates: Vec<Coordinate>,
+    /// Rigid segments, parents before children.
     pub segments: Vec<Segment>,
+    /// The model file's bodies, each placed in a segment.
     pub bodies: Vec<BodyFrame>,
+    /// Muscles, in model order (the order of `State::activation` and the excitations).
     pub muscles: Vec<Muscle>,
+    /// Contact spheres against the ground.
     pub spheres: Vec<ContactSphere>,
     pub(crate) ground_height: f64,
+    /// Joint-limit torques.
     pub ligaments: Vec<Ligament>,
     pub(crate) head_point: Option<(usize, Vector2<f64>)>,
+    /// Sum of all body masses (kg); leg load and costs are per body weight of it.
     pub total_mass: f64,
     /// The coordinate tree: per coordinate, the segment it moves, the coordinate before it
     /// on the path from the root, and all its ancestors. The mass matrix is zero between
@@ -335,12 +391,15 @@ pub struct Model {
 /// One scale factor a scenario's `deficits:` applied to one muscle's property.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AppliedDeficit {
+    /// Name of the muscle changed.
     pub muscle: String,
     /// `max_isometric_force`, `optimal_fiber_length` or `tendon_slack_length`.
     pub property: &'static str,
+    /// Multiplier applied to the property (e.g. 0.5 halves it).
     pub factor: f64,
     /// Where it was declared: file and line.
     pub(crate) file: String,
+    /// Line of the declaration.
     pub line: u64,
 }
 
@@ -381,12 +440,15 @@ impl CoordinateTree {
 }
 
 impl Model {
+    /// Number of generalized coordinates.
     pub fn ndof(&self) -> usize {
         self.coordinates.len()
     }
+    /// Index of the coordinate named `name`.
     pub fn coordinate_index(&self, name: &str) -> Option<usize> {
         self.coordinates.iter().position(|c| c.name == name)
     }
+    /// Index of the muscle named `name`.
     pub fn muscle_index(&self, name: &str) -> Option<usize> {
         self.muscles.iter().position(|m| m.name == name)
     }
@@ -397,9 +459,11 @@ impl Model {
         first_child(b).and_then(first_child)
     }
 
+    /// Index of the body named `name` (in `bodies`).
     pub fn body_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.name == name)
     }
+    /// The coordinates' default values.
     pub fn default_q(&self) -> VecN {
         let mut q = VecN::zeros();
         for (i, c) in self.coordinates.iter().enumerate() {
