@@ -14,11 +14,14 @@ use crate::simulate;
 use nalgebra::Vector2;
 use std::io::Write;
 
+/// What a rollout reports at its end: how long and how far it walked, how it ended, and J.
 #[derive(Debug, Clone, Default)]
 pub struct RolloutSummary {
     /// Simulated time until the end or the fall (s).
     pub duration: f64,
+    /// It ended early: the centre of mass fell below `fall_height` of its start, or the state diverged.
     pub fell: bool,
+    /// Simulated time of the fall (s); None when it walked to the end.
     pub fall_time: Option<f64>,
     /// The state became non-finite or unbounded (counted as a fall).
     pub(crate) diverged: bool,
@@ -30,6 +33,7 @@ pub struct RolloutSummary {
     pub(crate) rejected_substeps: u64,
     /// Forward displacement of the centre of mass (m).
     pub distance: f64,
+    /// Average forward speed of the centre of mass (m/s): `distance` over the time simulated.
     pub speed: f64,
     /// Foot strikes (entries into early stance) over both legs.
     pub steps: u32,
@@ -67,6 +71,7 @@ fn row<W: Write>(model: &Model, st: &State, cs: &ControllerState, out: &mut CsvR
 /// controller has set the excitations: step `k` (from 0) and its state. Any
 /// `FnMut(&State, &ControllerState)` is one.
 pub trait Observer {
+    /// Called with step `k` (from 0), its state and the controller's state.
     fn observe(&mut self, k: u64, st: &State, cs: &ControllerState);
 }
 
@@ -119,7 +124,9 @@ impl<W: Write> Observer for TrajectoryWriter<'_, W> {
 pub struct Rollout<'a> {
     sc: &'a Scenario,
     cp: control::ControllerParams,
+    /// Model state at the current step.
     pub st: State,
+    /// Reflex controller state: each leg's gait state and load, foot strikes, delayed sensor history.
     pub cs: ControllerState,
     measures: Measures,
     /// Index of the next integration step; the rollout ends after step `nsteps`.

@@ -41,9 +41,13 @@ pub const SIDE_MEASURES: [(&str, &str, Scale); N] = [
 /// One measure of both sides, over each side's cycles.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SideMeasure {
+    /// Name of the measure (`SIDE_MEASURES`).
     pub measure: String,
+    /// Its unit (m, s, N m/kg, BW s or deg).
     pub unit: String,
+    /// Over the right leg's cycles; None when no cycle gives a finite value.
     pub right: Option<Stats>,
+    /// Over the left leg's cycles; None when no cycle gives a finite value.
     pub left: Option<Stats>,
     /// Right mean minus left mean.
     pub difference: Option<f64>,

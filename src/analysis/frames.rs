@@ -11,6 +11,7 @@ use crate::scenario::Scenario;
 /// The state variables of one step, enough to evaluate every force again.
 #[derive(Debug, Clone)]
 pub struct Frame {
+    /// Simulated time of the step (s).
     pub time: f64,
     pub(crate) q: VecN,
     pub(crate) u: VecN,
@@ -39,7 +40,9 @@ impl Frame {
 /// A replayed rollout: every step's frame, the vertical ground reaction per side and the gait
 /// events found in it (analysis::events, the same rules as `gaitsim analyze`).
 pub struct Replay {
+    /// Every integration step's state, in time order.
     pub frames: Vec<Frame>,
+    /// The scenario's integration step (s) between frames.
     pub step: f64,
     pub(crate) events: [LegEvents; 2],
 }

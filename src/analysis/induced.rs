@@ -33,6 +33,7 @@ impl Constraint {
 /// angular accelerations with the lab's signs (rad/s^2), and the foot's ground reaction (N).
 pub const TARGETS: [&str; 7] = ["com_forward", "com_vertical", "hip_flexion", "knee_flexion", "ankle_dorsiflexion", "grf_forward", "grf_vertical"];
 pub(crate) const TARGET_UNITS: [&str; 7] = ["m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "N", "N"];
+/// Number of targets per leg (`TARGETS`).
 pub const NT: usize = TARGETS.len();
 
 /// Vertical force (N) above which a foot is held: OpenSim's InducedAccelerations examples
@@ -49,7 +50,9 @@ pub(crate) const OTHER_SOURCES: [&str; 4] = ["gravity", "velocity", "ligaments",
 pub struct FrameInduced {
     pub(crate) contribution: Vec<[[f64; NT]; 2]>,
     pub(crate) per_newton: Vec<[[f64; NT]; 2]>,
+    /// The model's own values of the targets, `[leg][target]` (units of `TARGETS`).
     pub actual: [[f64; NT]; 2],
+    /// Sum of all sources' contributions, `[leg][target]`; equals `actual` up to round-off.
     pub sum: [[f64; NT]; 2],
 }
 
@@ -62,6 +65,8 @@ pub struct Targets {
 }
 
 impl Targets {
+    /// Find each leg's hip, knee and ankle coordinates and contact spheres; refuses a model
+    /// without them.
     pub fn find(model: &Model) -> Result<Targets, InputError> {
         let mut joints = [[(0, 1.0); 3]; 2];
         for (leg, s) in ["r", "l"].iter().enumerate() {

@@ -17,25 +17,31 @@ pub(crate) type Curve = (Vec<f64>, Vec<f64>);
 /// A source's curves and single-limb-stance averages, per target.
 #[derive(Debug, Clone)]
 pub struct SourceStats {
+    /// The source's name relative to the cycle's leg: a muscle without its side (`_contra` for the
+    /// other side's), or gravity, velocity, ligaments, other.
     pub label: String,
     pub(crate) curves: Vec<Curve>,
     /// (mean, SD) over cycles of the single-limb-stance average.
     pub single_limb: Vec<(f64, f64)>,
 }
 
+/// Induced accelerations over the analysed cycles of both legs, per source and target.
 #[derive(Debug, Clone)]
 pub struct InducedCycles {
     pub(crate) constraint: Constraint,
     pub(crate) threshold_n: f64,
+    /// Cycles pooled over both legs.
     pub cycles: usize,
     pub(crate) single_limb_cycles: usize,
     /// Mean foot off (% cycle).
     pub(crate) foot_off: f64,
+    /// Each source's contributions: the muscles, then gravity, velocity, ligaments, other.
     pub sources: Vec<SourceStats>,
     /// Muscles' contributions per newton of their force.
     pub(crate) per_newton: Vec<SourceStats>,
     /// The simulation's own values of the targets and the sum of the contributions.
     pub actual: SourceStats,
+    /// The sum of every source's contribution.
     pub sum: SourceStats,
     /// Per target over the analysed frames: RMS of (sum - actual) and RMS of actual.
     pub check: Vec<(f64, f64)>,

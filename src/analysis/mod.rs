@@ -31,6 +31,8 @@ pub(crate) fn curve_unit(name: &str) -> &'static str {
     if name.ends_with("moment") { "N m/kg" } else if name.starts_with("grf") { "BW" } else { "deg" }
 }
 
+/// Settings of a gait analysis (`gaitsim analyze`'s flags): contact threshold, hip offset, steps
+/// skipped, normative group.
 #[derive(Debug, Clone)]
 pub struct Options {
     /// Vertical GRF threshold for contact, in body weights.
@@ -51,11 +53,14 @@ impl Default for Options {
 
 /// A simulated trajectory as columns.
 pub struct Trajectory {
+    /// Path of the trajectory file (or the label of in-memory rows), for errors.
     pub file: String,
+    /// Each column by its header name (time, coordinates, speeds, muscle states, ground reactions, ...).
     pub columns: HashMap<String, Vec<f64>>,
 }
 
 impl Trajectory {
+    /// Read a trajectory CSV (a `simulate` or `evaluate` trajectory.csv) from `path`.
     pub fn read(path: &str) -> Result<Trajectory, InputError> {
         Ok(Trajectory::from_table(path, read_numeric_csv(path)?))
     }
@@ -151,18 +156,25 @@ pub(crate) fn resample_51(v: &[f64], n: usize) -> Vec<f64> {
 /// One gait cycle of one leg: strike, foot off, next strike (s).
 #[derive(Debug, Clone, Copy)]
 pub struct Cycle {
+    /// Foot strike starting the cycle (s).
     pub strike: f64,
+    /// Foot off of the same foot within the cycle (s).
     pub off: f64,
+    /// The same foot's next strike, ending the cycle (s).
     pub next: f64,
 }
 
 /// Mean and SD of one curve: right leg, left leg, both legs pooled.
 pub(crate) type CurveStats = [(Vec<f64>, Vec<f64>); 3];
 
+/// One leg's gait events from its vertical ground reaction (`events`).
 #[derive(Debug, Clone, Default)]
 pub struct LegEvents {
+    /// Foot strikes, the starts of contact (s); a contact already present at t = 0 has none.
     pub strikes: Vec<f64>,
+    /// Foot offs, the ends of contact (s); a contact lasting to the end has none.
     pub offs: Vec<f64>,
+    /// Full cycles (strike, foot off, next strike) after the skipped steps.
     pub cycles: Vec<Cycle>,
 }
 
@@ -250,8 +262,12 @@ pub struct Analysis {
     /// Per curve: per leg (r, l) and both legs pooled; mean and SD at 101 and at 51 points.
     pub curves: HashMap<String, CurveStats>,
     pub(crate) curves51: HashMap<String, CurveStats>,
+    /// Spatio-temporal measures pooled over both legs' cycles: (name, value, unit), e.g. speed
+    /// (m/s), stance (% cycle), step_length (m), cost_of_transport (J/(kg m)).
     pub spatiotemporal: Vec<(String, f64, &'static str)>,
     pub(crate) discrete: Vec<(String, f64, &'static str)>,
+    /// The normative group compared against (Schwartz et al. 2008): the named one, else the
+    /// nearest in dimensionless speed; None when the name matches no group.
     pub reference: Option<Group>,
     pub(crate) dimensionless_speed: f64,
     /// Per curve: (RMSE in SD, NCC) of the pooled mean against the reference.

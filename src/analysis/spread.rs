@@ -18,10 +18,13 @@ pub const SPREAD_MEASURES: [(&str, &str); 6] = [("speed", "m/s"), ("stance", "% 
 pub struct Stats {
     /// Values the statistics are of.
     pub n: usize,
+    /// Mean of the finite values.
     pub mean: f64,
     /// Sample standard deviation (n - 1 in the denominator); None with fewer than 2 values.
     pub sd: Option<f64>,
+    /// Smallest finite value.
     pub min: f64,
+    /// Largest finite value.
     pub max: f64,
 }
 
@@ -44,6 +47,7 @@ impl Stats {
 /// One measure over the runs, beside the best run's value (best.par's gait).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MeasureSpread {
+    /// Key of the measure (`SPREAD_MEASURES`).
     pub measure: String,
     pub(crate) unit: String,
     /// The optimization's best (best.par); None when its gait could not be analysed.
@@ -74,12 +78,14 @@ pub fn measure_spread(best: Option<&[f64]>, runs: &[Option<Vec<f64>>]) -> Vec<Me
 pub struct Spread {
     /// The set whose runs these are (the last).
     pub set: usize,
+    /// Runs in the set.
     pub runs: usize,
     /// Runs whose best gait gave every measure a cycle to be taken from.
     pub analysed: usize,
     /// J of the runs' bests (from the optimization; every run with a best point).
     #[serde(rename = "J")]
     pub j: Option<Stats>,
+    /// Each `SPREAD_MEASURES` entry's spread, in order.
     pub measures: Vec<MeasureSpread>,
     /// Runs left out of the measures, and why (no best point kept, fell, no full cycle).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

@@ -17,9 +17,11 @@ macro_rules! outln {
     }};
 }
 
+/// The `gaitsim` command line.
 #[derive(Parser)]
 #[command(name = "gaitsim", version = crate::VERSION, about = "Predictive gait simulation: planar musculoskeletal model, reflex control, CMA-ES")]
 pub struct Cli {
+    /// The subcommand to run.
     #[command(subcommand)]
     pub command: Command,
 }
@@ -40,6 +42,7 @@ mod values;
 /// What every command returns; main prints the error and exits non-zero.
 pub(crate) type CmdResult = Result<(), Box<dyn std::error::Error>>;
 
+/// `gaitsim`'s subcommands, each in its own file under cli/.
 #[derive(Subcommand)]
 pub enum Command {
     /// Open-loop forward simulation of a model under given excitations.
@@ -141,10 +144,12 @@ pub(crate) fn cores() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
+/// The `--threads` count: the one given, else every core; checked by `check_threads`.
 pub fn thread_count(threads: Option<usize>) -> Result<usize, InputError> {
     check_threads(threads.unwrap_or_else(cores))
 }
 
+/// `n` when within [1, 8 x cores] (`MAX_THREADS_PER_CORE`), else a refusal of `--threads`.
 pub fn check_threads(n: usize) -> Result<usize, InputError> {
     let max = MAX_THREADS_PER_CORE * cores();
     if n == 0 || n > max {
@@ -160,6 +165,7 @@ pub(crate) fn prepare_out(out: &std::path::Path, force: bool) -> Result<(), Inpu
     crate::io::guard_overwrite(out, replacing, force, "--out")
 }
 
+/// Run the parsed command line's subcommand.
 pub fn run(cli: Cli) -> CmdResult {
     match cli.command {
         Command::Simulate(a) => simulate::run(a),

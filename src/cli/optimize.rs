@@ -14,6 +14,7 @@ use super::thread_count;
 
 #[derive(clap::Args)]
 // negative numbers parse as values, so `--duration -1` is refused by name
+/// `gaitsim optimize`'s arguments (the Python package parses them too, then calls `run_with`).
 #[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Scenario file (default: the built-in scenarios/ong2019/healthy_self_selected.yaml).
@@ -73,10 +74,15 @@ pub(crate) fn run(a: Args) -> CmdResult {
 
 /// What an optimization run returns to its caller: the protocol's outcome and the thread count.
 pub struct RunOutcome {
+    /// Protocol state at the end; `finished` false after a stop.
     pub progress: Progress,
+    /// The best point's rollout; None after a stop.
     pub best: Option<crate::rollout::RolloutSummary>,
+    /// Wall-clock time of this call (s).
     pub wall: f64,
+    /// Rollouts run in this call.
     pub rollouts: u64,
+    /// Worker threads used.
     pub threads: usize,
 }
 

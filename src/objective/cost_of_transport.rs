@@ -9,6 +9,7 @@ use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::collections::HashMap;
 
+/// The scenario's `objective.cost_of_transport` block: weight and metabolic-model options.
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct CotSpec {
@@ -27,6 +28,7 @@ pub struct CotSpec {
 
 /// OpenSim Umberger2010MuscleMetabolicsProbe defaults: specific tension and density.
 pub const SPECIFIC_TENSION: f64 = 0.25e6;
+/// Muscle density (kg/m^3) for muscle mass (OpenSim's default 1059.7).
 pub const MUSCLE_DENSITY: f64 = 1059.7;
 /// Ong et al. 2019's weight (eq. 6).
 const WEIGHT: f64 = 1.0;
@@ -39,6 +41,7 @@ pub const MIN_COT_SPEED: f64 = 0.1;
 /// J_cot: gross metabolic energy over body mass and distance, J/(kg m).
 #[derive(Debug, Clone)]
 pub struct CostOfTransport {
+    /// Weight w_cot of the term in J (Ong 2019 eq. 6; default 1).
     pub weight: f64,
     basal_rate: f64,
     /// Per muscle: mass (kg) and the metabolic model's constants, and slow-twitch fraction.

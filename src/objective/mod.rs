@@ -72,7 +72,8 @@ macro_rules! terms {
         /// One compiled term of J.
         #[derive(Debug, Clone)]
         pub enum Term {
-            $($variant($file::$ty),)*
+            $(#[doc = concat!("The `", stringify!($file), "` term (objective/", stringify!($file), ".rs).")]
+            $variant($file::$ty),)*
         }
 
         /// Every term's scenario keyword, in output order (history.csv's columns).
@@ -96,6 +97,7 @@ macro_rules! terms {
             fn compile_all(model: &Model, file: &str, spec: &ObjectiveSpec) -> Result<[Term; TERM_COUNT], InputError> {
                 Ok([$(Term::$variant($file::$ty::compile(model, file, spec.$file.as_ref())?),)*])
             }
+            /// The term's scenario keyword (`objective.<key>`, its file's name), also its history.csv column.
             pub fn key(&self) -> &'static str {
                 match self { $(Term::$variant(_) => stringify!($file),)* }
             }
@@ -154,6 +156,7 @@ pub(crate) fn field_error(file: &str, v: Option<&Spanned<f64>>, field: &str, msg
 
 // ---------------------------------------------------------------- compiled objective
 
+/// The compiled objective J of a scenario: Ong 2019's weighted terms, or SCONE's measures alone.
 #[derive(Debug, Clone)]
 pub struct Objective {
     /// Every term, in `KEYS` order.
@@ -300,12 +303,15 @@ impl Walk<'_> {
 pub struct Terms {
     /// Each term's value, in `Objective::terms` order.
     pub values: [f64; TERM_COUNT],
+    /// J: the weighted sum of `values` (with SCONE's measures, equal to the sum of `parts`); a
+    /// diverged rollout scores at least a fall at once, a non-finite sum `Objective::worst`.
     pub total: f64,
     /// Gross metabolic energy (J).
     pub(crate) metabolic_energy: f64,
     /// SCONE's measures: each one's weighted result (`Objective::measures` order), and the
     /// first GaitMeasure's outcome.
     pub parts: Vec<f64>,
+    /// Outcome of the first GaitMeasure among SCONE's measures (None without one).
     pub gait: Option<GaitOutcome>,
     /// Step speeds (m/s) between successive foot strikes.
     pub(crate) step_speeds: Vec<f64>,

@@ -7,6 +7,7 @@ use crate::model::Model;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
+/// The scenario's `objective.speed` block: weight, speed band (m/s) and penalty form.
 #[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedSpec {
@@ -25,9 +26,11 @@ const WEIGHT: f64 = 10000.0;
 /// J_spd: 1 for a fall at once, 0 for a walk within the band throughout.
 #[derive(Debug, Clone)]
 pub struct Speed {
+    /// Weight w_spd of the term in J (Ong 2019 eq. 6; default 10 000).
     pub weight: f64,
     /// The band (m/s); unbounded by default.
     pub min: f64,
+    /// Upper end of the band (m/s); infinite when unbounded.
     pub max: f64,
     /// SCONE's GaitMeasure penalty (`scone_speed_term`).
     scone: bool,

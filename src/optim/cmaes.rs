@@ -9,17 +9,25 @@ use rand::rngs::StdRng;
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
+/// CMA-ES strategy parameters for dimension n (Hansen's tutorial, Table 1), fixed for a run.
 #[derive(Debug, Clone)]
 pub struct CmaParams {
     pub(crate) n: usize,
+    /// Population size: candidates per generation.
     pub lambda: usize,
+    /// Number of parents: the best `mu` candidates recombine into the new mean.
     pub mu: usize,
+    /// Positive recombination weights of the `mu` best candidates, best first; they sum to 1.
     pub weights: Vec<f64>,
+    /// Variance-effective selection mass, 1 / sum(w_i^2).
     pub mu_eff: f64,
+    /// Learning rate of the step-size evolution path p_sigma (cumulation for sigma).
     pub c_sigma: f64,
     pub(crate) d_sigma: f64,
     pub(crate) c_c: f64,
+    /// Learning rate of the rank-one covariance update.
     pub c_1: f64,
+    /// Learning rate of the rank-mu covariance update.
     pub c_mu: f64,
     /// E||N(0, I)||.
     pub(crate) chi_n: f64,
@@ -78,11 +86,16 @@ impl CmaParams {
 /// diag(std^2) with sigma = 1, so per-parameter standard deviations come from the scenario.
 #[derive(Debug, Clone)]
 pub struct Cmaes {
+    /// Strategy parameters.
     pub p: CmaParams,
     pub(crate) seed: u64,
+    /// Generations told so far (also counted while halted).
     pub generation: u64,
+    /// Distribution mean, in parameter units.
     pub mean: DVector<f64>,
+    /// Overall step size; 1 at the start, the widths being in `cov`.
     pub sigma: f64,
+    /// Covariance matrix C (initially diag(std^2)).
     pub cov: DMatrix<f64>,
     pub(crate) p_sigma: DVector<f64>,
     pub(crate) p_c: DVector<f64>,
@@ -107,6 +120,7 @@ pub(crate) const MAX_CONDITION: f64 = 1e14;
 /// A candidate: the point to evaluate, clipped to the bounds.
 #[derive(Debug, Clone)]
 pub struct Candidate {
+    /// Parameter vector, within the lower and upper bounds.
     pub x: Vec<f64>,
 }
 
@@ -123,6 +137,8 @@ fn mix(z: u64) -> u64 {
 }
 
 impl Cmaes {
+    /// A run from `mean` with per-parameter widths `std`, within [lower, upper]; `lambda` and `mu`
+    /// default to Table 1; `seed` fixes every candidate's random stream.
     pub fn new(mean: &[f64], std: &[f64], lower: &[f64], upper: &[f64], lambda: Option<usize>, mu: Option<usize>, seed: u64) -> Cmaes {
         let n = mean.len();
         let p = CmaParams::new(n, lambda, mu);

@@ -29,6 +29,7 @@ pub(crate) fn settings_blame(sc: &Scenario, e: &SettingsError) -> InputError {
 /// Result of one candidate rollout as the optimizer sees it.
 #[derive(Debug, Clone)]
 pub struct Score {
+    /// J of the rollout (`Objective::worst` after a panic or a non-finite J).
     pub cost: f64,
     pub(crate) summary: Option<RolloutSummary>,
 }
@@ -47,14 +48,21 @@ pub fn score(sc: &Scenario, x: &[f64]) -> Score {
 /// Protocol state, checkpointed after every generation.
 #[derive(Debug, Clone)]
 pub struct Progress {
+    /// The current set, from 1.
     pub set: usize,
+    /// The set's CMA-ES runs (SCONE's parallel optimizations), in lockstep.
     pub runs: Vec<Cmaes>,
     pub(crate) previous_set_best: f64,
+    /// Best parameter vector found over all sets (written to best.par).
     pub best_x: Vec<f64>,
+    /// J of `best_x` (infinite before the first evaluation).
     pub best_f: f64,
     /// Index of the run that found best_x (for the .par mean and std columns).
     pub(crate) best_run: usize,
+    /// Rollouts scored so far over all sets, the starting point included.
     pub evaluations: u64,
+    /// The protocol has stopped: `max_sets` reached, or a set improved by no more than
+    /// `min_improvement`.
     pub finished: bool,
     /// Each run's best point in the current set (after the last set: the independent
     /// searches whose spread `results::spread` reports).
@@ -69,7 +77,9 @@ pub struct Progress {
 /// from a checkpoint that did not keep it, until the run finds a better point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunBest {
+    /// J of the run's best point.
     pub f: f64,
+    /// The run's best parameter vector.
     pub x: Option<Vec<f64>>,
 }
 
@@ -126,6 +136,7 @@ impl Progress {
         &self.runs[self.best_run.min(self.runs.len() - 1)]
     }
 
+    /// Generations done in the current set (the runs move in lockstep).
     pub fn generation(&self) -> u64 {
         self.runs.first().map(|r| r.generation).unwrap_or(0)
     }
@@ -150,7 +161,10 @@ impl Progress {
     }
 }
 
+/// What `optimize` returns: the protocol state at the end (or at a stop) and this call's best
+/// rollout, wall time (s) and rollout count.
 pub struct Outcome {
+    /// Protocol state when the call returned; `finished` false after a stop.
     pub progress: Progress,
     pub(crate) best: Option<RolloutSummary>,
     pub(crate) wall: f64,
@@ -160,11 +174,15 @@ pub struct Outcome {
 /// What the protocol reports after every generation (the library prints nothing; callers
 /// show a progress bar or a log line from this).
 pub struct GenerationReport<'a> {
+    /// The current set, from 1.
     pub set: usize,
+    /// Generation just done within the current set, from 1.
     pub generation: usize,
     /// Generations done over all sets, and the most there can be.
     pub position: u64,
+    /// Most generations there can be: max_generations x max_sets.
     pub length: u64,
+    /// Best J so far over all sets.
     pub best_f: f64,
     /// The best rollout found in this call (None right after a resume).
     pub(crate) best: Option<&'a RolloutSummary>,

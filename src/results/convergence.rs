@@ -11,7 +11,9 @@ use std::path::Path;
 /// One run of one set: its best J so far after each of its generations.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSeries {
+    /// The set, from 1 (history.csv's `set` column).
     pub set: usize,
+    /// The run within the set, from 0 (history.csv's `run` column).
     pub run: usize,
     /// Generations of all earlier sets (where this set starts on the figure's x axis).
     pub start: u64,
@@ -23,10 +25,13 @@ pub struct RunSeries {
 /// What summary.yaml reports of one run's convergence.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunConvergence {
+    /// The set, from 1.
     pub set: usize,
+    /// The run within the set, from 0.
     pub run: usize,
     /// Its best J at its last generation.
     pub best: f64,
+    /// Its last generation in history.csv (generations of the set it ran).
     pub generations: u64,
     /// The first generation whose best so far is within 1 % of `best`.
     pub within_1_percent_at: u64,

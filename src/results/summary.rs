@@ -57,11 +57,14 @@ pub(crate) struct GaitMeasureSummary {
     pub(crate) step_velocity_m_s: f64,
 }
 
+/// summary.yaml of a result folder: the rollout of its parameters (how it walked, how it was
+/// integrated), its objective terms and, for an optimization, its convergence and spread.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Summary {
     /// gaitsim version and commit that wrote it.
     pub(crate) gaitsim: String,
+    /// The scenario's name.
     pub scenario: String,
     pub(crate) scenario_file: String,
     pub(crate) model: String,
@@ -102,6 +105,7 @@ pub struct Summary {
     pub(crate) rejected_substeps: Option<u64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(crate) diverged_reason: Option<String>,
+    /// J and its terms: each one's value, weight and unit (`ObjectiveSummary`).
     pub objective: ObjectiveSummary,
     /// An optimization's runs: each one's final best and the generation it came within 1 %
     /// of it (`results::convergence`); empty for an evaluation.
@@ -113,6 +117,8 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// The summary of rollout `s` of scenario `sc`, with `par` the parameter file evaluated (None:
+    /// the declared means).
     pub fn new(sc: &Scenario, s: &RolloutSummary, par: Option<&str>) -> Summary {
         let (t, o) = (&s.terms, &sc.objective);
         let se2 = sc.model.integrator == crate::model::Integrator::SemiExplicitEuler2;

@@ -5,6 +5,7 @@ use std::path::Path;
 
 /// A source of scenario, model, state and parameter files.
 pub trait Files {
+    /// The text of the file at `path`.
     fn read(&self, path: &Path) -> Result<String, ReadError>;
 }
 
@@ -19,7 +20,9 @@ impl Files for Disk {
 /// The default scenario and everything it names, built into the binary, so the main job
 /// runs from the binary alone. Paths are the repository's.
 pub struct Embedded;
+/// Repository path of the built-in default scenario (Ong 2019 healthy, self-selected speed).
 pub const EMBEDDED_SCENARIO: &str = "scenarios/ong2019/healthy_self_selected.yaml";
+/// Repository path of the built-in initial guess for that scenario.
 pub const EMBEDDED_INIT_PAR: &str = "scenarios/ong2019/init/healthy.par";
 const EMBEDDED_FILES: &[(&str, &str)] = &[
     ("scenarios/ong2019/healthy_self_selected.yaml", include_str!("../../scenarios/ong2019/healthy_self_selected.yaml")),
@@ -50,8 +53,11 @@ impl Files for Embedded {
 /// memory (the Python package's `set`) or a fuzzed one, whose includes, bases and models
 /// still come from `base`.
 pub struct Overlay<'a> {
+    /// Where every other file comes from.
     pub base: &'a dyn Files,
+    /// Path of the file served from memory.
     pub path: &'a Path,
+    /// That file's text.
     pub text: &'a str,
 }
 

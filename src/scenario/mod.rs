@@ -57,14 +57,22 @@ pub(crate) struct ScenarioFile {
 /// A compiled scenario: immutable, shared by all rollouts.
 #[derive(Debug, Clone)]
 pub struct Scenario {
+    /// The scenario's `name:`, else its file's stem; names its folder under results/.
     pub name: String,
     pub(crate) file: PathBuf,
+    /// The musculoskeletal model, with the scenario's deficits applied.
     pub model: Arc<Model>,
+    /// Free parameters the optimizer searches (SCONE's parameters), in declaration order.
     pub params: ParamSet,
+    /// The compiled reflex controller (SCONE's GaitStateController).
     pub controller: GaitController,
+    /// The initial state: pose, speeds and activations, with their parameter offsets.
     pub initial: InitialState,
+    /// Duration (s), integration step (s), control and measure intervals, fall height.
     pub simulation: Simulation,
+    /// The objective J (Ong 2019's terms, or SCONE's measures).
     pub objective: Objective,
+    /// The scenario's `optimizer:` block, validated; the command line and a sweep win over it.
     pub optimizer: OptimizerSpec,
     /// Every file the scenario was built from (scenario, includes, model, init), for copying
     /// into result folders.
@@ -98,6 +106,8 @@ pub(crate) fn load_embedded() -> Result<Scenario, InputError> {
     load_from(EMBEDDED_SCENARIO, &Embedded)
 }
 
+/// Load and compile the scenario at `path`, reading it and every file it names from `fs`; a
+/// SCONE .scone is converted first, its errors pointing back into the SCONE files.
 pub fn load_from(path: &str, fs: &dyn Files) -> Result<Scenario, InputError> {
     let file = PathBuf::from(path);
     if is_scone(&file) {

@@ -21,6 +21,7 @@ use serde_saphyr::Spanned;
 /// Limits on the protocol's sizes: far above the paper's protocol (10 runs, lambda 16,
 /// 1500 generations, a few sets), low enough that a typo is refused rather than allocated.
 pub const MAX_RUNS: usize = 1000;
+/// Most candidates per generation (lambda) and parents (mu).
 pub const MAX_LAMBDA: usize = 10_000;
 pub(crate) const MAX_GENERATIONS: usize = 10_000_000;
 pub(crate) const MAX_SETS: usize = 10_000;
@@ -195,15 +196,25 @@ pub(crate) struct Setting {
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Settings {
+    /// Parallel CMA-ES runs per set (Ong 2019: 10).
     pub runs: usize,
+    /// Most generations per set.
     pub max_generations: usize,
+    /// Most sets.
     pub max_sets: usize,
+    /// Least fractional improvement of a set's best over the previous set's for another set to
+    /// start (Ong 2019: 0.05).
     pub min_improvement: f64,
+    /// Candidates per generation; None: CMA-ES tutorial Table 1, 4 + floor(3 ln n).
     pub lambda: Option<usize>,
+    /// Parents per generation; None: floor(lambda / 2).
     pub mu: Option<usize>,
+    /// Random seed of the optimization; each run of each set draws its own stream from it.
     pub seed: u64,
+    /// Worker threads evaluating rollouts (not recorded: results do not depend on it).
     #[serde(skip)]
     pub threads: usize,
+    /// No progress output (not recorded).
     #[serde(skip)]
     pub quiet: bool,
     /// Return after this many generations in this call, as if the process were stopped

@@ -49,10 +49,13 @@ pub(crate) struct Case {
     pub(crate) init: Option<PathBuf>,
 }
 
+/// A loaded sweep file: its result folder, shared protocol settings and cases in dependency order.
 pub struct Sweep {
     pub(crate) name: String,
     pub(crate) file: PathBuf,
     pub(crate) out: PathBuf,
+    /// The sweep's `optimize:` block, validated: settings that win over each case's `optimizer:`
+    /// (empty when absent).
     pub optimize: OptimizerSpec,
     pub(crate) parallel: usize,
     /// In dependency order.
@@ -60,6 +63,8 @@ pub struct Sweep {
 }
 
 
+/// Read and check the sweep file at `path`: unique case names, scenarios and `seed_from` cases
+/// that exist, no cycle; paths resolved against the sweep file.
 pub fn load(path: &str) -> Result<Sweep, InputError> {
     let file = PathBuf::from(path);
     let text = crate::io::read_input(&file)?;

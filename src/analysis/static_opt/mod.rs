@@ -40,18 +40,28 @@ const MIN_MAX_MARGIN: f64 = 1e-6;
 /// The recruitment criteria (Ravera et al. 2016) and OpenSim's StaticOptimization default.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Criterion {
+    /// Criterion I: min sum F^2 (muscle forces, N).
     I,
+    /// Criterion II: min sum (F/F0)^2, forces relative to maximum isometric force.
     II,
+    /// Criterion III: min sum (F/A)^2, muscle stress with A = F0/sigma the PCSA.
     III,
+    /// Criterion IV: min max F/F0 (the min-max criterion, an LP).
     IV,
+    /// min sum (F/Fmax)^2, Fmax the force at full activation, with each activation reachable
+    /// from the previous frame through activation dynamics.
     Physiological,
+    /// OpenSim's StaticOptimization default: min sum a^2, F = a F0 fl fv cos(pennation) + passive,
+    /// a in [0, 1].
     OpenSim,
 }
 
 impl Criterion {
+    /// Every criterion, in the order `all` runs them.
     pub const ALL: [Criterion; 6] = [Criterion::I, Criterion::II, Criterion::III, Criterion::IV, Criterion::Physiological, Criterion::OpenSim];
     pub(crate) const NAMES: &'static str = "I, II, III, IV, physiological, opensim or all";
 
+    /// The criterion's name for `--criterion` and the reports (I, II, III, IV, physiological, opensim).
     pub fn name(self) -> &'static str {
         match self {
             Criterion::I => "I",
@@ -127,6 +137,7 @@ pub fn actuated_coordinates(model: &Model, st: &State) -> Vec<usize> {
 /// the frame's fiber length and velocity) and the simulation's truth.
 #[derive(Debug, Clone, Copy)]
 pub struct MuscleAtFrame {
+    /// Maximum isometric force F0 (N).
     pub max_isometric_force: f64,
     /// F0 fl fv cos(pennation): active force along the tendon per unit activation (N).
     pub active_force: f64,
@@ -134,8 +145,11 @@ pub struct MuscleAtFrame {
     pub passive_force: f64,
     /// Activation bounds of the criteria whose unknowns are activations.
     pub activation_bounds: (f64, f64),
+    /// The simulation's tendon force at this frame (N).
     pub true_force: f64,
+    /// The simulation's activation at this frame.
     pub true_activation: f64,
+    /// The controller's excitation at this frame (the simulated EMG).
     pub excitation: f64,
 }
 

@@ -13,8 +13,11 @@ use rayon::prelude::*;
 /// One analysed frame, evaluated once and shared by every criterion.
 #[derive(Debug, Clone)]
 pub struct FrameData {
+    /// Simulated time of the frame (s).
     pub time: f64,
+    /// The frame's equations: moment arms and inverse-dynamics joint moments to balance.
     pub problem: FrameProblem,
+    /// Each muscle's state at the frame, in model order.
     pub muscles: Vec<MuscleAtFrame>,
     /// Largest |inverse dynamics - muscle generalized force| over the actuated coordinates,
     /// relative to the largest muscle moment of the frame (at least 1 N m).
@@ -113,6 +116,8 @@ pub fn onoff_agreement(a: &[f64], b: &[f64]) -> f64 {
     oa.iter().zip(&ob).filter(|(x, y)| x == y).count() as f64 / a.len().max(1) as f64
 }
 
+/// Agreement of muscle `m`'s solutions with the simulation: force RMSE (N) and Pearson r, the
+/// activation's r with excitation and with activation, on/off agreement.
 pub fn score_muscle(frames: &[FrameData], sols: &[FrameSolution], m: usize) -> MuscleScore {
     let truth: Vec<f64> = frames.iter().map(|f| f.muscles[m].true_force).collect();
     let force: Vec<f64> = sols.iter().map(|s| s.force[m]).collect();
@@ -145,6 +150,7 @@ pub struct ReserveSummary {
     pub(crate) unsolved_frames: usize,
 }
 
+/// Largest, mean and per-coordinate reserve moments (N m) of one criterion's solutions.
 pub fn reserve_summary(model: &Model, frames: &[FrameData], sols: &[FrameSolution]) -> ReserveSummary {
     let coords = frames.first().map(|f| f.problem.coordinates.clone()).unwrap_or_default();
     let name = |c: usize| model.coordinates[coords[c]].name.clone();
@@ -178,6 +184,8 @@ pub struct CriterionResult {
     pub(crate) seconds: f64,
 }
 
+/// Solve and score every frame by criterion `c` (`step`: the frame interval, s, for the
+/// physiological criterion's activation dynamics); times the solve.
 pub fn run_criterion(model: &Model, frames: &[FrameData], c: Criterion, step: f64) -> CriterionResult {
     let t0 = std::time::Instant::now();
     let solutions = solve_frames(model, frames, c, step);

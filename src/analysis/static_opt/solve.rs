@@ -8,7 +8,10 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeCone
 /// One frame's static-optimization result.
 #[derive(Debug, Clone)]
 pub struct FrameSolution {
+    /// Tendon force of each muscle (N), model order.
     pub force: Vec<f64>,
+    /// Activation of each muscle: the unknowns of the activation criteria, else the activation that
+    /// makes the force at the frame's fiber state.
     pub activation: Vec<f64>,
     /// Per problem row: the moment no muscle supplied (N m), moments - R F exactly.
     pub reserve: Vec<f64>,
