@@ -3,6 +3,8 @@
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// the public API (what main.rs, the tests and the Python package use) is documented, item by item
+#![deny(missing_docs)]
 
 pub mod contact;
 pub mod convert;

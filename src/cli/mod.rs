@@ -135,7 +135,6 @@ pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<cra
     Ok(seed)
 }
 
-/// `--threads`, by default every core.
 /// Most worker threads per core: more only adds switching (and a typo such as
 /// `--threads 100000` would spawn until the system refuses).
 const MAX_THREADS_PER_CORE: usize = 8;
