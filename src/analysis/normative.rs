@@ -33,10 +33,12 @@ pub struct Group {
     pub(crate) parameters: HashMap<String, (f64, f64)>,
 }
 
+/// Header and rows of one of the built-in CSV tables (the csv crate: quoting as written,
+/// fields trimmed, blank lines skipped).
 fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap_or("").split(',').map(|s| s.trim().to_string()).collect();
-    let rows = lines.filter(|l| !l.trim().is_empty()).map(|l| l.split(',').map(|s| s.trim().to_string()).collect()).collect();
+    let mut r = csv::ReaderBuilder::new().trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
+    let header = r.headers().map(|h| h.iter().map(str::to_string).collect()).unwrap_or_default();
+    let rows = r.records().filter_map(Result::ok).map(|rec| rec.iter().map(str::to_string).collect()).collect();
     (header, rows)
 }
 

@@ -119,14 +119,17 @@ exit $rc
 /// One submission: (case, job id, UTC time) per line of jobs.tsv; the last one per case counts.
 fn read_jobs(sw: &Sweep) -> HashMap<String, String> {
     let text = std::fs::read_to_string(slurm_dir(sw).join("jobs.tsv")).unwrap_or_default();
-    text.lines().filter_map(|l| { let mut c = l.split('\t'); Some((c.next()?.to_string(), c.next()?.to_string())) }).collect()
+    let mut r = csv::ReaderBuilder::new().delimiter(b'\t').has_headers(false).flexible(true).from_reader(text.as_bytes());
+    r.records().filter_map(Result::ok).filter_map(|rec| Some((rec.get(0)?.to_string(), rec.get(1)?.to_string()))).collect()
 }
 
+/// Append a submission to jobs.tsv (rewritten whole, atomically: it is a few lines per case).
 fn record_job(sw: &Sweep, case: &str, id: &str) -> std::io::Result<()> {
     let path = slurm_dir(sw).join("jobs.tsv");
-    let mut text = std::fs::read_to_string(&path).unwrap_or_default();
-    text.push_str(&format!("{case}\t{id}\t{}\n", crate::results::timestamp()));
-    write_atomic(&path, text.as_bytes())
+    let mut w = csv::WriterBuilder::new().delimiter(b'\t').has_headers(false).from_writer(std::fs::read(&path).unwrap_or_default());
+    w.write_record([case, id, &crate::results::timestamp()])?;
+    let bytes = w.into_inner().map_err(|e| e.into_error())?;
+    write_atomic(&path, &bytes)
 }
 
 /// Run a Slurm client command; a clear error when it is missing or refuses.
