@@ -7,7 +7,7 @@ use super::induced_cycles::{InducedCycles, SourceStats};
 use super::num;
 use super::output::{esc, f as cell};
 use super::plot::{figure, stacked_figure, Panel, Series, StackedPanel};
-use crate::io::write_atomic;
+use crate::io::{csv_rows, write_atomic};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -20,38 +20,38 @@ pub(crate) const KEY_MUSCLES: [&str; 5] = ["soleus", "gastroc", "vasti", "glut_m
 const STACKED_TARGETS: [usize; 3] = [1, 0, 3];
 
 /// `<target>.csv`-style table: percent, then mean and SD of every series.
-fn curves_csv(series: &[&SourceStats], k: usize) -> String {
-    let mut s = String::from("percent");
-    for src in series {
-        let _ = write!(s, ",{0}.mean,{0}.sd", src.label);
-    }
-    s.push('\n');
-    for i in 0..101 {
-        let _ = write!(s, "{i}");
-        for src in series {
-            let (m, sd) = &src.curves[k];
-            let _ = write!(s, ",{},{}", m[i], sd[i]);
+fn curves_csv(series: &[&SourceStats], k: usize) -> std::io::Result<String> {
+    let mut header = vec!["percent".to_string()];
+    header.extend(series.iter().flat_map(|src| [format!("{}.mean", src.label), format!("{}.sd", src.label)]));
+    csv_rows::table(&header, |t| {
+        for i in 0..101 {
+            t.number(i as f64)?;
+            for src in series {
+                let (m, sd) = &src.curves[k];
+                t.number(m[i])?;
+                t.number(sd[i])?;
+            }
+            t.end_row()?;
         }
-        s.push('\n');
-    }
-    s
+        Ok(())
+    })
 }
 
 /// Single-limb-stance mean and SD of every source and target.
-fn single_limb_csv(list: &[SourceStats]) -> String {
-    let mut s = String::from("source");
-    for t in TARGETS {
-        let _ = write!(s, ",{t}.mean,{t}.sd");
-    }
-    s.push('\n');
-    for src in list {
-        let _ = write!(s, "{}", src.label);
-        for (m, sd) in &src.single_limb {
-            let _ = write!(s, ",{m},{sd}");
+fn single_limb_csv(list: &[SourceStats]) -> std::io::Result<String> {
+    let mut header = vec!["source".to_string()];
+    header.extend(TARGETS.iter().flat_map(|t| [format!("{t}.mean"), format!("{t}.sd")]));
+    csv_rows::table(&header, |t| {
+        for src in list {
+            t.text(&src.label)?;
+            for (m, sd) in &src.single_limb {
+                t.number(*m)?;
+                t.number(*sd)?;
+            }
+            t.end_row()?;
         }
-        s.push('\n');
-    }
-    s
+        Ok(())
+    })
 }
 
 /// analysis.json's `induced` object: settings, the check, single-limb-stance averages.
@@ -110,13 +110,13 @@ pub(crate) fn write_induced(dir: &Path, source: &str, r: &InducedCycles, other: 
         let mut all: Vec<&SourceStats> = r.sources.iter().collect();
         all.push(&r.sum);
         all.push(&r.actual);
-        write_atomic(&dir.join(format!("induced_{t}.csv")), curves_csv(&all, k).as_bytes())?;
+        write_atomic(&dir.join(format!("induced_{t}.csv")), curves_csv(&all, k)?.as_bytes())?;
         let per_n: Vec<&SourceStats> = r.per_newton.iter().collect();
-        write_atomic(&dir.join(format!("per_newton_{t}.csv")), curves_csv(&per_n, k).as_bytes())?;
+        write_atomic(&dir.join(format!("per_newton_{t}.csv")), curves_csv(&per_n, k)?.as_bytes())?;
         files.extend([format!("induced_{t}.csv"), format!("per_newton_{t}.csv")]);
     }
-    write_atomic(&dir.join("single_limb_stance.csv"), single_limb_csv(&r.sources).as_bytes())?;
-    write_atomic(&dir.join("single_limb_stance_per_newton.csv"), single_limb_csv(&r.per_newton).as_bytes())?;
+    write_atomic(&dir.join("single_limb_stance.csv"), single_limb_csv(&r.sources)?.as_bytes())?;
+    write_atomic(&dir.join("single_limb_stance_per_newton.csv"), single_limb_csv(&r.per_newton)?.as_bytes())?;
     let json = json!({"result": source, "induced": to_json(r, other)});
     write_atomic(&dir.join("analysis.json"), serde_json::to_string_pretty(&json)?.as_bytes())?;
     let data: Vec<Vec<(String, Vec<f64>)>> = STACKED_TARGETS.iter().map(|&k| layers(r, k)).collect();

@@ -10,25 +10,27 @@ use nalgebra::Vector2;
 use std::fmt::Write as _;
 use std::path::Path;
 
-pub(crate) fn curves_csv(a: &Analysis, n: usize) -> String {
+pub(crate) fn curves_csv(a: &Analysis, n: usize) -> std::io::Result<String> {
     let store = if n == 101 { &a.curves } else { &a.curves51 };
-    let mut s = String::from("percent_cycle");
+    let mut header = vec!["percent_cycle".to_string()];
     for name in CURVE_NAMES {
         for leg in ["r", "l", "both"] {
-            let _ = write!(s, ",{name}_{leg}_mean,{name}_{leg}_sd");
+            header.extend([format!("{name}_{leg}_mean"), format!("{name}_{leg}_sd")]);
         }
     }
-    s.push('\n');
-    for i in 0..n {
-        let _ = write!(s, "{}", 100.0 * i as f64 / (n - 1) as f64);
-        for name in CURVE_NAMES {
-            for (m, sd) in &store[name] {
-                let _ = write!(s, ",{},{}", m[i], sd[i]);
+    crate::io::csv_rows::table(&header, |t| {
+        for i in 0..n {
+            t.number(100.0 * i as f64 / (n - 1) as f64)?;
+            for name in CURVE_NAMES {
+                for (m, sd) in &store[name] {
+                    t.number(m[i])?;
+                    t.number(sd[i])?;
+                }
             }
+            t.end_row()?;
         }
-        s.push('\n');
-    }
-    s
+        Ok(())
+    })
 }
 
 const GROUPS: [(&str, &str, &[&str]); 3] = [
@@ -307,8 +309,8 @@ pub(crate) fn motion_mot(model: &Model, tr: &Trajectory) -> Result<String, crate
 pub(crate) fn write_all(dir: &Path, a: &Analysis, model: &Model, tr: &Trajectory) -> Result<Vec<String>, Box<dyn std::error::Error>> {
     std::fs::create_dir_all(dir)?;
     write_atomic(&dir.join("analysis.json"), serde_json::to_string_pretty(&a.to_json())?.as_bytes())?;
-    write_atomic(&dir.join("curves.csv"), curves_csv(a, 101).as_bytes())?;
-    write_atomic(&dir.join("curves_51.csv"), curves_csv(a, 51).as_bytes())?;
+    write_atomic(&dir.join("curves.csv"), curves_csv(a, 101)?.as_bytes())?;
+    write_atomic(&dir.join("curves_51.csv"), curves_csv(a, 51)?.as_bytes())?;
     figures(dir, &[("simulation", a)])?;
     let anim = animation_svg(model, tr, 6.0)?;
     write_atomic(&dir.join("animation.svg"), anim.as_bytes())?;

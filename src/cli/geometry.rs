@@ -3,7 +3,6 @@
 use crate::engine;
 use crate::engine::State;
 use crate::error::InputError;
-use crate::io::push_num;
 use crate::io::read_numeric_csv;
 use crate::io::write_atomic;
 use std::path::PathBuf;
@@ -45,32 +44,26 @@ pub(crate) fn run(a: Args) -> CmdResult {
             header.push(format!("{}.moment_arm.{}", m.name, model.coordinates[j].name));
         }
     }
-    let mut text = header.join(",");
-    text.push('\n');
     let mut st = State::new(&model);
-    for r in &t.rows {
-        st.q = model.default_q();
-        for (k, &i) in idx.iter().enumerate() {
-            st.q[i] = r[k];
-        }
-        engine::kinematics(&model, &mut st);
-        engine::muscle_geometry(&model, &mut st);
-        let mut first = true;
-        for v in r {
-            if !first { text.push(','); }
-            first = false;
-            push_num(&mut text, *v);
-        }
-        for (mi, m) in model.muscles.iter().enumerate() {
-            text.push(',');
-            push_num(&mut text, st.mtu_length[mi]);
-            for &j in &m.crossed {
-                text.push(',');
-                push_num(&mut text, -st.dl_dq[mi][j]);
+    let text = crate::io::csv_rows::table(&header, |csv| {
+        for r in &t.rows {
+            st.q = model.default_q();
+            for (k, &i) in idx.iter().enumerate() {
+                st.q[i] = r[k];
             }
+            engine::kinematics(&model, &mut st);
+            engine::muscle_geometry(&model, &mut st);
+            r.iter().try_for_each(|v| csv.number(*v))?;
+            for (mi, m) in model.muscles.iter().enumerate() {
+                csv.number(st.mtu_length[mi])?;
+                for &j in &m.crossed {
+                    csv.number(-st.dl_dq[mi][j])?;
+                }
+            }
+            csv.end_row()?;
         }
-        text.push('\n');
-    }
+        Ok(())
+    })?;
     write_atomic(&out, text.as_bytes())?;
     eprintln!("wrote {} poses to {}", t.rows.len(), out.display());
     Ok(())

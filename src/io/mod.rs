@@ -305,13 +305,6 @@ pub(crate) fn digest(data: &[u8]) -> String {
     format!("{h:016x}")
 }
 
-/// Format a float compactly for CSV output (shortest representation that round-trips).
-#[inline]
-pub(crate) fn push_num(out: &mut String, x: f64) {
-    use std::fmt::Write as _;
-    let _ = write!(out, "{}", x);
-}
-
 pub(crate) mod csv_rows;
 pub mod par;
 

@@ -431,12 +431,14 @@ pub(crate) fn summarise(sw: &Sweep, say: &dyn Fn(String)) -> Result<usize, Box<d
         }
         rows.push(row);
     }
-    let mut csv = header.join(",");
-    csv.push('\n');
-    for r in &rows {
-        csv.push_str(&r.join(","));
-        csv.push('\n');
-    }
+    let csv = crate::io::csv_rows::table(&header, |t| {
+        // a case not analysed (yet) has only the first columns: the rest are left empty
+        for r in &rows {
+            r.iter().map(String::as_str).chain(std::iter::repeat("")).take(header.len()).try_for_each(|c| t.text(c))?;
+            t.end_row()?;
+        }
+        Ok(())
+    })?;
     std::fs::create_dir_all(&sw.out)?;
     write_atomic(&sw.out.join("sweep_summary.csv"), csv.as_bytes())?;
     if !zs.is_empty() {

@@ -35,28 +35,31 @@ pub(crate) fn table_rows(model: &Model, results: &[CriterionResult]) -> Vec<[Str
 
 /// The forces of one criterion over time: per muscle the true and SO force, the
 /// excitation and the SO activation; per coordinate the reserve.
-fn forces_csv(model: &Model, frames: &[FrameData], r: &CriterionResult) -> String {
-    let mut s = String::from("time");
+fn forces_csv(model: &Model, frames: &[FrameData], r: &CriterionResult) -> std::io::Result<String> {
+    let mut header = vec!["time".to_string()];
     for m in &model.muscles {
-        for col in ["true_force_N", "so_force_N", "excitation", "so_activation"] {
-            s.push_str(&format!(",{}.{col}", m.name));
-        }
+        header.extend(["true_force_N", "so_force_N", "excitation", "so_activation"].map(|col| format!("{}.{col}", m.name)));
     }
     for &c in frames.first().map(|f| f.problem.coordinates.as_slice()).unwrap_or(&[]) {
-        s.push_str(&format!(",reserve.{}_Nm", model.coordinates[c].name));
+        header.push(format!("reserve.{}_Nm", model.coordinates[c].name));
     }
-    s.push_str(",max_reserve_Nm\n");
-    for (f, sol) in frames.iter().zip(&r.solutions) {
-        s.push_str(&format!("{}", f.time));
-        for (mf, (force, act)) in f.muscles.iter().zip(sol.force.iter().zip(&sol.activation)) {
-            s.push_str(&format!(",{},{},{},{}", mf.true_force, force, mf.excitation, act));
+    header.push("max_reserve_Nm".into());
+    crate::io::csv_rows::table(&header, |t| {
+        for (f, sol) in frames.iter().zip(&r.solutions) {
+            t.number(f.time)?;
+            for (mf, (force, act)) in f.muscles.iter().zip(sol.force.iter().zip(&sol.activation)) {
+                for v in [mf.true_force, *force, mf.excitation, *act] {
+                    t.number(v)?;
+                }
+            }
+            for v in &sol.reserve {
+                t.number(*v)?;
+            }
+            t.number(sol.max_reserve)?;
+            t.end_row()?;
         }
-        for v in &sol.reserve {
-            s.push_str(&format!(",{v}"));
-        }
-        s.push_str(&format!(",{}\n", sol.max_reserve));
-    }
-    s
+        Ok(())
+    })
 }
 
 /// Mean over `cycles` of a signal sampled at `t`, time-normalised to 101 points.
@@ -130,16 +133,19 @@ pub(crate) fn write_outputs(dir: &Path, source: &str, model: &Model, frames: &[F
     let path = |name: &str| dir.join(name);
     for r in results {
         let name = format!("forces_{}.csv", r.criterion.name());
-        write_atomic(&path(&name), forces_csv(model, frames, r).as_bytes()).map_err(|e| crate::io::with_path(e, &path(&name)))?;
+        write_atomic(&path(&name), forces_csv(model, frames, r)?.as_bytes()).map_err(|e| crate::io::with_path(e, &path(&name)))?;
         written.push(name);
         force_figure(dir, model, frames, r, right_cycles).map_err(|e| format!("{}: figure: {e}", dir.display()))?;
         written.push(format!("forces_{}.png", r.criterion.name()));
         written.push(format!("forces_{}.svg", r.criterion.name()));
     }
-    let mut table = TABLE_COLUMNS.join(",") + "\n";
-    for row in table_rows(model, results) {
-        table.push_str(&(row.join(",") + "\n"));
-    }
+    let table = crate::io::csv_rows::table(&TABLE_COLUMNS, |t| {
+        for row in table_rows(model, results) {
+            row.iter().try_for_each(|c| t.text(c))?;
+            t.end_row()?;
+        }
+        Ok(())
+    })?;
     write_atomic(&path("static_opt.csv"), table.as_bytes()).map_err(|e| crate::io::with_path(e, &path("static_opt.csv")))?;
     written.push("static_opt.csv".into());
     let json = serde_json::to_string_pretty(&report_json(source, model, frames, results))?;
