@@ -88,18 +88,6 @@ impl SettingValue for usize {
     }
 }
 
-impl SettingValue for u64 {
-    fn check(self, _: Limit) -> Result<u64, String> {
-        Ok(self)
-    }
-    fn parse(s: &str) -> Result<u64, String> {
-        s.trim().parse().map_err(|_| format!("`{s}` is not a whole number"))
-    }
-    fn show(&self) -> String {
-        self.to_string()
-    }
-}
-
 impl SettingValue for f64 {
     fn check(self, limit: Limit) -> Result<f64, String> {
         let (ok, what) = match limit {
@@ -118,20 +106,27 @@ impl SettingValue for f64 {
     }
 }
 
-impl SettingValue for bool {
-    fn check(self, _: Limit) -> Result<bool, String> {
-        Ok(self)
-    }
-    fn parse(s: &str) -> Result<bool, String> {
-        s.trim().parse().map_err(|_| format!("`{s}` is neither true nor false"))
-    }
-    fn choices() -> Option<String> {
-        Some("true, false".into())
-    }
-    fn show(&self) -> String {
-        self.to_string()
-    }
+/// A setting that takes any value of its type (a seed, a switch).
+macro_rules! unbounded_setting {
+    ($t:ty, $what:literal, $choices:expr) => {
+        impl SettingValue for $t {
+            fn check(self, _: Limit) -> Result<$t, String> {
+                Ok(self)
+            }
+            fn parse(s: &str) -> Result<$t, String> {
+                s.trim().parse().map_err(|_| format!(concat!("`{}` is not ", $what), s))
+            }
+            fn show(&self) -> String {
+                self.to_string()
+            }
+            fn choices() -> Option<String> {
+                $choices
+            }
+        }
+    };
 }
+unbounded_setting!(u64, "a whole number", None);
+unbounded_setting!(bool, "true or false", Some("true, false".into()));
 
 /// A choice among named values: written as in settings.yaml (`file`, `scenario`), and a flag
 /// whose help lists them.
