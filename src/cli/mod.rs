@@ -132,6 +132,9 @@ pub(crate) fn scenario_seed(sc: &Scenario, p: &str, st: &Settings) -> Result<cra
     for line in lines {
         eprintln!("{line}");
     }
+    if let Some(w) = crate::io::par::narrow_seed_warning(&seed, &sc.params, p) {
+        eprintln!("{w}");
+    }
     Ok(seed)
 }
 

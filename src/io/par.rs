@@ -258,6 +258,31 @@ impl Seed {
     pub fn declared(set: &ParamSet) -> Seed {
         Seed { mean: set.means(), std: set.stds() }
     }
+
+    /// The median over the parameters of this seed's std / the declared std: far below 1 for
+    /// a seed that converged long ago, whose runs barely move (CMA-ES steps scale with it).
+    pub fn width_ratio(&self, set: &ParamSet) -> f64 {
+        let mut r: Vec<f64> = self.std.iter().zip(set.stds()).filter(|(_, d)| *d > 0.0).map(|(s, d)| s / d).collect();
+        if r.is_empty() {
+            return 1.0;
+        }
+        r.sort_by(f64::total_cmp);
+        r[r.len() / 2]
+    }
+}
+
+/// Below this median width ratio a seeded optimization is warned that it may barely move.
+/// Measured against healthy_self_selected.yaml's declared stds: init/healthy.par starts at 1/4,
+/// the committed 1500-generation results at 1/12 to 1/40, the paper-budget healthy solution
+/// (3000 generations) at 1/625; a unilateral deficit seeded that narrow stayed a fall for 300
+/// generations (docs/optimization.md, "Seeding from a .par").
+pub const NARROW_SEED: f64 = 1.0 / 200.0;
+
+/// A warning for a seed narrower than `NARROW_SEED` times the declared width, else None.
+pub fn narrow_seed_warning(seed: &Seed, set: &ParamSet, file: &str) -> Option<String> {
+    let r = seed.width_ratio(set);
+    (r < NARROW_SEED).then(|| format!("warning: {file} starts the runs {:.0}x narrower than the scenario's declared std (median over the \
+        parameters): CMA-ES steps scale with it, so the runs may barely move; --init-std scenario or --init-std-factor widens them", 1.0 / r))
 }
 
 /// The starting distribution from a seeding file, after SCONE's import_mean_std: each

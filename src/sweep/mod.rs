@@ -179,6 +179,9 @@ fn run_case(sw: &Sweep, k: usize, threads: usize, quiet: bool, say: &(dyn Fn(Str
                 for line in coverage.describe(&p.display().to_string(), "mean and std") {
                     say(format!("[{}] {}: {line}", sw.name, c.name));
                 }
+                if let Some(w) = crate::io::par::narrow_seed_warning(&seed, &sc.params, &p.display().to_string()) {
+                    say(format!("[{}] {}: {w}", sw.name, c.name));
+                }
                 seed
             }
             None => Seed::declared(&sc.params),

@@ -286,3 +286,23 @@ fn every_command_that_reads_a_par_prints_the_counts_and_keeps_the_values() {
     let out = run(&["sweep", sweep.to_str().unwrap(), "--case", "a", "--quiet", "--threads", "1"]);
     assert!(out.contains(&format!("[t] a: {}: {counts}", dir.join("deficit.par").display())), "{out}");
 }
+
+/// A seed that converged far (the 3000-generation paper-budget solution, 1/625 of the
+/// declared width) is warned about; the shipped starting point (1/4) and a 1500-generation
+/// result (1/20) are not.
+#[test]
+fn a_far_converged_seed_is_warned_about() {
+    let sc = scenario::load(&root().join("scenarios/ong2019/healthy_self_selected.yaml").display().to_string()).unwrap();
+    let warn = |rel: &str| {
+        let p = root().join(rel).display().to_string();
+        let (seed, _) = gaitsim::io::par::read_seed(&p, &sc.params, &SeedOptions::default()).unwrap();
+        (seed.width_ratio(&sc.params), gaitsim::io::par::narrow_seed_warning(&seed, &sc.params, &p))
+    };
+    let (r, w) = warn("results/ong2019/paper_budget/healthy_self_selected/best.par");
+    assert!(r < 1.0 / 200.0 && w.is_some_and(|w| w.contains("narrower")), "ratio {r}");
+    for rel in ["scenarios/ong2019/init/healthy.par", "results/ong2019/healthy_self_selected/best.par"] {
+        let (r, w) = warn(rel);
+        assert!(r > 1.0 / 200.0 && w.is_none(), "{rel}: ratio {r}");
+    }
+    assert_eq!(Seed::declared(&sc.params).width_ratio(&sc.params), 1.0);
+}
