@@ -275,8 +275,10 @@ fn scone_err(files: &[(&str, &str)], top: &str) -> String {
 fn bad_scone_and_sto_files_name_their_line() {
     let e = scone_err(&[("a.scone", "CmaOptimizer {\n  lambda = 16\n  colour = red\n}\n")], "a.scone");
     assert!(e.starts_with("a.scone:3:") && e.contains("colour"), "{e}");
-    let e = scone_err(&[("a.scone", "CmaOptimizer {\n  << b.scone >>\n}\n"), ("b.scone", "\nmu = {\n")], "a.scone");
-    assert!(e.starts_with("b.scone:") && e.contains("}"), "{e}");
+    // an include that opens a block and never closes it (the brace as \u{7b}, so that this
+    // file's own braces stay balanced for tools that count them)
+    let e = scone_err(&[("a.scone", "CmaOptimizer {\n  << b.scone >>\n}\n"), ("b.scone", "\nmu = \u{7b}\n")], "a.scone");
+    assert!(e.starts_with("b.scone:") && e.contains('\u{7d}'), "{e}");
     let e = scone_err(&[("a.scone", "CmaOptimizer {\n  << missing.scone >>\n}\n")], "a.scone");
     assert!(e.starts_with("a.scone:2:"), "{e}");
     let m = model();
